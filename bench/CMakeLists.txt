@@ -1,0 +1,8 @@
+# Benchmarks: each prints the baseline it is compared with in the same run.
+add_executable(bench_vision bench_vision.cpp)
+target_link_libraries(bench_vision PRIVATE spotkick::vision benchmark::benchmark opencv_imgcodecs)
+target_compile_definitions(bench_vision PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE spotkick::sim benchmark::benchmark)
+target_compile_definitions(bench_render PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

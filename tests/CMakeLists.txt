@@ -1,0 +1,10 @@
+# One test executable per module (tests mirror sources file for file inside it); ctest
+# sees every GoogleTest case through gtest_discover_tests.
+include(GoogleTest)
+
+# Tests find assets and testdata through this absolute path.
+add_compile_definitions(SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_subdirectory(common)
+add_subdirectory(vision)
+add_subdirectory(sim)

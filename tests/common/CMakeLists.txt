@@ -1,0 +1,6 @@
+add_executable(common_tests
+  rng_test.cpp
+  yaml_reader_test.cpp
+)
+target_link_libraries(common_tests PRIVATE spotkick::common GTest::gtest_main)
+gtest_discover_tests(common_tests PROPERTIES LABELS unit)

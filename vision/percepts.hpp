@@ -1,0 +1,44 @@
+// Percepts: plain data in the robot frame (DESIGN.md §3: origin on the ground between the
+// feet, x forward, y left, z up), with a status and a verify(). Filled by vision::Pipeline
+// from camera images, or by an oracle from ground truth.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace spotkick::vision {
+
+enum class SeenStatus { not_seen, seen };
+
+struct BallPercept {
+  SeenStatus status = SeenStatus::not_seen;
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< ball centre on the ground, robot frame
+  Eigen::Vector2d image_center_px = Eigen::Vector2d::Zero();
+  double image_radius_px = 0.0;
+  double confidence = 0.0;  ///< 0..1
+  bool verify() const;
+};
+
+struct GoalPercept {
+  SeenStatus left_post = SeenStatus::not_seen;
+  SeenStatus right_post = SeenStatus::not_seen;
+  Eigen::Vector2d left_post_m = Eigen::Vector2d::Zero();   ///< post foot, robot frame
+  Eigen::Vector2d right_post_m = Eigen::Vector2d::Zero();
+  bool verify() const;
+};
+
+struct KeeperPercept {
+  SeenStatus status = SeenStatus::not_seen;
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< keeper's foot point, robot frame
+  double half_width_m = 0.0;                              ///< lateral half extent
+  bool verify() const;
+};
+
+struct Percepts {
+  double time_s = 0.0;
+  BallPercept ball;
+  GoalPercept goal;
+  KeeperPercept keeper;
+  bool verify() const { return ball.verify() && goal.verify() && keeper.verify(); }
+};
+
+}  // namespace spotkick::vision
