@@ -1,2 +1,9 @@
-add_library(spotkick_robot INTERFACE)
+# robot: humanoid model (URDF), kinematics, kick keyframes, gait player. No Bullet, no GL.
+add_library(spotkick_robot
+  gait_player.cpp
+  kick_motion.cpp
+  kinematics.cpp
+  robot_model.cpp
+)
 add_library(spotkick::robot ALIAS spotkick_robot)
+target_link_libraries(spotkick_robot PUBLIC spotkick::common Eigen3::Eigen urdfdom::urdfdom_model)

@@ -7,4 +7,5 @@ add_compile_definitions(SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(common)
 add_subdirectory(vision)
+add_subdirectory(robot)
 add_subdirectory(sim)

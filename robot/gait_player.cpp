@@ -1,0 +1,167 @@
+#include "robot/gait_player.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace spotkick::robot {
+
+namespace {
+
+constexpr int kLeft = 0, kRight = 1;
+int index_of(Foot f) { return f == Foot::left ? kLeft : kRight; }
+Foot other(Foot f) { return f == Foot::left ? Foot::right : Foot::left; }
+
+double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+double approach(double x, double target, double max_delta) {
+  return x + std::clamp(target - x, -max_delta, max_delta);
+}
+
+}  // namespace
+
+Eigen::Isometry3d Pose2::to_isometry(double z) const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(x, y, z);
+  t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+Pose2 Pose2::moved(double dx, double dy, double dyaw) const {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return {x + c * dx - s * dy, y + s * dx + c * dy, wrap_angle(yaw + dyaw)};
+}
+
+GaitPlayer::GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, Rng slip_rng)
+    : model_(model),
+      params_(params),
+      left_(LegJoints::find(model, 'l')),
+      right_(LegJoints::find(model, 'r')),
+      left_geom_(LegGeometry::from_model(model, 'l')),
+      right_geom_(LegGeometry::from_model(model, 'r')),
+      head_pan_(model.require_joint("head_pan", model.name())),
+      head_tilt_(model.require_joint("head_tilt", model.name())),
+      rng_(slip_rng),
+      q_(model.joints().size(), 0.0),
+      pose_(start),
+      odometry_(start) {
+  foot_[kLeft] = nominal_foot(pose_, Foot::left);
+  foot_[kRight] = nominal_foot(pose_, Foot::right);
+  q_[head_tilt_] = HeadRequest{}.tilt_rad;
+  solve_legs();
+}
+
+Pose2 GaitPlayer::nominal_foot(const Pose2& robot, Foot foot) const {
+  return robot.moved(0.0, geom(foot).hip_in_root.y(), 0.0);
+}
+
+Eigen::Isometry3d GaitPlayer::robot_from_root() const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation().z() = params_.hip_height_m;
+  return t;
+}
+
+Eigen::Isometry3d GaitPlayer::world_from_root() const {
+  return pose_.to_isometry() * robot_from_root();
+}
+
+void GaitPlayer::update_velocity(double dt, const WalkRequest& target) {
+  const double dv = params_.accel_mps2 * dt;
+  velocity_.x() = approach(velocity_.x(),
+                           std::clamp(target.vx_mps, params_.min_vx_mps, params_.max_vx_mps), dv);
+  velocity_.y() = approach(velocity_.y(),
+                           std::clamp(target.vy_mps, -params_.max_vy_mps, params_.max_vy_mps), dv);
+  velocity_.z() = approach(
+      velocity_.z(),
+      std::clamp(target.omega_radps, -params_.max_omega_radps, params_.max_omega_radps),
+      dv / 0.1);
+}
+
+void GaitPlayer::start_step() {
+  stepping_ = true;
+  step_time_ = 0.0;
+  swing_ = other(swing_);
+  // Slip: this step's real displacement differs from the commanded one by a seeded factor.
+  slip_scale_ = 1.0 + params_.slip_sigma * rng_.normal();
+  slip_yaw_rate_ = params_.slip_yaw_sigma_rad * rng_.normal() / params_.step_period_s;
+  swing_from_ = foot_[index_of(swing_)];
+  // Land where the nominal stance will be when the step ends, at the current velocity.
+  const double t = params_.step_period_s;
+  const Pose2 end = pose_.moved(velocity_.x() * t * slip_scale_, velocity_.y() * t * slip_scale_,
+                                velocity_.z() * t * slip_scale_ + slip_yaw_rate_ * t);
+  swing_to_ = nominal_foot(end, swing_);
+}
+
+void GaitPlayer::advance_walk(double dt) {
+  const double c = slip_scale_;
+  pose_ = pose_.moved(velocity_.x() * dt * c, velocity_.y() * dt * c,
+                      velocity_.z() * dt * c + slip_yaw_rate_ * dt);
+  odometry_ = odometry_.moved(velocity_.x() * dt, velocity_.y() * dt, velocity_.z() * dt);
+  step_time_ += dt;
+  const double s = std::min(1.0, step_time_ / params_.step_period_s);
+  const double e = 0.5 - 0.5 * std::cos(M_PI * s);
+  Pose2& swing = foot_[index_of(swing_)];
+  swing.x = swing_from_.x + e * (swing_to_.x - swing_from_.x);
+  swing.y = swing_from_.y + e * (swing_to_.y - swing_from_.y);
+  swing.yaw = wrap_angle(swing_from_.yaw + e * wrap_angle(swing_to_.yaw - swing_from_.yaw));
+  if (s >= 1.0) stepping_ = false;
+}
+
+void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest& head) {
+  q_[head_pan_] = approach(q_[head_pan_], head.pan_rad, params_.head_speed_radps * dt);
+  q_[head_tilt_] = approach(q_[head_tilt_], head.tilt_rad, params_.head_speed_radps * dt);
+  const Joint& pan = model_.joints()[head_pan_];
+  const Joint& tilt = model_.joints()[head_tilt_];
+  q_[head_pan_] = std::clamp(q_[head_pan_], pan.lower_rad, pan.upper_rad);
+  q_[head_tilt_] = std::clamp(q_[head_tilt_], tilt.lower_rad, tilt.upper_rad);
+
+  if (kick_time_) {
+    *kick_time_ += dt;
+    if (*kick_time_ >= kick_.duration()) {
+      kick_time_.reset();
+      ++kicks_done_;
+    }
+    solve_legs();
+    return;
+  }
+  const WalkRequest target = request.kind == MotionRequest::Kind::walk ? request.walk
+                                                                       : WalkRequest{};
+  update_velocity(dt, target);
+  const bool moving = velocity_.norm() > 1e-6;
+  const bool feet_home = std::hypot(foot_[kLeft].x - nominal_foot(pose_, Foot::left).x,
+                                    foot_[kLeft].y - nominal_foot(pose_, Foot::left).y) < 1e-4 &&
+                         std::hypot(foot_[kRight].x - nominal_foot(pose_, Foot::right).x,
+                                    foot_[kRight].y - nominal_foot(pose_, Foot::right).y) < 1e-4;
+  if (!stepping_ && (moving || !feet_home)) start_step();
+  if (stepping_) {
+    advance_walk(dt);
+  } else if (request.kind == MotionRequest::Kind::kick) {
+    kick_foot_ = request.kick.foot;
+    kick_ = KickMotion::make(model_, geom(kick_foot_), kick_foot_, params_.hip_height_m,
+                             request.kick.strength);
+    kick_time_ = 0.0;
+  }
+  solve_legs();
+}
+
+void GaitPlayer::solve_legs() {
+  const Eigen::Isometry3d root_from_world = world_from_root().inverse();
+  const double lift_e = stepping_ ? std::sin(M_PI * std::min(1.0, step_time_ /
+                                                                      params_.step_period_s))
+                                  : 0.0;
+  for (Foot f : {Foot::left, Foot::right}) {
+    const LegJoints& joints = f == Foot::left ? left_ : right_;
+    if (kick_time_ && f == kick_foot_) {
+      set_leg(q_, joints, kick_.at(*kick_time_));
+      continue;
+    }
+    const Pose2& foot = foot_[index_of(f)];
+    const double lift = (stepping_ && f == swing_) ? params_.step_height_m * lift_e : 0.0;
+    const Eigen::Vector3d ankle_world(foot.x, foot.y, geom(f).ankle_height_m + lift);
+    const auto angles = leg_inverse_kinematics(geom(f), root_from_world * ankle_world,
+                                               wrap_angle(foot.yaw - pose_.yaw));
+    // Out of reach cannot happen inside the gait limits; keep the last angles if it does.
+    if (angles) set_leg(q_, joints, *angles);
+  }
+}
+
+}  // namespace spotkick::robot

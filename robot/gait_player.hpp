@@ -1,0 +1,98 @@
+// Kinematic gait playback, fed every physics step. Walking chains step cycles: the stance
+// foot stays fixed on the ground while the robot frame moves at the commanded velocity; the
+// swing foot travels on a lifted curve to where it must land, and every leg's angles come
+// from leg IK. A kick is a keyframe motion (joint angles generated off-line through leg IK
+// at construction, see kick_motion.hpp). Slip noise scales each step's real displacement
+// against the odometry the robot believes.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+
+#include "common/rng.hpp"
+#include "robot/kick_motion.hpp"
+#include "robot/kinematics.hpp"
+#include "robot/motion_request.hpp"
+#include "robot/robot_model.hpp"
+
+namespace spotkick::robot {
+
+/// Gait definition with documented limits (SI).
+struct GaitParams {
+  double max_vx_mps = 0.20;       ///< forward speed limit
+  double min_vx_mps = -0.08;      ///< backward speed limit
+  double max_vy_mps = 0.08;       ///< sideways speed limit
+  double max_omega_radps = 0.7;   ///< turn rate limit
+  double accel_mps2 = 0.4;        ///< velocity change limit (omega: accel / 0.1 m)
+  double step_period_s = 0.28;    ///< one swing
+  double step_height_m = 0.03;    ///< swing apex above the ground
+  double hip_height_m = 0.23;     ///< pelvis (hip axis) above the ground while walking
+  double slip_sigma = 0.05;       ///< relative std-dev of each step's real displacement
+  double slip_yaw_sigma_rad = 0.01;  ///< std-dev of yaw slip per step
+  double head_speed_radps = 4.0;  ///< head joint rate limit
+};
+
+/// A planar pose on the ground: x, y in m, yaw in rad.
+struct Pose2 {
+  double x = 0, y = 0, yaw = 0;
+  Eigen::Isometry3d to_isometry(double z = 0.0) const;
+  /// This pose moved by (dx, dy, dyaw) expressed in its own frame.
+  Pose2 moved(double dx, double dy, double dyaw) const;
+};
+
+class GaitPlayer {
+ public:
+  GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, Rng slip_rng);
+
+  /// Advances DT seconds under REQUEST and HEAD.
+  void step(double dt, const MotionRequest& request, const HeadRequest& head);
+
+  /// Joint angles now, indexed like the model's joints.
+  const JointAngles& joint_angles() const { return q_; }
+  /// World pose of the root link (the pelvis).
+  Eigen::Isometry3d world_from_root() const;
+  /// Robot frame (ground, between the feet) in the world: the real pose.
+  const Pose2& pose() const { return pose_; }
+  /// Where the robot believes it is: start pose plus commanded motion (no slip).
+  const Pose2& odometry() const { return odometry_; }
+  /// Pelvis pose in the robot frame (for the camera pose behaviour knows).
+  Eigen::Isometry3d robot_from_root() const;
+
+  bool kicking() const { return kick_time_.has_value(); }
+  bool stepping() const { return stepping_; }
+  /// Number of kicks finished (behaviour watches it to know a kick ended).
+  int kicks_done() const { return kicks_done_; }
+  const GaitParams& params() const { return params_; }
+  const Eigen::Vector3d& velocity() const { return velocity_; }
+
+ private:
+  void update_velocity(double dt, const WalkRequest& target);
+  void advance_walk(double dt);
+  void start_step();
+  void solve_legs();
+  Pose2 nominal_foot(const Pose2& robot, Foot foot) const;
+  const LegGeometry& geom(Foot f) const { return f == Foot::left ? left_geom_ : right_geom_; }
+
+  const RobotModel& model_;
+  GaitParams params_;
+  LegJoints left_, right_;
+  LegGeometry left_geom_, right_geom_;
+  int head_pan_ = -1, head_tilt_ = -1;
+  Rng rng_;
+
+  JointAngles q_;
+  Pose2 pose_, odometry_;
+  Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();  // vx, vy, omega
+  double slip_scale_ = 1.0, slip_yaw_rate_ = 0.0;
+  Pose2 foot_[2];          // world placement of each foot (index 0 left, 1 right)
+  Pose2 swing_from_, swing_to_;
+  Foot swing_ = Foot::left;
+  bool stepping_ = false;
+  double step_time_ = 0.0;
+  std::optional<double> kick_time_;
+  Foot kick_foot_ = Foot::right;
+  KickMotion kick_;  // made at kick start for the requested foot and strength
+  int kicks_done_ = 0;
+};
+
+}  // namespace spotkick::robot

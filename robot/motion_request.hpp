@@ -1,0 +1,33 @@
+// What behaviour asks of the body each control tick. Plain data, robot frame, SI units.
+#pragma once
+
+namespace spotkick::robot {
+
+enum class Foot { left, right };
+
+/// Walk with these velocities (clamped by GaitParams); all zero means stand still.
+struct WalkRequest {
+  double vx_mps = 0.0;       ///< forward
+  double vy_mps = 0.0;       ///< left
+  double omega_radps = 0.0;  ///< counter-clockwise
+};
+
+struct KickRequest {
+  Foot foot = Foot::right;
+  double strength = 1.0;  ///< 0.3..1, scales the swing speed
+};
+
+struct MotionRequest {
+  enum class Kind { stand, walk, kick };
+  Kind kind = Kind::stand;
+  WalkRequest walk;
+  KickRequest kick;
+};
+
+/// Head joint targets, rad; tilt > 0 looks down.
+struct HeadRequest {
+  double pan_rad = 0.0;
+  double tilt_rad = 0.5;
+};
+
+}  // namespace spotkick::robot

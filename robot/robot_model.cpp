@@ -1,0 +1,140 @@
+#include "robot/robot_model.hpp"
+
+#include <sys/stat.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "common/error.hpp"
+
+namespace spotkick::robot {
+
+namespace {
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return t;
+}
+
+// Converts one urdfdom geometry; meshes are rejected since the renderer draws primitives.
+Shape to_shape(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin,
+               const std::string& file, const std::string& link) {
+  Shape s;
+  s.link_from_shape = to_isometry(origin);
+  if (!g) throw_input_error(file, 0, link, "shape without geometry");
+  switch (g->type) {
+    case urdf::Geometry::BOX: {
+      const auto* b = static_cast<const urdf::Box*>(g.get());
+      s.type = ShapeType::box;
+      s.size = Eigen::Vector3d(b->dim.x, b->dim.y, b->dim.z);
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto* c = static_cast<const urdf::Cylinder*>(g.get());
+      s.type = ShapeType::cylinder;
+      s.size = Eigen::Vector3d(c->radius, c->radius, c->length);
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto* c = static_cast<const urdf::Sphere*>(g.get());
+      s.type = ShapeType::sphere;
+      s.size = Eigen::Vector3d(c->radius, c->radius, c->radius);
+      break;
+    }
+    default:
+      throw_input_error(file, 0, link, "only box, cylinder and sphere shapes are supported");
+  }
+  if (!(s.size.minCoeff() > 0)) throw_input_error(file, 0, link, "shape size must be positive");
+  return s;
+}
+
+}  // namespace
+
+RobotModel RobotModel::load(const std::string& path) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) throw_input_error(path, 0, "", "cannot open: no such file");
+  if (S_ISDIR(st.st_mode)) throw_input_error(path, 0, "", "is a directory, not a file");
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(text.str());
+  if (!urdf_model) throw_input_error(path, 0, "", "not a valid URDF (urdfdom could not parse it)");
+
+  RobotModel model;
+  model.name_ = urdf_model->getName();
+  const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
+  if (!root) throw_input_error(path, 0, "", "URDF has no root link");
+
+  // Depth-first walk from the root, so a parent always precedes its children.
+  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
+      [&](const urdf::LinkConstSharedPtr& ulink, int parent) {
+        Link link;
+        link.name = ulink->name;
+        link.parent = parent;
+        if (const urdf::JointSharedPtr uj = ulink->parent_joint) {
+          link.parent_from_joint = to_isometry(uj->parent_to_joint_origin_transform);
+          if (uj->type == urdf::Joint::REVOLUTE || uj->type == urdf::Joint::CONTINUOUS) {
+            link.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z).normalized();
+            Joint joint;
+            joint.name = uj->name;
+            joint.link = static_cast<int>(model.links_.size());
+            if (uj->limits && uj->type == urdf::Joint::REVOLUTE) {
+              joint.lower_rad = uj->limits->lower;
+              joint.upper_rad = uj->limits->upper;
+            } else {
+              joint.lower_rad = -M_PI;
+              joint.upper_rad = M_PI;
+            }
+            if (joint.lower_rad > joint.upper_rad)
+              throw_input_error(path, 0, uj->name, "joint limit lower > upper");
+            link.joint = static_cast<int>(model.joints_.size());
+            model.joints_.push_back(joint);
+          } else if (uj->type != urdf::Joint::FIXED) {
+            throw_input_error(path, 0, uj->name, "only revolute, continuous and fixed joints");
+          }
+        }
+        if (ulink->inertial) link.mass_kg = ulink->inertial->mass;
+        for (const urdf::VisualSharedPtr& v : ulink->visual_array) {
+          Shape s = to_shape(v->geometry, v->origin, path, ulink->name);
+          if (v->material)
+            s.rgb = Eigen::Vector3f(v->material->color.r, v->material->color.g,
+                                    v->material->color.b);
+          link.visuals.push_back(s);
+        }
+        for (const urdf::CollisionSharedPtr& c : ulink->collision_array)
+          link.collisions.push_back(to_shape(c->geometry, c->origin, path, ulink->name));
+        const int index = static_cast<int>(model.links_.size());
+        model.links_.push_back(link);
+        for (const urdf::JointSharedPtr& cj : ulink->child_joints)
+          visit(urdf_model->getLink(cj->child_link_name), index);
+      };
+  visit(root, -1);
+  return model;
+}
+
+int RobotModel::link_index(const std::string& name) const {
+  for (size_t i = 0; i < links_.size(); ++i)
+    if (links_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int RobotModel::joint_index(const std::string& name) const {
+  for (size_t i = 0; i < joints_.size(); ++i)
+    if (joints_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int RobotModel::require_joint(const std::string& name, const std::string& context) const {
+  const int j = joint_index(name);
+  if (j < 0) throw InputError(context + ": unknown joint '" + name + "' (not in " + name_ + ")");
+  return j;
+}
+
+}  // namespace spotkick::robot

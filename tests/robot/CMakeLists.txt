@@ -1,0 +1,8 @@
+add_executable(robot_tests
+  gait_player_test.cpp
+  kick_motion_test.cpp
+  kinematics_test.cpp
+  robot_model_test.cpp
+)
+target_link_libraries(robot_tests PRIVATE spotkick::robot GTest::gtest_main)
+gtest_discover_tests(robot_tests PROPERTIES LABELS unit)

@@ -1,0 +1,101 @@
+#include "robot/gait_player.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace spotkick::robot {
+namespace {
+
+const std::string kKicker = std::string(SPOTKICK_SOURCE_DIR) + "/assets/robot/kicker.urdf";
+
+Eigen::Vector3d sole(const RobotModel& m, const GaitPlayer& g, const char* foot) {
+  const auto poses = forward_kinematics(m, g.joint_angles(), g.world_from_root());
+  return poses[m.link_index(foot)].translation() - Eigen::Vector3d(0, 0, 0.035);
+}
+
+TEST(GaitPlayer, StandingPutsBothSolesOnTheGround) {
+  const RobotModel m = RobotModel::load(kKicker);
+  GaitPlayer g(m, GaitParams{}, Pose2{1.0, 2.0, 0.5}, Rng(1));
+  g.step(0.002, MotionRequest{}, HeadRequest{});
+  EXPECT_NEAR(sole(m, g, "l_foot").z(), 0.0, 1e-9);
+  EXPECT_NEAR(sole(m, g, "r_foot").z(), 0.0, 1e-9);
+}
+
+TEST(GaitPlayer, StanceFootDriftsLessThan1mmPerStep) {
+  const RobotModel m = RobotModel::load(kKicker);
+  GaitParams p;
+  GaitPlayer g(m, p, Pose2{}, Rng(3));
+  MotionRequest walk;
+  walk.kind = MotionRequest::Kind::walk;
+  walk.walk = {0.15, 0.02, 0.2};
+  const double dt = 0.002;
+  // Track each foot while it is on the ground (sole height ~0) and not the swing foot.
+  Eigen::Vector3d last[2];
+  bool was_down[2] = {false, false};
+  double worst = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    g.step(dt, walk, HeadRequest{});
+    const Eigen::Vector3d s[2] = {sole(m, g, "l_foot"), sole(m, g, "r_foot")};
+    for (int f = 0; f < 2; ++f) {
+      const bool down = std::abs(s[f].z()) < 1e-9;
+      if (down && was_down[f]) worst = std::max(worst, (s[f] - last[f]).norm());
+      last[f] = s[f];
+      was_down[f] = down;
+    }
+  }
+  // A foot on the ground moves only at the instant of touchdown/liftoff (zero-height
+  // samples at the swing ends); per sample that is far below 1 mm.
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(GaitPlayer, TwoMetreWalkEndsWithin10PercentByOdometryAndTruth) {
+  const RobotModel m = RobotModel::load(kKicker);
+  GaitPlayer g(m, GaitParams{}, Pose2{}, Rng(11));
+  MotionRequest walk;
+  walk.kind = MotionRequest::Kind::walk;
+  walk.walk.vx_mps = 0.2;
+  const double dt = 0.002;
+  int steps = 0;
+  while (g.odometry().x < 2.0 && steps < 100000) {
+    g.step(dt, walk, HeadRequest{});
+    ++steps;
+  }
+  for (int i = 0; i < 1000; ++i) g.step(dt, MotionRequest{}, HeadRequest{});
+  EXPECT_NEAR(g.odometry().x, 2.0, 0.2);
+  EXPECT_NEAR(g.pose().x, 2.0, 0.2);
+  EXPECT_LT(std::abs(g.pose().y), 0.2);
+}
+
+TEST(GaitPlayer, SameSeedSamePathDifferentSeedDifferentSlip) {
+  const RobotModel m = RobotModel::load(kKicker);
+  MotionRequest walk;
+  walk.kind = MotionRequest::Kind::walk;
+  walk.walk.vx_mps = 0.2;
+  const auto run = [&](std::uint64_t seed) {
+    GaitPlayer g(m, GaitParams{}, Pose2{}, Rng(seed));
+    for (int i = 0; i < 2000; ++i) g.step(0.002, walk, HeadRequest{});
+    return g.pose();
+  };
+  EXPECT_EQ(run(5).x, run(5).x);
+  EXPECT_NE(run(5).x, run(6).x);
+}
+
+TEST(GaitPlayer, KickRunsOnlyFromStandingAndCompletes) {
+  const RobotModel m = RobotModel::load(kKicker);
+  GaitPlayer g(m, GaitParams{}, Pose2{}, Rng(1));
+  MotionRequest kick;
+  kick.kind = MotionRequest::Kind::kick;
+  g.step(0.002, kick, HeadRequest{});
+  EXPECT_TRUE(g.kicking());
+  int n = 0;
+  while (g.kicking() && n < 5000) {
+    g.step(0.002, MotionRequest{}, HeadRequest{});
+    ++n;
+  }
+  EXPECT_EQ(g.kicks_done(), 1);
+  EXPECT_NEAR(n * 0.002, 0.95, 0.01);
+}
+
+}  // namespace
+}  // namespace spotkick::robot

@@ -1,0 +1,55 @@
+#include "robot/robot_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include "common/error.hpp"
+
+namespace spotkick::robot {
+namespace {
+
+const std::string kKicker = std::string(SPOTKICK_SOURCE_DIR) + "/assets/robot/kicker.urdf";
+
+TEST(RobotModel, KickerHas20JointsAndACameraLink) {
+  const RobotModel m = RobotModel::load(kKicker);
+  EXPECT_EQ(m.joints().size(), 20u);
+  EXPECT_GE(m.link_index("camera"), 0);
+  EXPECT_EQ(m.links().front().name, "torso");
+  for (const char* j : {"head_pan", "head_tilt", "l_knee", "r_ankle_roll", "l_elbow"})
+    EXPECT_GE(m.joint_index(j), 0) << j;
+}
+
+TEST(RobotModel, LinksAreInDepthFirstOrderParentsFirst) {
+  const RobotModel m = RobotModel::load(kKicker);
+  for (size_t i = 1; i < m.links().size(); ++i) {
+    ASSERT_GE(m.links()[i].parent, 0);
+    EXPECT_LT(m.links()[i].parent, static_cast<int>(i)) << m.links()[i].name;
+  }
+  // Depth first: the left leg's chain is contiguous (hip yaw .. foot).
+  const int hip = m.link_index("l_hip_yaw_link");
+  EXPECT_EQ(m.link_index("l_foot") - hip, 5);
+}
+
+TEST(RobotModel, ReadsLimitsShapesAndColours) {
+  const RobotModel m = RobotModel::load(kKicker);
+  const Joint& knee = m.joints()[m.joint_index("l_knee")];
+  EXPECT_DOUBLE_EQ(knee.lower_rad, 0.0);
+  EXPECT_NEAR(knee.upper_rad, 140.0 * M_PI / 180.0, 1e-6);
+  const Link& foot = m.links()[m.link_index("r_foot")];
+  ASSERT_EQ(foot.collisions.size(), 1u);
+  EXPECT_EQ(foot.collisions[0].type, ShapeType::box);
+  EXPECT_NEAR(foot.collisions[0].size.x(), 0.12, 1e-12);
+  EXPECT_NEAR(foot.visuals[0].rgb.x(), 0.18f, 1e-6);
+}
+
+TEST(RobotModel, BadFilesAreInputErrorsNamingTheFile) {
+  EXPECT_THROW(RobotModel::load("/nonexistent.urdf"), InputError);
+  try {
+    RobotModel::load("/tmp");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/tmp"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace spotkick::robot
