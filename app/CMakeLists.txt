@@ -1,2 +1,8 @@
-add_library(spotkick_app INTERFACE)
-add_library(spotkick::app ALIAS spotkick_app)
+# app: the `spotkick` command-line program (thin: parse, call, print).
+add_executable(spotkick
+  cmd_fsm.cpp
+  cmd_render.cpp
+  cmd_run.cpp
+  main.cpp
+)
+target_link_libraries(spotkick PRIVATE spotkick::sim CLI11::CLI11 opencv_imgcodecs opencv_imgproc)

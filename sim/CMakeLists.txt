@@ -1,9 +1,18 @@
 # sim: Bullet world, EGL renderer, keeper, referee, scenarios, episode loop.
 add_library(spotkick_sim
+  episode.cpp
+  keeper_agent.cpp
+  referee.cpp
+  result_json.cpp
   render_egl.cpp
   render_gl.cpp
+  scenario.cpp
+  scene_draw.cpp
+  world.cpp
 )
 add_library(spotkick::sim ALIAS spotkick_sim)
+target_compile_definitions(spotkick_sim PRIVATE SPOTKICK_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(spotkick_sim
-  PUBLIC spotkick::vision spotkick::common Eigen3::Eigen opencv_core
-  PRIVATE PkgConfig::EGL PkgConfig::GLES)
+  PUBLIC spotkick::behavior spotkick::vision spotkick::robot spotkick::common Eigen3::Eigen
+         opencv_core nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::BULLET PkgConfig::EGL PkgConfig::GLES)

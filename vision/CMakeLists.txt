@@ -2,6 +2,7 @@
 # file loader uses common's strict YAML reader.
 add_library(spotkick_vision
   camera_model.cpp
+  color_cube.cpp
   color_spec.cpp
   color_table.cpp
   hsi.cpp

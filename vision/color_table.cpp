@@ -1,0 +1,89 @@
+#include "vision/color_table.hpp"
+
+#include "common/error.hpp"
+#include "vision/hsi.hpp"
+
+namespace spotkick::vision {
+
+namespace {
+
+// Sets BIT in TABLE for every hue of [lo, hi], wrapping through 0 when lo > hi.
+void mark_hue(std::array<std::uint32_t, 256>& table, int lo, int hi, std::uint32_t bit) {
+  for (int h = 0; h < 256; ++h)
+    if (lo <= hi ? (h >= lo && h <= hi) : (h >= lo || h <= hi)) table[h] |= bit;
+}
+
+// Sets BIT in TABLE for every value of [lo, hi].
+void mark_range(std::array<std::uint32_t, 256>& table, int lo, int hi, std::uint32_t bit) {
+  for (int v = lo; v <= hi; ++v) table[v] |= bit;
+}
+
+// Projects one box onto the three axes.
+void mark_box(const ColorBox& box, std::uint32_t bit, std::array<std::uint32_t, 256>& h,
+              std::array<std::uint32_t, 256>& s, std::array<std::uint32_t, 256>& i) {
+  mark_hue(h, box.hue_lo, box.hue_hi, bit);
+  mark_range(s, box.sat_min, box.sat_max, bit);
+  mark_range(i, box.int_lo, box.int_hi, bit);
+}
+
+// Bad bounds would index past the tables; the loader never produces them.
+void check_box(const ColorBox& box, const std::string& name) {
+  for (int v : {box.hue_lo, box.hue_hi, box.sat_min, box.sat_max, box.int_lo, box.int_hi})
+    if (v < 0 || v > 255)
+      throw InputError("ColorTable: class '" + name + "' has a bound " + std::to_string(v) +
+                       " outside [0, 255]");
+}
+
+}  // namespace
+
+// Builds the three per-axis tables once; the object is read-only afterwards.
+ColorTable::ColorTable(const ColorSpec& spec) : a_(spec.a) {
+  if (spec.classes.size() > static_cast<size_t>(kMaxClasses))
+    throw InputError("ColorTable: more than 16 classes");
+  for (size_t j = 0; j < spec.classes.size(); ++j) {
+    const ColorClass& c = spec.classes[j];
+    const int k = static_cast<int>(j);
+    check_box(c.strict, c.name);
+    check_box(c.loose, c.name);
+    const std::uint32_t both = strict_bit(k) | loose_bit(k);
+    (c.kind == ColorKind::chromatic ? chromatic_bits_ : achromatic_bits_) |= both;
+    mark_box(c.strict, strict_bit(k), h_class_, s_class_, i_class_);
+    mark_box(c.loose, loose_bit(k), h_class_, s_class_, i_class_);
+  }
+}
+
+// Two ANDs and the formula (2) mask, as in section 2.1 of the paper.
+std::uint32_t ColorTable::classify(std::uint8_t r, std::uint8_t g, std::uint8_t b) const {
+  const Hsi8 q = quantize_hsi(r, g, b);
+  const std::uint32_t m = h_class_[q.h] & s_class_[q.s] & i_class_[q.i];
+  return m & (is_chromatic(q, a_) ? chromatic_bits_ : achromatic_bits_);
+}
+
+// Row by row so that non-continuous (ROI) images work too.
+void ColorTable::classify_image(const cv::Mat& rgb, cv::Mat& masks) const {
+  if (rgb.type() != CV_8UC3) throw InputError("ColorTable::classify_image: expected CV_8UC3 RGB");
+  masks.create(rgb.rows, rgb.cols, CV_32SC1);
+  for (int y = 0; y < rgb.rows; ++y) {
+    const std::uint8_t* src = rgb.ptr<std::uint8_t>(y);
+    std::uint32_t* dst = masks.ptr<std::uint32_t>(y);
+    for (int x = 0; x < rgb.cols; ++x, src += 3) dst[x] = classify(src[0], src[1], src[2]);
+  }
+}
+
+// The definition the tables must reproduce: every box, compared directly.
+std::uint32_t classify_brute_force(const ColorSpec& spec, std::uint8_t r, std::uint8_t g,
+                                   std::uint8_t b) {
+  const Hsi8 q = quantize_hsi(r, g, b);
+  const ColorKind kind = is_chromatic(q, spec.a) ? ColorKind::chromatic : ColorKind::achromatic;
+  std::uint32_t m = 0;
+  for (size_t j = 0; j < spec.classes.size() && j < static_cast<size_t>(kMaxClasses); ++j) {
+    const ColorClass& c = spec.classes[j];
+    if (c.kind != kind) continue;
+    const int k = static_cast<int>(j);
+    if (c.strict.contains(q.h, q.s, q.i)) m |= strict_bit(k);
+    if (c.loose.contains(q.h, q.s, q.i)) m |= loose_bit(k);
+  }
+  return m;
+}
+
+}  // namespace spotkick::vision

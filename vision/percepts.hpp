@@ -23,6 +23,10 @@ struct GoalPercept {
   SeenStatus right_post = SeenStatus::not_seen;
   Eigen::Vector2d left_post_m = Eigen::Vector2d::Zero();   ///< post foot, robot frame
   Eigen::Vector2d right_post_m = Eigen::Vector2d::Zero();
+  /// One post seen alone whose side could not be told (no crossbar in view); never set
+  /// together with left_post or right_post.
+  SeenStatus unknown_post = SeenStatus::not_seen;
+  Eigen::Vector2d unknown_post_m = Eigen::Vector2d::Zero();
   bool verify() const;
 };
 

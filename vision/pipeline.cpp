@@ -1,0 +1,199 @@
+// Percepts from regions. Conventions (all pixels with centres at integers, camera.hpp):
+// - Ball: the largest kept "ball" region. Image centre = its centroid, except that when the
+//   bounding box touches an image border on one side the centre is placed one radius in
+//   from the opposite, unclipped edge (the centroid of a clipped disc is biased). Radius =
+//   half the larger bbox side (robust to one side being occluded). Position = the ray
+//   through the centre met with the plane z = ball_radius_m. Confidence = geometric mean of
+//   fill (pixels / (pi r^2), capped at 1) and size agreement (min/max of the measured
+//   radius and the one the ball would have at that distance), so a flat blob, a ring or a
+//   wrong-sized orange thing scores low.
+// - Goal posts: in each kept "goal" region, columns whose goal-pixel count is at least
+//   kPostColumnFraction of the region's tallest column are post columns (the crossbar is
+//   thin); runs of them that are at least twice as tall as wide are posts. Foot = bottom
+//   centre of the post, met with z = 0 (the near face of the post, not its axis). Posts
+//   whose bottom touches the image's last row are dropped (foot not visible).
+// - Keeper: the largest kept "keeper" region; foot = bottom centre on z = 0; half width =
+//   half the ground distance between the bottom corners of its bbox.
+#include "vision/pipeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace spotkick::vision {
+
+namespace {
+
+constexpr double kPostColumnFraction = 0.35;  // of the tallest column of the region
+constexpr int kPostMinHeightPx = 4;
+constexpr double kPostMinAspect = 2.0;  // height / width
+constexpr double kCrossbarReachWidths = 2.0;  // bar beyond a lone post tells its side
+
+// The largest kept region of class C, or null.
+const Region* largest_kept(const std::vector<Region>& regions, int c) {
+  const Region* best = nullptr;
+  for (const Region& r : regions)
+    if (r.class_index == c && r.kept && (!best || r.n_loose > best->n_loose)) best = &r;
+  return best;
+}
+
+// Ground point (z = HEIGHT_M) of a pixel as a robot-frame xy, if the ray meets it.
+std::optional<Eigen::Vector2d> ground_xy(const CameraModel& cam, double u, double v,
+                                         double height_m) {
+  const auto p = cam.intersect_plane_z(Eigen::Vector2d(u, v), height_m);
+  if (!p) return std::nullopt;
+  return Eigen::Vector2d(p->x(), p->y());
+}
+
+// See the file comment, ball.
+BallPercept ball_percept(const Region& r, const CameraModel& cam, const cv::Size& image,
+                         double ball_radius_m) {
+  BallPercept ball;
+  const double w = r.x1 - r.x0 + 1, h = r.y1 - r.y0 + 1;
+  const double radius = 0.5 * std::max(w, h);
+  double cx = r.cx, cy = r.cy;
+  const bool left = r.x0 == 0, right = r.x1 == image.width - 1;
+  const bool top = r.y0 == 0, bottom = r.y1 == image.height - 1;
+  if (left != right) cx = left ? r.x1 + 0.5 - radius : r.x0 - 0.5 + radius;
+  if (top != bottom) cy = top ? r.y1 + 0.5 - radius : r.y0 - 0.5 + radius;
+  const auto p = cam.intersect_plane_z(Eigen::Vector2d(cx, cy), ball_radius_m);
+  if (!p) return ball;
+  const double dist = (*p - cam.parent_from_camera.translation()).norm();
+  if (!(dist > ball_radius_m)) return ball;
+  const double expected = cam.intrinsics.fx * ball_radius_m /
+                          std::sqrt(dist * dist - ball_radius_m * ball_radius_m);
+  const double fill = std::min(1.0, r.n_loose / (M_PI * radius * radius));
+  const double size = std::min(radius, expected) / std::max(radius, expected);
+  ball.status = SeenStatus::seen;
+  ball.position_m = Eigen::Vector2d(p->x(), p->y());
+  ball.image_center_px = Eigen::Vector2d(cx, cy);
+  ball.image_radius_px = radius;
+  ball.confidence = std::clamp(std::sqrt(fill * size), 0.0, 1.0);
+  return ball;
+}
+
+struct PostCandidate {
+  double u = 0;         // centre column, px
+  int bottom = 0;       // last row, px
+  int height = 0;       // tallest column, px
+  int width = 0;        // columns
+  int bar_left = 0;     // region columns left of the post
+  int bar_right = 0;    // region columns right of the post
+};
+
+// Post candidates inside one goal region, from its column profile (file comment).
+void find_posts(const cv::Mat& masks, const Region& r, std::uint32_t bit,
+                std::vector<PostCandidate>& out) {
+  const int n_cols = r.x1 - r.x0 + 1;
+  std::vector<int> count(n_cols, 0), bottom(n_cols, -1);
+  for (int y = r.y0; y <= r.y1; ++y) {
+    const std::uint32_t* row = masks.ptr<std::uint32_t>(y);
+    for (int k = 0; k < n_cols; ++k)
+      if (row[r.x0 + k] & bit) {
+        ++count[k];
+        bottom[k] = y;
+      }
+  }
+  const int tallest = *std::max_element(count.begin(), count.end());
+  const int need = std::max(kPostMinHeightPx,
+                            static_cast<int>(std::ceil(kPostColumnFraction * tallest)));
+  for (int k = 0; k < n_cols;) {
+    if (count[k] < need) { ++k; continue; }
+    PostCandidate c;
+    const int start = k;
+    while (k < n_cols && count[k] >= need) {
+      c.height = std::max(c.height, count[k]);
+      c.bottom = std::max(c.bottom, bottom[k]);
+      ++k;
+    }
+    c.width = k - start;
+    c.u = r.x0 + 0.5 * (start + k - 1);
+    c.bar_left = start;
+    c.bar_right = n_cols - k;
+    if (c.height >= kPostMinAspect * c.width) out.push_back(c);
+  }
+}
+
+// See the file comment, goal posts.
+GoalPercept goal_percept(const std::vector<Region>& regions, const cv::Mat& masks, int c,
+                         const CameraModel& cam) {
+  std::vector<PostCandidate> posts;
+  for (const Region& r : regions)
+    if (r.class_index == c && r.kept) find_posts(masks, r, loose_bit(c), posts);
+  posts.erase(std::remove_if(posts.begin(), posts.end(),
+                             [&](const PostCandidate& p) { return p.bottom >= masks.rows - 1; }),
+              posts.end());
+  std::sort(posts.begin(), posts.end(), [](const PostCandidate& a, const PostCandidate& b) {
+    return a.height > b.height;
+  });
+  if (posts.size() > 2) posts.resize(2);
+  std::vector<std::pair<Eigen::Vector2d, const PostCandidate*>> feet;
+  for (const PostCandidate& p : posts)
+    if (const auto xy = ground_xy(cam, p.u, p.bottom + 0.5, 0.0)) feet.emplace_back(*xy, &p);
+
+  GoalPercept goal;
+  if (feet.size() == 2) {
+    if (feet[0].first.y() < feet[1].first.y()) std::swap(feet[0], feet[1]);
+    goal.left_post = goal.right_post = SeenStatus::seen;
+    goal.left_post_m = feet[0].first;
+    goal.right_post_m = feet[1].first;
+  } else if (feet.size() == 1) {
+    const PostCandidate& p = *feet[0].second;
+    const double reach = kCrossbarReachWidths * p.width;
+    if (p.bar_right > reach && p.bar_left <= reach) {  // bar runs to the image right
+      goal.left_post = SeenStatus::seen;
+      goal.left_post_m = feet[0].first;
+    } else if (p.bar_left > reach && p.bar_right <= reach) {
+      goal.right_post = SeenStatus::seen;
+      goal.right_post_m = feet[0].first;
+    } else {
+      goal.unknown_post = SeenStatus::seen;
+      goal.unknown_post_m = feet[0].first;
+    }
+  }
+  return goal;
+}
+
+// See the file comment, keeper.
+KeeperPercept keeper_percept(const Region& r, const CameraModel& cam) {
+  KeeperPercept keeper;
+  const double v = r.y1 + 0.5;
+  const auto foot = ground_xy(cam, 0.5 * (r.x0 + r.x1), v, 0.0);
+  const auto left = ground_xy(cam, r.x0 - 0.5, v, 0.0);
+  const auto right = ground_xy(cam, r.x1 + 0.5, v, 0.0);
+  if (!foot || !left || !right) return keeper;
+  keeper.status = SeenStatus::seen;
+  keeper.position_m = *foot;
+  keeper.half_width_m = 0.5 * (*left - *right).norm();
+  return keeper;
+}
+
+}  // namespace
+
+// Builds the look-up tables once and resolves the percept classes by name.
+Pipeline::Pipeline(ColorSpec spec, SceneGeometry geometry)
+    : spec_(std::move(spec)), geometry_(geometry), table_(spec_) {
+  ball_class_ = spec_.index_of("ball");
+  goal_class_ = spec_.index_of("goal");
+  keeper_class_ = spec_.index_of("keeper");
+}
+
+// classify -> seed fill -> percepts; a class missing from the file is never seen.
+VisionResult Pipeline::process(const cv::Mat& rgb, const CameraModel& camera,
+                               double time_s) const {
+  VisionResult out;
+  cv::Mat masks;
+  table_.classify_image(rgb, masks);
+  out.regions = seed_fill(masks, spec_);
+  out.percepts.time_s = time_s;
+  if (ball_class_ >= 0)
+    if (const Region* r = largest_kept(out.regions, ball_class_))
+      out.percepts.ball = ball_percept(*r, camera, rgb.size(), geometry_.ball_radius_m);
+  if (goal_class_ >= 0) out.percepts.goal = goal_percept(out.regions, masks, goal_class_, camera);
+  if (keeper_class_ >= 0)
+    if (const Region* r = largest_kept(out.regions, keeper_class_))
+      out.percepts.keeper = keeper_percept(*r, camera);
+  return out;
+}
+
+}  // namespace spotkick::vision

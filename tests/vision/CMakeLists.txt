@@ -1,5 +1,11 @@
 add_executable(vision_tests
   camera_model_test.cpp
+  color_cube_test.cpp
+  color_spec_test.cpp
+  color_table_test.cpp
+  hsi_test.cpp
+  pipeline_test.cpp
+  seed_fill_test.cpp
 )
-target_link_libraries(vision_tests PRIVATE spotkick::vision GTest::gtest_main)
-gtest_discover_tests(vision_tests PROPERTIES LABELS unit)
+target_link_libraries(vision_tests PRIVATE spotkick::vision GTest::gtest_main opencv_imgproc)
+gtest_discover_tests(vision_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,47 @@
+#include <sys/stat.h>
+
+#include <fstream>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "common/error.hpp"
+#include "sim/episode.hpp"
+#include "sim/result_json.hpp"
+
+namespace spotkick::app {
+
+int cmd_run(const RunArgs& args) {
+  const sim::EpisodeModel model = sim::EpisodeModel::load(args.scenario);
+  std::unique_ptr<sim::EglContext> context = sim::EglContext::create();
+  sim::EpisodeOptions options;
+  options.keep_trace = !args.record_dir.empty();
+  const sim::EpisodeResult result = sim::run_episode(model, args.seed, *context, options);
+
+  if (!args.record_dir.empty()) {
+    mkdir(args.record_dir.c_str(), 0755);
+    const std::string path = args.record_dir + "/trace.jsonl";
+    std::ofstream out(path);
+    if (!out) throw InputError(path + ": cannot write");
+    for (const behavior::TraceEntry& e : result.trace) out << sim::trace_to_json(e).dump() << "\n";
+  }
+  nlohmann::ordered_json j = sim::result_to_json(result);
+  if (args.profile) {
+    j["profile_s"] = {{"render", result.profile.render_s},
+                      {"vision", result.profile.vision_s},
+                      {"behavior", result.profile.behavior_s},
+                      {"physics", result.profile.physics_s},
+                      {"renderer", context->renderer()}};
+  }
+  if (args.json) {
+    std::cout << j.dump() << std::endl;
+  } else {
+    std::cout << result.scenario << " seed " << result.seed << ": "
+              << sim::to_string(result.outcome) << " after " << result.sim_time_s << " s";
+    if (result.shot.crossing)
+      std::cout << ", crossing y=" << result.shot.crossing->x() << " z=" << result.shot.crossing->y();
+    std::cout << ", shot " << result.shot.shot_speed_mps << " m/s\n";
+  }
+  return 0;
+}
+
+}  // namespace spotkick::app

@@ -1,0 +1,31 @@
+// The spotkick subcommands. Each returns the process exit status: 0 done, 1 a gate or check
+// failed, 2 bad input. main.cpp turns InputError / RenderError into status 2.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace spotkick::app {
+
+struct RunArgs {
+  std::string scenario;
+  std::uint64_t seed = 1;
+  bool json = false;
+  bool profile = false;
+  std::string record_dir;
+};
+int cmd_run(const RunArgs& args);
+
+struct RenderArgs {
+  std::string scenario;
+  std::uint64_t seed = 1;
+  std::string out_png;
+  bool json = false;
+};
+int cmd_render(const RenderArgs& args);
+
+int cmd_fsm_check(const std::string& table);
+int cmd_fsm_run(const std::string& table, const std::string& word, bool json);
+
+}  // namespace spotkick::app

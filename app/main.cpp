@@ -1,0 +1,64 @@
+// spotkick: a headless penalty-kick bench for a kid-size humanoid. Thin: parse, call, print.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "common/error.hpp"
+#include "sim/render_egl.hpp"
+
+int main(int argc, char** argv) {
+  using namespace spotkick::app;
+  CLI::App app{"spotkick: penalty-kick bench for a kid-size humanoid robot"};
+  app.require_subcommand(1);
+
+  RunArgs run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run one headless episode");
+  run_cmd->add_option("scenario", run.scenario, "Scenario YAML file")->required();
+  run_cmd->add_option("--seed", run.seed, "Episode seed");
+  run_cmd->add_flag("--json", run.json, "Print one JSON object on stdout");
+  run_cmd->add_flag("--profile", run.profile, "Add wall time per phase to the output");
+  run_cmd->add_option("--record", run.record_dir, "Write trace.jsonl into this directory");
+
+  RenderArgs render;
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "Render the head camera's first frame and its ground truth");
+  render_cmd->add_option("scenario", render.scenario, "Scenario YAML file")->required();
+  render_cmd->add_option("--seed", render.seed, "Episode seed");
+  render_cmd->add_option("--out", render.out_png, "Write the frame to this PNG");
+  render_cmd->add_flag("--json", render.json, "Print the ground truth as JSON");
+
+  CLI::App* fsm_cmd = app.add_subcommand("fsm", "Check or run an automaton table");
+  fsm_cmd->require_subcommand(1);
+  std::string table, word;
+  bool fsm_json = false;
+  CLI::App* check_cmd = fsm_cmd->add_subcommand("check", "Validate a table");
+  check_cmd->add_option("table", table, "Automaton YAML")->required();
+  CLI::App* fsm_run_cmd = fsm_cmd->add_subcommand("run", "Read a word, print the state path");
+  fsm_run_cmd->add_option("table", table, "Automaton YAML")->required();
+  fsm_run_cmd->add_option("--word", word, "Letters, comma separated (w1,w3,...)")->required();
+  fsm_run_cmd->add_flag("--json", fsm_json, "Print JSON");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (*run_cmd) return cmd_run(run);
+    if (*render_cmd) return cmd_render(render);
+    if (*check_cmd) return cmd_fsm_check(table);
+    if (*fsm_run_cmd) return cmd_fsm_run(table, word, fsm_json);
+  } catch (const spotkick::InputError& e) {
+    std::cerr << "spotkick: error: " << e.what() << "\n";
+    return 2;
+  } catch (const spotkick::sim::RenderError& e) {
+    std::cerr << "spotkick: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "spotkick: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}

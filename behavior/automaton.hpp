@@ -1,0 +1,58 @@
+// A deterministic finite automaton as data (assets/behavior/*.yaml): states, letters,
+// initial state, final states and a partial transition function; a letter with no
+// transition leaves the state unchanged (the paper, section 3.1).
+#pragma once
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace spotkick {
+class YamlDocument;
+}
+
+namespace spotkick::behavior {
+
+struct AutomatonState {
+  std::string id;    ///< e.g. "q0"
+  std::string name;  ///< e.g. "find ball"
+};
+
+struct AutomatonLetter {
+  std::string id;       ///< e.g. "w1"
+  std::string meaning;
+};
+
+class Automaton {
+ public:
+  /// Loads and validates PATH (unknown state or letter, a second transition for the same
+  /// state and letter, unknown keys: InputError naming file, line and entry).
+  static Automaton load(const std::string& path);
+  static Automaton parse(const std::string& yaml_text, const std::string& file_name);
+
+  /// delta(state, letter), or STATE itself when there is no transition.
+  int next(int state, int letter) const;
+  /// Whether delta(state, letter) is defined.
+  bool has_transition(int state, int letter) const;
+  /// The path of states read along WORD (one more entry than the word).
+  std::vector<int> run(const std::vector<int>& word) const;
+
+  int initial() const { return initial_; }
+  bool is_final(int state) const;
+  int state_index(const std::string& id) const;   ///< -1 when unknown
+  int letter_index(const std::string& id) const;  ///< -1 when unknown
+  const std::vector<AutomatonState>& states() const { return states_; }
+  const std::vector<AutomatonLetter>& letters() const { return letters_; }
+  size_t transition_count() const { return delta_.size(); }
+
+ private:
+  static Automaton from_document(const YamlDocument& doc);
+  std::vector<AutomatonState> states_;
+  std::vector<AutomatonLetter> letters_;
+  int initial_ = 0;
+  std::vector<bool> final_;
+  std::map<std::pair<int, int>, int> delta_;
+};
+
+}  // namespace spotkick::behavior

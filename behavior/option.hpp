@@ -1,0 +1,59 @@
+// A behaviour option: the child machine that runs while its top-level automaton state is
+// active (B-Human style, one option per file). Options keep no static state; a test can
+// enter one, put it in any child state and tick it.
+#pragma once
+
+#include <string>
+
+#include "behavior/behavior_types.hpp"
+#include "behavior/world_belief.hpp"
+
+namespace spotkick::behavior {
+
+struct OptionContext {
+  const BehaviorInput& in;
+  WorldBelief& belief;
+  const BehaviorParams& params;
+  const FieldInfo& field;
+};
+
+struct OptionOutput {
+  robot::MotionRequest motion;
+  robot::HeadRequest head;
+  bool looking_at_ball = true;  ///< a frame without the ball counts as "lost" only then
+};
+
+class Option {
+ public:
+  explicit Option(std::string initial_child) : initial_(std::move(initial_child)) {}
+  virtual ~Option() = default;
+
+  /// Called when the top-level state becomes active.
+  virtual void enter(const OptionContext& ctx) { go(initial_, ctx.in.time_s); }
+  /// One control tick.
+  virtual OptionOutput tick(OptionContext& ctx) = 0;
+
+  const std::string& child() const { return child_; }
+  /// Seconds since the current child state was entered.
+  double child_time(double now) const { return now - child_since_; }
+  /// Switches the child state (public so tests can start an option in any child state).
+  void go(const std::string& child, double now) {
+    child_ = child;
+    child_since_ = now;
+  }
+
+ private:
+  std::string initial_;
+  std::string child_;
+  double child_since_ = 0.0;
+};
+
+/// Head angles that look at a field point at height Z_M (camera about 0.465 m up).
+robot::HeadRequest look_at(const WorldBelief& belief, const Eigen::Vector2d& field_point,
+                           double z_m);
+/// Head angles that look at the believed ball.
+robot::HeadRequest look_at_ball(const WorldBelief& belief, const FieldInfo& field);
+robot::MotionRequest stand();
+robot::MotionRequest walk(const robot::WalkRequest& w);
+
+}  // namespace spotkick::behavior

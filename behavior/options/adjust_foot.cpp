@@ -1,0 +1,30 @@
+#include "behavior/options/adjust_foot.hpp"
+
+#include "behavior/approach_planner.hpp"
+
+namespace spotkick::behavior {
+
+OptionOutput AdjustFoot::tick(OptionContext& ctx) {
+  WorldBelief& b = ctx.belief;
+  OptionOutput out;
+  out.head = look_at_ball(b, ctx.field);
+  if (!b.ball) return out;
+  if (child() == "choose_foot") {
+    b.foot = b.to_robot(*b.ball).y() >= 0 ? robot::Foot::left : robot::Foot::right;
+    go("creep", ctx.in.time_s);
+  }
+  const robot::Pose2 goal = kick_pose(*b.ball, b.target, b.foot, ctx.params);
+  robot::WalkRequest w = walk_command(b.robot, goal, *b.ball, b.target, ctx.params, 0.8);
+  // Dead band: stop (so w5's "stopped" can hold) once within half the kick tolerances.
+  const Eigen::Vector2d rel = b.to_robot(Eigen::Vector2d(goal.x, goal.y));
+  if (std::abs(rel.x()) < 0.5 * ctx.params.kick_tol_x_m &&
+      std::abs(rel.y()) < 0.5 * ctx.params.kick_tol_y_m &&
+      std::abs(std::remainder(goal.yaw - b.robot.yaw, 2 * M_PI)) < 0.5 * ctx.params.kick_tol_yaw_rad) {
+    out.motion = stand();
+    return out;
+  }
+  out.motion = walk(w);
+  return out;
+}
+
+}  // namespace spotkick::behavior

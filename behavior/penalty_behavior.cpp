@@ -1,0 +1,73 @@
+#include "behavior/penalty_behavior.hpp"
+
+#include "behavior/options/adjust_direction.hpp"
+#include "behavior/options/adjust_foot.hpp"
+#include "behavior/options/approach_ball.hpp"
+#include "behavior/options/find_ball.hpp"
+#include "behavior/options/shoot.hpp"
+#include "common/error.hpp"
+
+namespace spotkick::behavior {
+
+namespace {
+
+// The option that runs in each of the paper's states.
+std::unique_ptr<Option> make_option(const std::string& state_id) {
+  if (state_id == "q0") return std::make_unique<FindBall>();
+  if (state_id == "q1") return std::make_unique<ApproachBall>();
+  if (state_id == "q2") return std::make_unique<AdjustDirection>();
+  if (state_id == "q3") return std::make_unique<AdjustFoot>();
+  if (state_id == "q4") return std::make_unique<Shoot>();
+  if (state_id == "q5") return std::make_unique<Done>();
+  return nullptr;
+}
+
+}  // namespace
+
+PenaltyBehavior::PenaltyBehavior(const Automaton& automaton, FieldInfo field,
+                                 BehaviorParams params)
+    : automaton_(automaton),
+      field_(field),
+      params_(params),
+      symbolizer_(automaton, params),
+      state_(automaton.initial()) {
+  for (const AutomatonState& s : automaton.states()) {
+    options_.push_back(make_option(s.id));
+    if (!options_.back())
+      throw InputError("behaviour table: state '" + s.id + "' has no option (known: q0..q5)");
+  }
+  belief_.target = {field.goal_line_x_m, 0.0};
+}
+
+BehaviorOutput PenaltyBehavior::tick(const BehaviorInput& in) {
+  belief_.update(in, looked_at_ball_);
+
+  OptionContext ctx{in, belief_, params_, field_};
+  if (!started_) {
+    options_[state_]->enter(ctx);
+    started_ = true;
+  }
+  const int letter = symbolizer_.letter(state_, belief_, in);
+  if (letter >= 0) {
+    const int next = automaton_.next(state_, letter);
+    if (next != state_) {
+      state_ = next;
+      options_[state_]->enter(ctx);
+    }
+  }
+  const OptionOutput o = options_[state_]->tick(ctx);
+  looked_at_ball_ = o.looking_at_ball;
+
+  BehaviorOutput out;
+  out.motion = o.motion;
+  out.head = o.head;
+  out.trace.time_s = in.time_s;
+  out.trace.state_path = automaton_.states()[state_].id + "/" + options_[state_]->child();
+  out.trace.letter = letter >= 0 ? automaton_.letters()[letter].id : "";
+  out.trace.target = belief_.target;
+  out.trace.motion = o.motion;
+  out.trace.head = o.head;
+  return out;
+}
+
+}  // namespace spotkick::behavior

@@ -1,0 +1,38 @@
+// The penalty kicker: the automaton (top level, assets/behavior/*.yaml) fed one letter per
+// tick by the symboliser, and one option (child machine) per top state.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "behavior/automaton.hpp"
+#include "behavior/option.hpp"
+#include "behavior/symbolizer.hpp"
+
+namespace spotkick::behavior {
+
+class PenaltyBehavior {
+ public:
+  /// AUTOMATON must outlive the behaviour; its states must be q0..q5 (each has an option).
+  PenaltyBehavior(const Automaton& automaton, FieldInfo field, BehaviorParams params = {});
+
+  /// One control tick.
+  BehaviorOutput tick(const BehaviorInput& in);
+
+  int state() const { return state_; }
+  const WorldBelief& belief() const { return belief_; }
+
+ private:
+  const Automaton& automaton_;
+  FieldInfo field_;
+  BehaviorParams params_;
+  Symbolizer symbolizer_;
+  WorldBelief belief_;
+  std::vector<std::unique_ptr<Option>> options_;  // indexed by automaton state
+  int state_;
+  bool started_ = false;
+  bool looked_at_ball_ = true;  // the last tick's head request aimed at the ball
+};
+
+}  // namespace spotkick::behavior

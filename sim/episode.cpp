@@ -1,0 +1,194 @@
+#include "sim/episode.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "behavior/penalty_behavior.hpp"
+#include "common/rng.hpp"
+#include "robot/gait_player.hpp"
+#include "robot/kinematics.hpp"
+#include "sim/keeper_agent.hpp"
+#include "sim/render_gl.hpp"
+#include "sim/scene_draw.hpp"
+#include "sim/world.hpp"
+
+namespace spotkick::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+behavior::FieldInfo field_info(const Scenario& s) {
+  behavior::FieldInfo f;
+  f.goal_line_x_m = s.goal_line_x();
+  f.goal_half_width_m = 0.5 * s.goal.width_m;
+  f.ball_radius_m = s.ball.radius_m;
+  return f;
+}
+
+// Adds seeded Gaussian noise of SIGMA levels to every channel.
+void add_noise(cv::Mat& rgb, double sigma, Rng& rng) {
+  for (int y = 0; y < rgb.rows; ++y) {
+    unsigned char* row = rgb.ptr<unsigned char>(y);
+    for (int i = 0; i < rgb.cols * 3; ++i) {
+      const double v = row[i] + sigma * rng.normal();
+      row[i] = static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L));
+    }
+  }
+}
+
+}  // namespace
+
+Eigen::Isometry3d optical_from_link_pose(const Eigen::Isometry3d& world_from_camera_link) {
+  Eigen::Matrix3d link_from_optical;
+  link_from_optical << 0, 0, 1,  //
+      -1, 0, 0,                  //
+      0, -1, 0;
+  Eigen::Isometry3d t = world_from_camera_link;
+  t.linear() = world_from_camera_link.linear() * link_from_optical;
+  return t;
+}
+
+EpisodeModel EpisodeModel::load(const std::string& scenario_path) {
+  Scenario scenario = load_scenario(scenario_path);
+  robot::RobotModel kicker = robot::RobotModel::load(scenario.kicker.urdf);
+  behavior::Automaton automaton = behavior::Automaton::load(scenario.behavior_file);
+  vision::SceneGeometry geometry;
+  geometry.ball_radius_m = scenario.ball.radius_m;
+  vision::Pipeline pipeline(vision::load_color_spec(scenario.colors_file), geometry);
+  return EpisodeModel{std::move(scenario), std::move(kicker), std::move(automaton),
+                      std::move(pipeline)};
+}
+
+EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglContext& context,
+                          const EpisodeOptions& options) {
+  const Scenario& s = model.scenario;
+  const robot::RobotModel& kicker = model.kicker;
+  EpisodeResult result;
+  result.scenario = s.name;
+  result.seed = seed;
+
+  Rng noise_rng = Rng::split(seed, "camera_noise");
+  robot::GaitPlayer gait(kicker, s.kicker.gait, s.kicker.start, Rng::split(seed, "gait_slip"));
+  KeeperAgent keeper(s);
+  Referee referee(s);
+  behavior::PenaltyBehavior behavior(model.automaton, field_info(s));
+
+  std::vector<Eigen::Isometry3d> links =
+      robot::forward_kinematics(kicker, gait.joint_angles(), gait.world_from_root());
+  World world(s, kicker, links, keeper.pose_at(0.0));
+
+  context.make_current();
+  Renderer renderer(context, s.camera.width, s.camera.height);
+  const std::vector<DrawItem> field_items = static_scene(s);
+  CameraView view;
+  view.intrinsics = vision::CameraIntrinsics::from_hfov(s.camera.width, s.camera.height,
+                                                        s.camera.hfov_rad);
+  vision::CameraModel camera_in_robot;
+  camera_in_robot.intrinsics = view.intrinsics;
+  const int camera_link = kicker.link_index("camera");
+  const int head_link = kicker.link_index("head");
+  cv::Mat image;
+
+  const double dt = 1.0 / s.physics_rate_hz;
+  const long long max_steps = static_cast<long long>(std::ceil((s.time_limit_s + 1.0) / dt));
+  long long last_tick = -1;
+  robot::MotionRequest request;
+  robot::HeadRequest head;
+  bool signalled = false;  // the referee's decision has been shown to the behaviour
+
+  for (long long n = 0; n < max_steps; ++n) {
+    const double t = n * dt;
+    const long long tick = static_cast<long long>(std::floor(t * s.camera.rate_hz + 1e-9));
+    if (tick != last_tick) {
+      last_tick = tick;
+      // ---- render: the head camera through EGL
+      Clock::time_point t0 = Clock::now();
+      view.world_from_camera = optical_from_link_pose(links[camera_link]);
+      DynamicScene dyn;
+      dyn.ball_position = world.ball().position;
+      dyn.kicker = &kicker;
+      dyn.kicker_links = &links;
+      dyn.skip_link = head_link;
+      dyn.keeper_present = keeper.present();
+      dyn.keeper_pose = keeper.pose_at(t);
+      renderer.render(build_draw_list(s, field_items, dyn), view, image);
+      if (s.camera.noise_sigma > 0) add_noise(image, s.camera.noise_sigma, noise_rng);
+      result.profile.render_s += seconds_since(t0);
+
+      // ---- perceive: the camera pose the robot knows (its own kinematics, robot frame)
+      t0 = Clock::now();
+      const std::vector<Eigen::Isometry3d> own =
+          robot::forward_kinematics(kicker, gait.joint_angles(), gait.robot_from_root());
+      camera_in_robot.parent_from_camera = optical_from_link_pose(own[camera_link]);
+      const vision::VisionResult seen = model.pipeline.process(image, camera_in_robot, t);
+      result.profile.vision_s += seconds_since(t0);
+
+      // ---- decide
+      t0 = Clock::now();
+      behavior::BehaviorInput in;
+      in.time_s = t;
+      in.percepts = seen.percepts;
+      in.odometry = gait.odometry();
+      in.kicking = gait.kicking();
+      in.kicks_done = gait.kicks_done();
+      in.velocity = gait.velocity();
+      if (referee.outcome()) {
+        in.signal = *referee.outcome() == Outcome::goal ? behavior::RefereeSignal::goal
+                                                        : behavior::RefereeSignal::no_goal;
+        signalled = true;
+      }
+      const behavior::BehaviorOutput out = behavior.tick(in);
+      request = out.motion;
+      head = out.head;
+      ++result.trace_len;
+      result.final_state = out.trace.state_path;
+      if (options.keep_trace) result.trace.push_back(out.trace);
+      result.profile.behavior_s += seconds_since(t0);
+      if (options.on_frame) {
+        FrameInfo frame;
+        frame.time_s = t;
+        frame.world_from_camera = view.world_from_camera;
+        frame.intrinsics = view.intrinsics;
+        frame.ball_position = dyn.ball_position;
+        frame.keeper_position = dyn.keeper_pose.translation();
+        frame.image = &image;
+        frame.vision = &seen;
+        frame.trace = &out.trace;
+        options.on_frame(frame);
+      }
+      if (signalled) break;
+      if (options.max_ticks >= 0 && static_cast<long long>(result.trace_len) >= options.max_ticks)
+        break;
+    }
+    if (referee.outcome()) continue;  // decided: wait for the next tick to signal it
+
+    // ---- move, simulate, referee
+    const Clock::time_point t0 = Clock::now();
+    gait.step(dt, request, head);
+    links = robot::forward_kinematics(kicker, gait.joint_angles(), gait.world_from_root());
+    world.set_kicker_links(links);
+    const Eigen::Isometry3d keeper_pose = keeper.pose_at(t + dt);
+    world.set_keeper(keeper_pose);
+    world.step(dt);
+    const BallState ball = world.ball();
+    BallObservation obs;
+    obs.time_s = t + dt;
+    obs.position = ball.position;
+    obs.velocity = ball.velocity;
+    obs.keeper_contact = world.ball_touched_keeper();
+    obs.keeper_xy = keeper_pose.translation().head<2>();
+    referee.observe(obs);
+    result.profile.physics_s += seconds_since(t0);
+  }
+  result.outcome = referee.outcome().value_or(Outcome::timeout);
+  result.sim_time_s = referee.decided_at().value_or(s.time_limit_s);
+  result.shot = referee.record();
+  return result;
+}
+
+}  // namespace spotkick::sim

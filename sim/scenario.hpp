@@ -1,0 +1,97 @@
+// A scenario: everything one episode is built from, read from a YAML file (keys documented
+// in assets/scenarios/README.md). Immutable once loaded; SI units inside (degrees in the
+// file are converted at load). Defaults follow the RoboCup Humanoid KidSize laws (2025).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "robot/gait_player.hpp"
+
+namespace spotkick::sim {
+
+struct FieldDef {
+  double length_m = 9.0;            ///< touch line length (x)
+  double width_m = 6.0;             ///< goal line length (y)
+  double border_m = 1.0;            ///< carpet beyond the lines
+  double line_width_m = 0.05;
+  double penalty_mark_m = 1.5;      ///< from the goal line
+  double centre_circle_diameter_m = 1.5;
+  double goal_area_depth_m = 1.0;
+  double goal_area_width_m = 3.0;
+};
+
+struct GoalDef {
+  double width_m = 2.6;          ///< inner distance between the posts
+  double height_m = 1.2;         ///< lower edge of the crossbar
+  double depth_m = 0.6;
+  double post_diameter_m = 0.1;
+};
+
+struct BallDef {
+  double radius_m = 0.07;
+  double mass_kg = 0.2;
+  double friction = 0.5;
+  double rolling_friction = 0.0015;  ///< Bullet's coefficient (m): resistance torque / normal force
+  double spinning_friction = 0.0015;
+  double restitution = 0.5;
+  Eigen::Vector2d spot = Eigen::Vector2d(3.0, 0.0);  ///< default: the penalty mark
+};
+
+struct KickerDef {
+  std::string urdf;                 ///< path, resolved against the scenario's folder
+  robot::Pose2 start{2.0, 0.0, 0.0};
+  robot::GaitParams gait;
+};
+
+enum class KeeperScript { none, static_pose, sway };
+
+struct KeeperDef {
+  KeeperScript script = KeeperScript::static_pose;
+  double y_m = 0.0;            ///< static position / sway centre on the goal line
+  double amplitude_m = 0.6;    ///< sway
+  double period_s = 4.0;       ///< sway
+  double phase_rad = 0.0;      ///< sway
+  double width_m = 0.30;       ///< box figure: lateral extent
+  double height_m = 0.50;
+  double depth_m = 0.15;
+};
+
+struct CameraDef {
+  int width = 320;                 ///< px
+  int height = 240;                ///< px
+  double hfov_rad = 1.0471975511965976;  ///< 60 degrees
+  double rate_hz = 30.0;
+  double noise_sigma = 0.0;        ///< Gaussian pixel noise, 8-bit levels
+};
+
+struct LightingDef {
+  std::string profile = "uniform";  ///< uniform, bright, dim, spot
+  double color_temperature_k = 6500.0;
+};
+
+struct Scenario {
+  std::string name;       ///< file stem unless the file says otherwise
+  std::string file;       ///< where it was read from
+  FieldDef field;
+  GoalDef goal;
+  BallDef ball;
+  KickerDef kicker;
+  KeeperDef keeper;
+  CameraDef camera;
+  LightingDef lighting;
+  double physics_rate_hz = 500.0;
+  double time_limit_s = 60.0;
+  std::string colors_file;    ///< resolved path
+  std::string behavior_file;  ///< resolved path
+
+  double goal_line_x() const { return 0.5 * field.length_m; }
+};
+
+/// Reads and validates PATH; throws InputError naming file, line and key.
+Scenario load_scenario(const std::string& path);
+/// Same from text; relative asset paths resolve against BASE_DIR.
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name,
+                        const std::string& base_dir);
+
+}  // namespace spotkick::sim
