@@ -1,8 +1,10 @@
 # app: the `spotkick` command-line program (thin: parse, call, print).
 add_executable(spotkick
   cmd_fsm.cpp
+  cmd_gaitgen.cpp
   cmd_render.cpp
   cmd_run.cpp
+  cmd_vision.cpp
   main.cpp
 )
 target_link_libraries(spotkick PRIVATE spotkick::sim CLI11::CLI11 opencv_imgcodecs opencv_imgproc)

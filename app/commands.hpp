@@ -25,6 +25,23 @@ struct RenderArgs {
 };
 int cmd_render(const RenderArgs& args);
 
+struct VisionArgs {
+  std::string image;
+  std::string colors;      ///< colour file (default assets/colors/default.yaml)
+  std::string camera;      ///< optional camera file, for percepts
+  std::string scenario;    ///< optional scenario: its camera and colour file
+  std::string overlay_png;
+  bool json = false;
+};
+int cmd_vision(const VisionArgs& args);
+
+struct GaitgenArgs {
+  std::string out_dir;     ///< where the motion files go (default assets/motions)
+  std::string urdf;        ///< robot model the motions are solved for
+  bool check = false;      ///< compare with the files on disk instead of writing
+};
+int cmd_gaitgen(const GaitgenArgs& args);
+
 int cmd_fsm_check(const std::string& table);
 int cmd_fsm_run(const std::string& table, const std::string& word, bool json);
 

@@ -28,6 +28,22 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--out", render.out_png, "Write the frame to this PNG");
   render_cmd->add_flag("--json", render.json, "Print the ground truth as JSON");
 
+  VisionArgs vision;
+  CLI::App* vision_cmd = app.add_subcommand("vision", "Run the vision core on an image");
+  vision_cmd->add_option("image", vision.image, "PNG or JPEG image (RGB)")->required();
+  vision_cmd->add_option("--colors", vision.colors, "Colour file");
+  vision_cmd->add_option("--camera", vision.camera, "Camera file (intrinsics + pose), for percepts");
+  vision_cmd->add_option("--scenario", vision.scenario, "Take camera and colours from a scenario");
+  vision_cmd->add_option("--overlay", vision.overlay_png, "Draw the kept regions into this PNG");
+  vision_cmd->add_flag("--json", vision.json, "Print regions (and percepts) as JSON");
+
+  GaitgenArgs gaitgen;
+  CLI::App* gaitgen_cmd =
+      app.add_subcommand("gaitgen", "Generate the keyframe motion files off-line (leg IK)");
+  gaitgen_cmd->add_option("--out", gaitgen.out_dir, "Output folder (default assets/motions)");
+  gaitgen_cmd->add_option("--urdf", gaitgen.urdf, "Robot model (default assets/robot/kicker.urdf)");
+  gaitgen_cmd->add_flag("--check", gaitgen.check, "Exit 1 if the files on disk differ");
+
   CLI::App* fsm_cmd = app.add_subcommand("fsm", "Check or run an automaton table");
   fsm_cmd->require_subcommand(1);
   std::string table, word;
@@ -48,6 +64,8 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return cmd_run(run);
     if (*render_cmd) return cmd_render(render);
+    if (*vision_cmd) return cmd_vision(vision);
+    if (*gaitgen_cmd) return cmd_gaitgen(gaitgen);
     if (*check_cmd) return cmd_fsm_check(table);
     if (*fsm_run_cmd) return cmd_fsm_run(table, word, fsm_json);
   } catch (const spotkick::InputError& e) {

@@ -38,7 +38,7 @@ std::vector<bool> Symbolizer::conditions(const WorldBelief& b, const BehaviorInp
   const Eigen::Vector2d from_ball = Eigen::Vector2d(b.robot.x, b.robot.y) - *b.ball;
   const double offset = std::abs(from_ball.dot(Eigen::Vector2d(-u.y(), u.x())));
   const bool behind = from_ball.dot(u) < 0;
-  set(4, near_ && behind && yaw_err < params_.aligned_rad && offset < params_.aligned_offset_m);
+  set(4, b.target_chosen && near_ && behind && yaw_err < params_.aligned_rad && offset < params_.aligned_offset_m);
 
   const double foot_y = b.foot == robot::Foot::left ? 0.045 : -0.045;
   const bool at_spot = std::abs(rel.x() - params_.kick_spot_x_m) < params_.kick_tol_x_m &&

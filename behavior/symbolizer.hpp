@@ -1,8 +1,9 @@
 // Turns the belief and the referee's signal into one letter of the automaton per tick.
 //
 // Letters (thresholds in BehaviorParams): w1 ball seen, far; w2 ball lost for lost_frames;
-// w3 ball nearer than near_m (hysteresis: until near_exit_m); w4 near, behind the ball on
-// the target line, heading within aligned_rad; w5 ball at the chosen foot's kick spot and
+// w3 ball nearer than near_m (hysteresis: until near_exit_m); w4 the target has been chosen
+// (q2 looked at the goal) and the robot is near, behind the ball on the target line,
+// heading within aligned_rad; w5 ball at the chosen foot's kick spot and
 // the robot stopped; w6 / w7 the referee's goal / no-goal after the kick.
 // Several letters can hold at once; the one emitted is the first, in the priority order
 // w6 w7 w2 w5 w4 w3 w1, that has a transition from the current state, else the first that

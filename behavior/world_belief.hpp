@@ -17,6 +17,7 @@ struct WorldBelief {
   std::optional<Eigen::Vector2d> keeper;     ///< field frame
   double keeper_half_width_m = 0.15;
   Eigen::Vector2d target = Eigen::Vector2d(4.5, 0.0);  ///< chosen aim point
+  bool target_chosen = false;  ///< q2 has looked at the goal and chosen the target
   robot::Foot foot = robot::Foot::right;                ///< chosen kicking foot
 
   /// Folds one tick's input into the belief. A frame without the ball counts toward

@@ -53,7 +53,9 @@ DrawList penalty_scene() {
   items.push_back(shape(ShapeKind::box, {9.0, 6.0, 0.02}, {0, 0, -0.01}, green));
   const double lw = 0.05, lz = 0.002;  // line width, thickness
   // Touch lines, goal lines, halfway line, penalty areas, penalty mark: 12 boxes.
-  for (double y : {-3.0, 3.0}) items.push_back(shape(ShapeKind::box, {9.0, lw, lz}, {0, y, 0}, white));
+  for (double y : {-3.0, 3.0}) {
+    items.push_back(shape(ShapeKind::box, {9.0, lw, lz}, {0, y, 0}, white));
+  }
   for (double x : {-4.5, 0.0, 4.5}) {
     items.push_back(shape(ShapeKind::box, {lw, 6.0, lz}, {x, 0, 0}, white));
   }

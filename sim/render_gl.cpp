@@ -1,13 +1,13 @@
 // Draws a DrawList with OpenGL ES 3.0 into an offscreen RGBA8 + depth24 framebuffer and
 // reads it back as 8-bit RGB. Deterministic by construction: no MSAA, no dithering, no
-// blending, one fixed draw order (the list's).
+// blending, back faces culled, one fixed draw order (the list's).
 #include "sim/render_gl.hpp"
 
 #include <GLES3/gl3.h>
 
 #include <array>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -19,8 +19,7 @@ namespace {
 // Shaders
 // ---------------------------------------------------------------------------------------
 
-// The projection takes OpenCV camera coordinates straight to clip space (see
-// projection()), so the vertex shader needs no axis flip.
+// projection() takes OpenCV camera coordinates straight to clip space: no axis flip here.
 constexpr const char* kVertexShader = R"(#version 300 es
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -58,6 +57,13 @@ void main() {
   o_color = vec4(clamp(u_color * light * spot, 0.0, 1.0), 1.0);
 }
 )";
+
+// Uniforms, by index into Gl::uniform.
+enum Uniform { kClipFromShape, kWorldFromShape, kNormalToWorld, kColor, kToSun, kAmbient,
+               kDiffuse, kSpotCenter, kInvSpotRadius, kSpotStrength, kUniformCount };
+constexpr const char* kUniformNames[kUniformCount] = {
+    "u_clip_from_shape", "u_world_from_shape", "u_normal_to_world", "u_color", "u_to_sun",
+    "u_ambient", "u_diffuse", "u_spot_center", "u_inv_spot_radius", "u_spot_strength"};
 
 /// Throws RenderError when GL has recorded an error; WHAT names the step.
 void check_gl(const char* what) {
@@ -236,9 +242,7 @@ struct Renderer::Gl {
   std::array<GLuint, 3> vbo{};
   std::array<GLuint, 3> ibo{};
   std::array<GLsizei, 3> index_count{};
-  GLint u_clip_from_shape = -1, u_world_from_shape = -1, u_normal_to_world = -1;
-  GLint u_color = -1, u_to_sun = -1, u_ambient = -1, u_diffuse = -1;
-  GLint u_spot_center = -1, u_inv_spot_radius = -1, u_spot_strength = -1;
+  std::array<GLint, kUniformCount> uniform{};  // locations
   cv::Mat rgba;  // readback target, width x height CV_8UC4
 
   /// Uploads MESH as shape KIND's VAO.
@@ -289,17 +293,9 @@ Renderer::Renderer(EglContext& context, int width, int height)
   Gl& g = *gl_;
   try {
     g.program = link_program();
-    const auto loc = [&](const char* name) { return glGetUniformLocation(g.program, name); };
-    g.u_clip_from_shape = loc("u_clip_from_shape");
-    g.u_world_from_shape = loc("u_world_from_shape");
-    g.u_normal_to_world = loc("u_normal_to_world");
-    g.u_color = loc("u_color");
-    g.u_to_sun = loc("u_to_sun");
-    g.u_ambient = loc("u_ambient");
-    g.u_diffuse = loc("u_diffuse");
-    g.u_spot_center = loc("u_spot_center");
-    g.u_inv_spot_radius = loc("u_inv_spot_radius");
-    g.u_spot_strength = loc("u_spot_strength");
+    for (int i = 0; i < kUniformCount; ++i) {
+      g.uniform[i] = glGetUniformLocation(g.program, kUniformNames[i]);
+    }
     g.upload(ShapeKind::box, unit_box());
     g.upload(ShapeKind::sphere, unit_sphere());
     g.upload(ShapeKind::cylinder, unit_cylinder());
@@ -375,15 +371,15 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
   glUseProgram(g.program);
   const Lighting& light = scene.light;
   const Eigen::Vector3f to_sun = light.to_sun.normalized().cast<float>();
-  glUniform3fv(g.u_to_sun, 1, to_sun.data());
-  glUniform1f(g.u_ambient, light.ambient);
-  glUniform1f(g.u_diffuse, light.diffuse);
-  glUniform2f(g.u_spot_center, static_cast<float>(light.spot_center.x()),
+  glUniform3fv(g.uniform[kToSun], 1, to_sun.data());
+  glUniform1f(g.uniform[kAmbient], light.ambient);
+  glUniform1f(g.uniform[kDiffuse], light.diffuse);
+  glUniform2f(g.uniform[kSpotCenter], static_cast<float>(light.spot_center.x()),
               static_cast<float>(light.spot_center.y()));
   // A zero radius puts every point outside the spot (t = 1).
-  glUniform1f(g.u_inv_spot_radius,
+  glUniform1f(g.uniform[kInvSpotRadius],
               light.spot_radius_m > 0.0 ? static_cast<float>(1.0 / light.spot_radius_m) : 1e30f);
-  glUniform1f(g.u_spot_strength, light.spot_strength);
+  glUniform1f(g.uniform[kSpotStrength], light.spot_strength);
 
   // Matrices are composed in double and rounded to float once.
   const Eigen::Matrix4d clip_from_world =
@@ -405,10 +401,10 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
     const Eigen::Matrix3f normal_f = normal_to_world.cast<float>();
     const Eigen::Vector3f color = item.rgb.cwiseProduct(light.tint);
     // Eigen is column-major, as GL expects.
-    glUniformMatrix4fv(g.u_clip_from_shape, 1, GL_FALSE, clip_f.data());
-    glUniformMatrix4fv(g.u_world_from_shape, 1, GL_FALSE, world_f.data());
-    glUniformMatrix3fv(g.u_normal_to_world, 1, GL_FALSE, normal_f.data());
-    glUniform3fv(g.u_color, 1, color.data());
+    glUniformMatrix4fv(g.uniform[kClipFromShape], 1, GL_FALSE, clip_f.data());
+    glUniformMatrix4fv(g.uniform[kWorldFromShape], 1, GL_FALSE, world_f.data());
+    glUniformMatrix3fv(g.uniform[kNormalToWorld], 1, GL_FALSE, normal_f.data());
+    glUniform3fv(g.uniform[kColor], 1, color.data());
     const int kind = static_cast<int>(item.kind);
     if (kind != bound) {
       glBindVertexArray(g.vao[static_cast<size_t>(kind)]);

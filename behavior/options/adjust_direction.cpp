@@ -5,6 +5,11 @@
 
 namespace spotkick::behavior {
 
+void AdjustDirection::enter(const OptionContext& ctx) {
+  Option::enter(ctx);
+  ctx.belief.target_chosen = false;
+}
+
 OptionOutput AdjustDirection::tick(OptionContext& ctx) {
   const double now = ctx.in.time_s;
   WorldBelief& b = ctx.belief;
@@ -16,6 +21,7 @@ OptionOutput AdjustDirection::tick(OptionContext& ctx) {
       std::optional<double> keeper_y;
       if (b.keeper) keeper_y = b.keeper->y();
       b.target = choose_target(ctx.field, keeper_y, b.keeper_half_width_m);
+      b.target_chosen = true;
       go("circle", now);
     }
     return out;

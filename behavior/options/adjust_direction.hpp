@@ -9,6 +9,7 @@ namespace spotkick::behavior {
 class AdjustDirection : public Option {
  public:
   AdjustDirection() : Option("look_goal") {}
+  void enter(const OptionContext& ctx) override;
   OptionOutput tick(OptionContext& ctx) override;
 };
 

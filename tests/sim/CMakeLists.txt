@@ -1,6 +1,9 @@
 add_executable(sim_tests
+  referee_test.cpp
   render_egl_test.cpp
   render_gl_test.cpp
+  scenario_test.cpp
+  world_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE spotkick::sim GTest::gtest_main)
 gtest_discover_tests(sim_tests PROPERTIES LABELS unit)

@@ -80,7 +80,8 @@ std::pair<Eigen::Vector2d, double> sphere_conic(const vision::CameraIntrinsics& 
   Eigen::Matrix3d kmat;
   kmat << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1;
   const Eigen::Matrix3d kinv = kmat.inverse();
-  const Eigen::Matrix3d q = c * c.transpose() - (c.squaredNorm() - r * r) * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d q =
+      c * c.transpose() - (c.squaredNorm() - r * r) * Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d m = kinv.transpose() * q * kinv;
   const Eigen::Matrix2d a = m.topLeftCorner<2, 2>();
   const Eigen::Vector2d centre = -a.inverse() * m.topRightCorner<2, 1>();

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages spotkick needs (only when one is missing), then configures
+# and builds the Release preset. Sourced by demo.sh and test.sh; safe to re-run (fast when
+# nothing changed).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+SPOTKICK_PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libbullet-dev
+  libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
+  libopencv-dev libeigen3-dev liburdfdom-dev libyaml-cpp-dev
+  nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${SPOTKICK_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+preset="${SPOTKICK_PRESET:-release}"
+[ -f "build/$preset/build.ninja" ] || cmake --preset "$preset" >&2
+cmake --build --preset "$preset" -j "${SPOTKICK_JOBS:-$(nproc)}" >&2
