@@ -1,9 +1,11 @@
 # app: the `spotkick` command-line program (thin: parse, call, print).
 add_executable(spotkick
+  cmd_batch.cpp
   cmd_fsm.cpp
   cmd_gaitgen.cpp
   cmd_render.cpp
   cmd_run.cpp
+  cmd_stats.cpp
   cmd_vision.cpp
   main.cpp
 )

@@ -42,6 +42,26 @@ struct GaitgenArgs {
 };
 int cmd_gaitgen(const GaitgenArgs& args);
 
+struct BatchArgs {
+  std::vector<std::string> scenarios;
+  long long episodes = 100;
+  int jobs = 1;
+  std::uint64_t seed = 1;
+  std::string out_dir = "results";
+  std::string shard;   ///< "K/N"; empty: from the environment
+  int shards = 0;      ///< N for Kubernetes' JOB_COMPLETION_INDEX
+  bool json = false;
+};
+int cmd_batch(const BatchArgs& args);
+
+struct StatsArgs {
+  std::vector<std::string> results;
+  std::string expect_file;
+  std::string plot_png;
+  bool json = false;
+};
+int cmd_stats(const StatsArgs& args);
+
 int cmd_fsm_check(const std::string& table);
 int cmd_fsm_run(const std::string& table, const std::string& word, bool json);
 

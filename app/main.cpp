@@ -28,6 +28,27 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--out", render.out_png, "Write the frame to this PNG");
   render_cmd->add_flag("--json", render.json, "Print the ground truth as JSON");
 
+  BatchArgs batch;
+  CLI::App* batch_cmd = app.add_subcommand("batch", "Run many seeded episodes in parallel");
+  batch_cmd->add_option("scenarios", batch.scenarios, "Scenario YAML files")->required();
+  batch_cmd->add_option("--episodes", batch.episodes, "Episodes per scenario");
+  batch_cmd->add_option("--jobs", batch.jobs, "Worker threads");
+  batch_cmd->add_option("--seed", batch.seed, "Batch seed");
+  batch_cmd->add_option("--out", batch.out_dir, "Output directory (resumable)");
+  batch_cmd->add_option("--shard", batch.shard,
+                        "K/N: run indices i with i % N == K (default: from SLURM_ARRAY_TASK_ID/"
+                        "SLURM_ARRAY_TASK_COUNT or JOB_COMPLETION_INDEX with --shards)");
+  batch_cmd->add_option("--shards", batch.shards, "N for Kubernetes' JOB_COMPLETION_INDEX");
+  batch_cmd->add_flag("--json", batch.json, "Print the summary as JSON");
+
+  StatsArgs stats;
+  CLI::App* stats_cmd = app.add_subcommand("stats", "Outcome statistics over episodes.jsonl files");
+  stats_cmd->add_option("results", stats.results, "episodes.jsonl files (shards are merged)")
+      ->required();
+  stats_cmd->add_option("--expect", stats.expect_file, "Bounds per scenario: exit 1 when one fails");
+  stats_cmd->add_option("--plot", stats.plot_png, "Write a shot map PNG");
+  stats_cmd->add_flag("--json", stats.json, "Print JSON");
+
   VisionArgs vision;
   CLI::App* vision_cmd = app.add_subcommand("vision", "Run the vision core on an image");
   vision_cmd->add_option("image", vision.image, "PNG or JPEG image (RGB)")->required();
@@ -64,6 +85,8 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return cmd_run(run);
     if (*render_cmd) return cmd_render(render);
+    if (*batch_cmd) return cmd_batch(batch);
+    if (*stats_cmd) return cmd_stats(stats);
     if (*vision_cmd) return cmd_vision(vision);
     if (*gaitgen_cmd) return cmd_gaitgen(gaitgen);
     if (*check_cmd) return cmd_fsm_check(table);

@@ -141,6 +141,12 @@ std::string YamlMap::full_key(const std::string& key) const {
 
 bool YamlMap::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
 
+std::vector<std::string> YamlMap::keys() const {
+  std::vector<std::string> out;
+  for (auto it = node_.begin(); it != node_.end(); ++it) out.push_back(it->first.Scalar());
+  return out;
+}
+
 std::optional<YamlValue> YamlMap::maybe(const std::string& key) {
   used_.insert(key);
   const YAML::Node child = node_[key];

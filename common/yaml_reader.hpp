@@ -78,6 +78,8 @@ class YamlMap {
   YamlMap(YAML::Node node, std::string file, std::string prefix);
 
   bool has(const std::string& key) const;
+  /// The mapping's keys in document order (for maps keyed by user names).
+  std::vector<std::string> keys() const;
   /// The value at KEY; throws when missing.
   YamlValue at(const std::string& key);
   std::optional<YamlValue> maybe(const std::string& key);

@@ -1,8 +1,12 @@
-# robot: humanoid model (URDF), kinematics, kick keyframes, gait player. No Bullet, no GL.
+# robot: humanoid model (URDF), kinematics, motion files and their generator, gait player.
+# No Bullet, no GL.
 add_library(spotkick_robot
+  gait_generator.cpp
   gait_player.cpp
   kick_motion.cpp
   kinematics.cpp
+  motion_file.cpp
+  motion_library.cpp
   robot_model.cpp
 )
 add_library(spotkick::robot ALIAS spotkick_robot)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/error.hpp"
+
 namespace spotkick::robot {
 
 namespace {
@@ -31,7 +33,8 @@ Pose2 Pose2::moved(double dx, double dy, double dyaw) const {
   return {x + c * dx - s * dy, y + s * dx + c * dy, wrap_angle(yaw + dyaw)};
 }
 
-GaitPlayer::GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, Rng slip_rng)
+GaitPlayer::GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, Rng slip_rng,
+                       const MotionLibrary* motions)
     : model_(model),
       params_(params),
       left_(LegJoints::find(model, 'l')),
@@ -44,6 +47,18 @@ GaitPlayer::GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, 
       q_(model.joints().size(), 0.0),
       pose_(start),
       odometry_(start) {
+  if (!motions) {
+    own_motions_ = std::make_shared<const MotionLibrary>(MotionLibrary::generated(model));
+    motions = own_motions_.get();
+  }
+  motions_ = motions;
+  for (Foot f : {Foot::left, Foot::right}) {
+    const Motion& k = motions_->kick(f);
+    if (std::abs(k.pelvis_height_m - params_.hip_height_m) > 1e-6)
+      throw InputError("gait: motion '" + k.name + "' was solved for a pelvis height of " +
+                       std::to_string(k.pelvis_height_m) + " m, the gait walks at " +
+                       std::to_string(params_.hip_height_m) + " m (run spotkick gaitgen)");
+  }
   foot_[kLeft] = nominal_foot(pose_, Foot::left);
   foot_[kRight] = nominal_foot(pose_, Foot::right);
   q_[head_tilt_] = HeadRequest{}.tilt_rad;
@@ -52,6 +67,10 @@ GaitPlayer::GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, 
 
 Pose2 GaitPlayer::nominal_foot(const Pose2& robot, Foot foot) const {
   return robot.moved(0.0, geom(foot).hip_in_root.y(), 0.0);
+}
+
+double GaitPlayer::step_phase() const {
+  return std::min(1.0, step_time_ / params_.step_period_s);
 }
 
 Eigen::Isometry3d GaitPlayer::robot_from_root() const {
@@ -116,7 +135,7 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
 
   if (kick_time_) {
     *kick_time_ += dt;
-    if (*kick_time_ >= kick_.duration()) {
+    if (*kick_time_ >= kick_->duration_s(kick_stretch_)) {
       kick_time_.reset();
       ++kicks_done_;
     }
@@ -136,8 +155,8 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
     advance_walk(dt);
   } else if (request.kind == MotionRequest::Kind::kick) {
     kick_foot_ = request.kick.foot;
-    kick_ = KickMotion::make(model_, geom(kick_foot_), kick_foot_, params_.hip_height_m,
-                             request.kick.strength);
+    kick_ = &motions_->kick(kick_foot_);
+    kick_stretch_ = 1.0 / std::clamp(request.kick.strength, 0.3, 1.0);
     kick_time_ = 0.0;
   }
   solve_legs();
@@ -148,12 +167,12 @@ void GaitPlayer::solve_legs() {
   const double lift_e = stepping_ ? std::sin(M_PI * std::min(1.0, step_time_ /
                                                                       params_.step_period_s))
                                   : 0.0;
+  if (kick_time_) {  // the kick file drives both legs (the support leg stands)
+    kick_->sample(*kick_time_, kick_stretch_, q_);
+    return;
+  }
   for (Foot f : {Foot::left, Foot::right}) {
     const LegJoints& joints = f == Foot::left ? left_ : right_;
-    if (kick_time_ && f == kick_foot_) {
-      set_leg(q_, joints, kick_.at(*kick_time_));
-      continue;
-    }
     const Pose2& foot = foot_[index_of(f)];
     const double lift = (stepping_ && f == swing_) ? params_.step_height_m * lift_e : 0.0;
     const Eigen::Vector3d ankle_world(foot.x, foot.y, geom(f).ankle_height_m + lift);

@@ -1,17 +1,21 @@
 // Kinematic gait playback, fed every physics step. Walking chains step cycles: the stance
 // foot stays fixed on the ground while the robot frame moves at the commanded velocity; the
 // swing foot travels on a lifted curve to where it must land, and every leg's angles come
-// from leg IK. A kick is a keyframe motion (joint angles generated off-line through leg IK
-// at construction, see kick_motion.hpp). Slip noise scales each step's real displacement
-// against the odometry the robot believes.
+// from leg IK (the walk files in assets/motions/ record this same gait at its limits; they
+// document it and a test checks them against it, but walking is computed, not read). A kick
+// plays the kick_left / kick_right motion file (joint keyframes generated off-line through
+// leg IK by `spotkick gaitgen`, see gait_generator.hpp), its swing keys stretched by
+// 1 / strength. Slip noise scales each step's real displacement against the odometry the
+// robot believes.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <optional>
 
 #include "common/rng.hpp"
-#include "robot/kick_motion.hpp"
 #include "robot/kinematics.hpp"
+#include "robot/motion_library.hpp"
 #include "robot/motion_request.hpp"
 #include "robot/robot_model.hpp"
 
@@ -42,7 +46,11 @@ struct Pose2 {
 
 class GaitPlayer {
  public:
-  GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, Rng slip_rng);
+  /// MOTIONS (kept by the caller, e.g. loaded once per batch from assets/motions/) supplies
+  /// the kicks; without it the player makes the same motions in memory with the generator.
+  /// Throws InputError when the kicks were solved for another pelvis height than PARAMS'.
+  GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, Rng slip_rng,
+             const MotionLibrary* motions = nullptr);
 
   /// Advances DT seconds under REQUEST and HEAD.
   void step(double dt, const MotionRequest& request, const HeadRequest& head);
@@ -60,6 +68,11 @@ class GaitPlayer {
 
   bool kicking() const { return kick_time_.has_value(); }
   bool stepping() const { return stepping_; }
+  /// The foot swinging in the current (or last) step, and the step's phase 0..1.
+  Foot swing_foot() const { return swing_; }
+  double step_phase() const;
+  /// The motions this player plays.
+  const MotionLibrary& motions() const { return *motions_; }
   /// Number of kicks finished (behaviour watches it to know a kick ended).
   int kicks_done() const { return kicks_done_; }
   const GaitParams& params() const { return params_; }
@@ -79,6 +92,8 @@ class GaitPlayer {
   LegGeometry left_geom_, right_geom_;
   int head_pan_ = -1, head_tilt_ = -1;
   Rng rng_;
+  std::shared_ptr<const MotionLibrary> own_motions_;  // made when none was passed in
+  const MotionLibrary* motions_ = nullptr;
 
   JointAngles q_;
   Pose2 pose_, odometry_;
@@ -91,7 +106,8 @@ class GaitPlayer {
   double step_time_ = 0.0;
   std::optional<double> kick_time_;
   Foot kick_foot_ = Foot::right;
-  KickMotion kick_;  // made at kick start for the requested foot and strength
+  const Motion* kick_ = nullptr;  // the playing kick motion
+  double kick_stretch_ = 1.0;     // swing keys last this many times their file duration
   int kicks_done_ = 0;
 };
 

@@ -34,7 +34,7 @@ KickMotion KickMotion::make(const RobotModel& model, const LegGeometry& leg, Foo
   KickMotion m;
   double t0 = 0.0;
   Eigen::Vector3d from = Eigen::Vector3d::Zero();
-  const auto add_key = [&](double t, const Eigen::Vector3d& offset) {
+  const auto add_key = [&](double t, const Eigen::Vector3d& offset, bool swing) {
     const auto angles = leg_inverse_kinematics(leg, stand + offset, 0.0);
     if (!angles) throw InputError("kick motion: ankle key out of reach at t=" + std::to_string(t));
     JointAngles q(model.joints().size(), 0.0);
@@ -45,13 +45,15 @@ KickMotion KickMotion::make(const RobotModel& model, const LegGeometry& leg, Foo
                        std::to_string(q[bad]) + " rad outside its limits");
     m.times_.push_back(t);
     m.keys_.push_back(*angles);
+    m.swing_.push_back(swing);
   };
-  add_key(0.0, from);
-  for (const Waypoint& w : path) {
+  add_key(0.0, from, false);
+  for (size_t p = 0; p < path.size(); ++p) {
+    const Waypoint& w = path[p];
     const int n = std::max(1, static_cast<int>(std::ceil(w.duration_s / shape.key_spacing_s)));
     for (int i = 1; i <= n; ++i) {
       const double s = static_cast<double>(i) / n;
-      add_key(t0 + s * w.duration_s, from + ease(s) * (w.ankle - from));
+      add_key(t0 + s * w.duration_s, from + ease(s) * (w.ankle - from), p == 1);
     }
     t0 += w.duration_s;
     from = w.ankle;

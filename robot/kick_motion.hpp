@@ -35,10 +35,15 @@ class KickMotion {
   LegAngles at(double t) const;
   double duration() const { return times_.empty() ? 0.0 : times_.back(); }
   size_t key_count() const { return times_.size(); }
+  /// Key times (s), leg angles, and whether the interval ending at a key is the fast swing.
+  const std::vector<double>& times() const { return times_; }
+  const std::vector<LegAngles>& keys() const { return keys_; }
+  const std::vector<bool>& swing() const { return swing_; }
 
  private:
   std::vector<double> times_;
   std::vector<LegAngles> keys_;
+  std::vector<bool> swing_;
 };
 
 }  // namespace spotkick::robot

@@ -1,5 +1,6 @@
 # sim: Bullet world, EGL renderer, keeper, referee, scenarios, episode loop.
 add_library(spotkick_sim
+  batch.cpp
   episode.cpp
   keeper_agent.cpp
   referee.cpp
@@ -8,6 +9,8 @@ add_library(spotkick_sim
   render_gl.cpp
   scenario.cpp
   scene_draw.cpp
+  shot_map.cpp
+  stats.cpp
   world.cpp
 )
 add_library(spotkick::sim ALIAS spotkick_sim)
@@ -15,4 +18,5 @@ target_compile_definitions(spotkick_sim PRIVATE SPOTKICK_ASSET_DIR="${PROJECT_SO
 target_link_libraries(spotkick_sim
   PUBLIC spotkick::behavior spotkick::vision spotkick::robot spotkick::common Eigen3::Eigen
          opencv_core nlohmann_json::nlohmann_json
+         Threads::Threads opencv_imgproc opencv_imgcodecs
   PRIVATE PkgConfig::BULLET PkgConfig::EGL PkgConfig::GLES)

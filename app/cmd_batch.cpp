@@ -1,0 +1,48 @@
+#include <unistd.h>
+
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "common/error.hpp"
+#include "sim/batch.hpp"
+#include "sim/stats.hpp"
+
+namespace spotkick::app {
+
+namespace {
+
+// Parses "K/N".
+std::pair<int, int> parse_shard(const std::string& text) {
+  int k = -1, n = -1;
+  char slash = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/')
+    throw InputError("--shard: expected K/N (e.g. 0/4), got '" + text + "'");
+  return {k, n};
+}
+
+}  // namespace
+
+int cmd_batch(const BatchArgs& args) {
+  sim::BatchOptions opt;
+  opt.scenario_files = args.scenarios;
+  opt.episodes = args.episodes;
+  opt.jobs = args.jobs;
+  opt.seed = args.seed;
+  opt.out_dir = args.out_dir;
+  std::tie(opt.shard_index, opt.shard_count) =
+      args.shard.empty() ? sim::shard_from_environment(args.shards) : parse_shard(args.shard);
+  opt.progress_bar = ::isatty(STDERR_FILENO);
+  const sim::BatchReport report = sim::run_batch(opt);
+  std::cerr << "batch: ran " << report.ran << ", skipped " << report.skipped
+            << " already in " << opt.out_dir << "/episodes.jsonl";
+  if (opt.shard_count > 1) std::cerr << " (shard " << opt.shard_index << "/" << opt.shard_count << ")";
+  std::cerr << "\n";
+  // The summary of what the file holds now.
+  StatsArgs stats;
+  stats.results = {opt.out_dir + "/episodes.jsonl"};
+  stats.json = args.json;
+  const int status = cmd_stats(stats);
+  return report.errors > 0 ? 1 : status;
+}
+
+}  // namespace spotkick::app

@@ -1,0 +1,37 @@
+#include <fstream>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "common/error.hpp"
+#include "sim/shot_map.hpp"
+#include "sim/stats.hpp"
+
+namespace spotkick::app {
+
+int cmd_stats(const StatsArgs& args) {
+  std::vector<sim::EpisodeRecord> records;
+  for (const std::string& path : args.results) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open");
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+      ++n;
+      if (!line.empty()) records.push_back(sim::parse_record(line, path, n));
+    }
+  }
+  sim::check_complete(records);
+  const std::vector<sim::ScenarioStats> stats = sim::summarize(records);
+  if (args.json) std::cout << sim::stats_to_json(stats).dump() << std::endl;
+  else std::cout << sim::stats_to_table(stats);
+  if (!args.plot_png.empty())
+    sim::write_shot_map(records, 2.6, 1.2, args.plot_png,
+                        "spotkick shot map: " + std::to_string(records.size()) + " episodes");
+  if (args.expect_file.empty()) return 0;
+  const std::vector<std::string> failures = sim::check_expectations(stats, args.expect_file);
+  for (const std::string& f : failures) std::cerr << "stats: FAILED " << f << "\n";
+  if (failures.empty()) std::cerr << "stats: all bounds in " << args.expect_file << " hold\n";
+  return failures.empty() ? 0 : 1;
+}
+
+}  // namespace spotkick::app

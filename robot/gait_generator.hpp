@@ -1,0 +1,44 @@
+// The off-line gait generator behind `spotkick gaitgen`: every motion of assets/motions/ is
+// solved here through leg IK from the parameters below, so the files are reproducible byte
+// for byte (same parameters and URDF, same text).
+//  - walks: one cycle (left swing, then right swing) of the GaitPlayer's analytic gait at a
+//    walking limit, in steady state: the stance foot fixed on the ground while the pelvis
+//    moves at the commanded velocity, the swing foot on a cosine-eased path lifted by
+//    sin(pi s). Keys every key_ms, linear interpolation; step odometry = velocity * period.
+//  - kicks: KickMotion's ankle path (kick_motion.hpp) at strength 1; the support leg stands.
+//  - stand: both legs at the pelvis height, arms down.
+//  - dives (the keeper's): a side lunge, pelvis lowered, arms raised; smooth interpolation.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "robot/gait_player.hpp"
+#include "robot/kick_motion.hpp"
+#include "robot/motion_file.hpp"
+
+namespace spotkick::robot {
+
+struct GaitGenParams {
+  GaitParams gait;            ///< step period, step height, pelvis height, walking limits
+  KickShape kick;             ///< kick ankle path
+  double walk_key_s = 0.01;   ///< s between walk keys (divides step_period_s)
+  double dive_reach_m = 0.09;      ///< diving ankle moved out sideways
+  double dive_pelvis_m = 0.17;     ///< pelvis height in the dive
+  double dive_arm_rad = 1.5;       ///< shoulder roll of the arm on the dive side
+  double dive_out_s = 0.15;        ///< into the dive
+  double dive_hold_s = 0.60;       ///< held
+  double dive_back_s = 0.45;       ///< back to standing
+};
+
+/// Names of the generated motions, in file order.
+const std::vector<std::string>& generated_motion_names();
+
+/// Every motion, in generated_motion_names() order. Throws InputError when a parameter puts
+/// a key out of reach or outside the joint limits.
+std::vector<Motion> generate_motions(const RobotModel& model, const GaitGenParams& p = {});
+
+/// The file text of M (its header names the generator and its parameters).
+std::string motion_file_text(const Motion& m, const GaitGenParams& p = {});
+
+}  // namespace spotkick::robot

@@ -1,0 +1,43 @@
+// Batch episodes: several scenarios x N seeded episodes on J worker threads, each thread
+// with its own EGL context and each episode with its own Bullet world. Results go to
+// DIR/episodes.jsonl, one line per episode, written and flushed as each ends; a second run
+// with the same DIR skips what is there (resumable, also after SIGKILL: a torn last line
+// is cut off). Each episode's seed depends only on (seed, scenario name, index), so job
+// counts and shards give the same episodes.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace spotkick::sim {
+
+struct BatchOptions {
+  std::vector<std::string> scenario_files;
+  long long episodes = 100;     ///< per scenario
+  int jobs = 1;                 ///< worker threads
+  std::uint64_t seed = 1;
+  std::string out_dir = "results";
+  int shard_index = 0;          ///< this process runs indices i with i % shard_count == shard_index
+  int shard_count = 1;
+  bool progress_bar = false;    ///< redraw one line (terminal) instead of periodic lines
+};
+
+/// Seed of episode INDEX of scenario NAME in a batch seeded with SEED.
+std::uint64_t episode_seed(std::uint64_t seed, const std::string& name, long long index);
+
+struct BatchReport {
+  long long ran = 0;      ///< episodes run now
+  long long skipped = 0;  ///< already in episodes.jsonl
+  long long errors = 0;   ///< episodes that ended in "error"
+};
+
+/// Runs the batch and writes episodes.jsonl, summary.json, summary.csv and shotmap.png.
+/// Throws InputError for bad scenarios or an unwritable DIR.
+BatchReport run_batch(const BatchOptions& options);
+
+/// Shard (K, N) from the environment: SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT, or
+/// JOB_COMPLETION_INDEX with SHARDS (Kubernetes indexed jobs); (0, 1) when neither is set.
+std::pair<int, int> shard_from_environment(int shards_for_kubernetes);
+
+}  // namespace spotkick::sim

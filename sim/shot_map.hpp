@@ -1,0 +1,17 @@
+// The shot map: the goal mouth seen from the field, each crossing point coloured by outcome,
+// the keeper's position at each shot along the goal line, labelled axes (metres).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/stats.hpp"
+
+namespace spotkick::sim {
+
+/// Draws RECORDS (all scenarios together) for a goal GOAL_WIDTH_M x GOAL_HEIGHT_M into a PNG
+/// at PATH; throws InputError when it cannot be written.
+void write_shot_map(const std::vector<EpisodeRecord>& records, double goal_width_m,
+                    double goal_height_m, const std::string& path, const std::string& title);
+
+}  // namespace spotkick::sim

@@ -1,0 +1,247 @@
+#include "sim/stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "common/yaml_reader.hpp"
+
+namespace spotkick::sim {
+
+const std::vector<std::string>& outcome_names() {
+  static const std::vector<std::string> names = {"goal", "save", "miss", "out", "timeout", "error"};
+  return names;
+}
+
+EpisodeRecord parse_record(const std::string& text, const std::string& source, int line_no) {
+  EpisodeRecord r;
+  const auto fail = [&](const std::string& msg) { throw_input_error(source, line_no, "", msg); };
+  try {
+    r.line = nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    fail(std::string("not a JSON object: ") + e.what());
+  }
+  if (!r.line.is_object()) fail("not a JSON object");
+  try {
+    r.scenario = r.line.at("scenario").get<std::string>();
+    r.index = r.line.at("index").get<long long>();
+    r.outcome = r.line.at("outcome").get<std::string>();
+    const auto& t = r.line.at("time_to_shot_s");
+    if (!t.is_null()) r.time_to_shot_s = t.get<double>();
+    r.shot_speed_mps = r.line.value("shot_speed_mps", 0.0);
+    if (r.line.contains("crossing") && r.line["crossing"].is_array()) {
+      r.crossing_y = r.line["crossing"][0].get<double>();
+      r.crossing_z = r.line["crossing"][1].get<double>();
+    }
+    if (r.line.contains("keeper_at_shot") && r.line["keeper_at_shot"].is_array())
+      r.keeper_y = r.line["keeper_at_shot"][1].get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    fail(std::string("bad episode line: ") + e.what());
+  }
+  const auto& names = outcome_names();
+  if (std::find(names.begin(), names.end(), r.outcome) == names.end())
+    fail("unknown outcome '" + r.outcome + "'");
+  return r;
+}
+
+Interval wilson_interval(long long k, long long n) {
+  if (n <= 0) return {0.0, 1.0};
+  const double z = 1.959963984540054, z2 = z * z;
+  const double p = static_cast<double>(k) / n;
+  const double denom = 1.0 + z2 / n;
+  const double centre = (p + z2 / (2.0 * n)) / denom;
+  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / denom;
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+std::vector<ScenarioStats> summarize(const std::vector<EpisodeRecord>& records) {
+  std::map<std::string, std::vector<const EpisodeRecord*>> by_scenario;
+  for (const EpisodeRecord& r : records) by_scenario[r.scenario].push_back(&r);
+  std::vector<ScenarioStats> out;
+  for (const auto& [name, list] : by_scenario) {
+    ScenarioStats s;
+    s.scenario = name;
+    s.episodes = static_cast<long long>(list.size());
+    for (const std::string& o : outcome_names()) s.counts[o] = 0;
+    std::vector<double> times;
+    double speed_sum = 0.0;
+    long long shots = 0;
+    for (const EpisodeRecord* r : list) {
+      ++s.counts[r->outcome];
+      if (r->time_to_shot_s) {
+        times.push_back(*r->time_to_shot_s);
+        speed_sum += r->shot_speed_mps;
+        ++shots;
+      }
+    }
+    for (const std::string& o : outcome_names())
+      s.intervals[o] = wilson_interval(s.counts[o], s.episodes);
+    if (!times.empty()) {
+      std::sort(times.begin(), times.end());
+      const size_t m = times.size() / 2;
+      s.median_time_to_shot_s =
+          times.size() % 2 ? times[m] : 0.5 * (times[m - 1] + times[m]);
+      s.mean_shot_speed_mps = speed_sum / shots;
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+void check_complete(const std::vector<EpisodeRecord>& records) {
+  std::map<std::string, std::set<long long>> seen;
+  for (const EpisodeRecord& r : records) {
+    if (!seen[r.scenario].insert(r.index).second)
+      throw InputError("duplicate episode: scenario '" + r.scenario + "' index " +
+                       std::to_string(r.index) + " appears twice");
+  }
+  for (const auto& [name, indices] : seen) {
+    const long long max = *indices.rbegin();
+    if (static_cast<long long>(indices.size()) != max + 1) {
+      std::string missing;
+      int listed = 0;
+      for (long long i = 0; i <= max && listed < 10; ++i)
+        if (!indices.count(i)) missing += (listed++ ? ", " : "") + std::to_string(i);
+      throw InputError("gap in episodes of scenario '" + name + "': missing index " + missing +
+                       (listed == 10 ? ", ..." : "") + " (a shard not merged?)");
+    }
+  }
+}
+
+std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& stats,
+                                            const std::string& expect_file) {
+  const YamlDocument doc = YamlDocument::load(expect_file);
+  YamlMap top = doc.root_map();
+  YamlMap scenarios = top.at("scenarios").as_map();
+  std::vector<std::string> failures;
+  for (const std::string& name : scenarios.keys()) {
+    YamlMap metrics = scenarios.at(name).as_map();
+    const auto found = std::find_if(stats.begin(), stats.end(),
+                                    [&](const ScenarioStats& s) { return s.scenario == name; });
+    for (const std::string& metric : metrics.keys()) {
+      YamlMap bound = metrics.at(metric).as_map();
+      const std::optional<double> lo = bound.maybe("min") ? std::optional<double>(
+                                                                bound.get_double("min", 0))
+                                                          : std::nullopt;
+      const std::optional<double> hi = bound.maybe("max") ? std::optional<double>(
+                                                                bound.get_double("max", 0))
+                                                          : std::nullopt;
+      bound.finish();
+      const std::string where = name + " " + metric;
+      if (found == stats.end()) {
+        failures.push_back(where + ": no episodes of this scenario in the results");
+        continue;
+      }
+      char buf[256];
+      if (metric.size() > 5 && metric.substr(metric.size() - 5) == "_rate") {
+        const std::string outcome = metric.substr(0, metric.size() - 5);
+        if (!found->intervals.count(outcome))
+          bound.fail("unknown metric '" + metric + "'");
+        const Interval ci = found->intervals.at(outcome);
+        const double rate = static_cast<double>(found->counts.at(outcome)) / found->episodes;
+        if (lo && ci.hi < *lo) {
+          std::snprintf(buf, sizeof buf, "%s = %.3f, 95%% interval [%.3f, %.3f] wholly below min %.3f",
+                        where.c_str(), rate, ci.lo, ci.hi, *lo);
+          failures.push_back(buf);
+        }
+        if (hi && ci.lo > *hi) {
+          std::snprintf(buf, sizeof buf, "%s = %.3f, 95%% interval [%.3f, %.3f] wholly above max %.3f",
+                        where.c_str(), rate, ci.lo, ci.hi, *hi);
+          failures.push_back(buf);
+        }
+        continue;
+      }
+      std::optional<double> value;
+      if (metric == "median_time_to_shot_s") value = found->median_time_to_shot_s;
+      else if (metric == "mean_shot_speed_mps") value = found->mean_shot_speed_mps;
+      else if (metric == "episodes") value = static_cast<double>(found->episodes);
+      else metrics.at(metric).fail("unknown metric '" + metric + "'");
+      if (!value) {
+        failures.push_back(where + ": no value (no shots)");
+        continue;
+      }
+      if ((lo && *value < *lo) || (hi && *value > *hi)) {
+        std::snprintf(buf, sizeof buf, "%s = %.3f outside [%s, %s]", where.c_str(), *value,
+                      lo ? std::to_string(*lo).c_str() : "-inf",
+                      hi ? std::to_string(*hi).c_str() : "inf");
+        failures.push_back(buf);
+      }
+    }
+    metrics.finish();
+  }
+  scenarios.finish();
+  top.finish();
+  return failures;
+}
+
+nlohmann::ordered_json stats_to_json(const std::vector<ScenarioStats>& stats) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  j["interval"] = "Wilson score, 95%";
+  j["scenarios"] = nlohmann::ordered_json::array();
+  for (const ScenarioStats& s : stats) {
+    nlohmann::ordered_json e;
+    e["scenario"] = s.scenario;
+    e["episodes"] = s.episodes;
+    for (const std::string& o : outcome_names()) {
+      const double rate = s.episodes ? static_cast<double>(s.counts.at(o)) / s.episodes : 0.0;
+      e[o] = {{"count", s.counts.at(o)},
+              {"rate", rate},
+              {"ci95", {s.intervals.at(o).lo, s.intervals.at(o).hi}}};
+    }
+    e["median_time_to_shot_s"] = s.median_time_to_shot_s ? nlohmann::ordered_json(*s.median_time_to_shot_s)
+                                                         : nlohmann::ordered_json(nullptr);
+    e["mean_shot_speed_mps"] = s.mean_shot_speed_mps ? nlohmann::ordered_json(*s.mean_shot_speed_mps)
+                                                     : nlohmann::ordered_json(nullptr);
+    j["scenarios"].push_back(e);
+  }
+  return j;
+}
+
+std::string stats_to_csv(const std::vector<ScenarioStats>& stats) {
+  std::ostringstream out;
+  out << "scenario,episodes";
+  for (const std::string& o : outcome_names()) out << "," << o << "," << o << "_lo," << o << "_hi";
+  out << ",median_time_to_shot_s,mean_shot_speed_mps\n";
+  for (const ScenarioStats& s : stats) {
+    out << s.scenario << "," << s.episodes;
+    for (const std::string& o : outcome_names())
+      out << "," << s.counts.at(o) << "," << s.intervals.at(o).lo << "," << s.intervals.at(o).hi;
+    out << ",";
+    if (s.median_time_to_shot_s) out << *s.median_time_to_shot_s;
+    out << ",";
+    if (s.mean_shot_speed_mps) out << *s.mean_shot_speed_mps;
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string stats_to_table(const std::vector<ScenarioStats>& stats) {
+  std::ostringstream out;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-22s %5s  %-17s %-17s %-17s %-17s %-17s %7s %6s\n", "scenario",
+                "n", "goal", "save", "miss", "out", "timeout", "t_shot", "v_shot");
+  out << buf;
+  for (const ScenarioStats& s : stats) {
+    std::snprintf(buf, sizeof buf, "%-22s %5lld ", s.scenario.c_str(), s.episodes);
+    out << buf;
+    for (const char* o : {"goal", "save", "miss", "out", "timeout"}) {
+      const double rate = s.episodes ? static_cast<double>(s.counts.at(o)) / s.episodes : 0.0;
+      std::snprintf(buf, sizeof buf, " %3.0f%% [%3.0f,%3.0f]   ", 100 * rate,
+                    100 * s.intervals.at(o).lo, 100 * s.intervals.at(o).hi);
+      out << buf;
+    }
+    std::snprintf(buf, sizeof buf, "%6.1fs %5.2f\n", s.median_time_to_shot_s.value_or(NAN),
+                  s.mean_shot_speed_mps.value_or(NAN));
+    out << buf;
+    if (s.counts.at("error"))
+      out << "  (" << s.counts.at("error") << " episodes ended in error)\n";
+  }
+  out << "rates with Wilson 95% intervals; t_shot = median time to shot, v_shot = mean shot "
+         "speed (m/s)\n";
+  return out.str();
+}
+
+}  // namespace spotkick::sim

@@ -1,0 +1,70 @@
+// Statistics over episode results (episodes.jsonl lines): outcome rates with Wilson 95%
+// score intervals, median time to shot, mean shot speed; and the expectation gate.
+// Pure functions over parsed lines, shared by `batch` (its summary) and `stats`.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace spotkick::sim {
+
+/// The outcomes counted, in report order ("error": the episode could not run).
+const std::vector<std::string>& outcome_names();
+
+/// One episode as read back from episodes.jsonl.
+struct EpisodeRecord {
+  std::string scenario;
+  long long index = 0;
+  std::string outcome;
+  std::optional<double> time_to_shot_s;
+  double shot_speed_mps = 0.0;
+  std::optional<double> crossing_y, crossing_z;
+  std::optional<double> keeper_y;
+  nlohmann::ordered_json line;  ///< the whole line as read
+};
+
+/// Parses one line; throws InputError naming SOURCE and LINE_NO on a malformed line.
+EpisodeRecord parse_record(const std::string& text, const std::string& source, int line_no);
+
+struct Interval {
+  double lo = 0.0, hi = 1.0;
+};
+
+/// Wilson score interval for K successes in N trials at 95% (z = 1.959964).
+Interval wilson_interval(long long k, long long n);
+
+struct ScenarioStats {
+  std::string scenario;
+  long long episodes = 0;
+  std::map<std::string, long long> counts;        ///< by outcome name
+  std::map<std::string, Interval> intervals;      ///< by outcome name
+  std::optional<double> median_time_to_shot_s;
+  std::optional<double> mean_shot_speed_mps;      ///< over episodes with a shot
+};
+
+/// Per-scenario statistics, scenarios in name order.
+std::vector<ScenarioStats> summarize(const std::vector<EpisodeRecord>& records);
+
+/// Rejects a second line for the same (scenario, index) and holes in 0..max index per
+/// scenario; throws InputError naming them.
+void check_complete(const std::vector<EpisodeRecord>& records);
+
+/// The expectation file (assets/expectations.yaml): per scenario, bounds per metric:
+///   scenarios: {default: {goal_rate: {min: 0.6}, median_time_to_shot_s: {max: 25}}}
+/// Metrics: <outcome>_rate (tested on its interval: min fails only when the whole interval
+/// is below it, max only when the whole interval is above it), median_time_to_shot_s and
+/// mean_shot_speed_mps (tested on the value), episodes (at least).
+/// Returns one message per failed bound (empty: the gate passes).
+std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& stats,
+                                            const std::string& expect_file);
+
+nlohmann::ordered_json stats_to_json(const std::vector<ScenarioStats>& stats);
+std::string stats_to_csv(const std::vector<ScenarioStats>& stats);
+/// A fixed-width table for people.
+std::string stats_to_table(const std::vector<ScenarioStats>& stats);
+
+}  // namespace spotkick::sim
