@@ -41,6 +41,7 @@ int cmd_batch(const BatchArgs& args) {
   StatsArgs stats;
   stats.results = {opt.out_dir + "/episodes.jsonl"};
   stats.json = args.json;
+  stats.allow_gaps = opt.shard_count > 1;
   const int status = cmd_stats(stats);
   return report.errors > 0 ? 1 : status;
 }

@@ -20,7 +20,7 @@ int cmd_stats(const StatsArgs& args) {
       if (!line.empty()) records.push_back(sim::parse_record(line, path, n));
     }
   }
-  sim::check_complete(records);
+  sim::check_complete(records, args.allow_gaps);
   const std::vector<sim::ScenarioStats> stats = sim::summarize(records);
   if (args.json) std::cout << sim::stats_to_json(stats).dump() << std::endl;
   else std::cout << sim::stats_to_table(stats);

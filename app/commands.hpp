@@ -59,6 +59,7 @@ struct StatsArgs {
   std::string expect_file;
   std::string plot_png;
   bool json = false;
+  bool allow_gaps = false;  ///< one shard's file summarised on its own
 };
 int cmd_stats(const StatsArgs& args);
 

@@ -214,8 +214,8 @@ std::string motion_file_text(const Motion& m, const GaitGenParams& p) {
                   "previous key), distances in metres. Joints not listed are not driven.\n";
   const GaitParams& g = p.gait;
   std::snprintf(buf, sizeof buf,
-                "Parameters: pelvis %.3f m, step %.0f ms, step height %.3f m, walk limits "
-                "vx %.2f..%.2f m/s, vy %.2f m/s, omega %.2f rad/s.\n",
+                "Parameters: pelvis %.3f m, step %.0f ms, step height %.3f m,\n"
+                "walk limits vx %.2f..%.2f m/s, vy %.2f m/s, omega %.2f rad/s.\n",
                 g.hip_height_m, g.step_period_s * 1000, g.step_height_m, g.min_vx_mps,
                 g.max_vx_mps, g.max_vy_mps, g.max_omega_radps);
   h += buf;

@@ -91,7 +91,7 @@ std::vector<ScenarioStats> summarize(const std::vector<EpisodeRecord>& records) 
   return out;
 }
 
-void check_complete(const std::vector<EpisodeRecord>& records) {
+void check_complete(const std::vector<EpisodeRecord>& records, bool allow_gaps) {
   std::map<std::string, std::set<long long>> seen;
   for (const EpisodeRecord& r : records) {
     if (!seen[r.scenario].insert(r.index).second)
@@ -99,6 +99,7 @@ void check_complete(const std::vector<EpisodeRecord>& records) {
                        std::to_string(r.index) + " appears twice");
   }
   for (const auto& [name, indices] : seen) {
+    if (allow_gaps) break;
     const long long max = *indices.rbegin();
     if (static_cast<long long>(indices.size()) != max + 1) {
       std::string missing;

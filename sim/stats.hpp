@@ -49,9 +49,9 @@ struct ScenarioStats {
 /// Per-scenario statistics, scenarios in name order.
 std::vector<ScenarioStats> summarize(const std::vector<EpisodeRecord>& records);
 
-/// Rejects a second line for the same (scenario, index) and holes in 0..max index per
-/// scenario; throws InputError naming them.
-void check_complete(const std::vector<EpisodeRecord>& records);
+/// Rejects a second line for the same (scenario, index) and (unless ALLOW_GAPS, as for one
+/// shard) holes in 0..max index per scenario; throws InputError naming them.
+void check_complete(const std::vector<EpisodeRecord>& records, bool allow_gaps = false);
 
 /// The expectation file (assets/expectations.yaml): per scenario, bounds per metric:
 ///   scenarios: {default: {goal_rate: {min: 0.6}, median_time_to_shot_s: {max: 25}}}

@@ -6,19 +6,29 @@
 
 namespace spotkick::vision {
 
-// One pass over the cube; masks are interned into the palette as they appear.
+// One pass over the cube; masks are interned into the palette as they appear (neighbouring
+// colours mostly share a mask, so the last one is checked before the hash map).
 ColorCube::ColorCube(const ColorTable& table) : cube_(std::size_t{1} << 24) {
+  const HsiLut& lut = HsiLut::instance();
   std::unordered_map<std::uint32_t, std::uint8_t> index;
+  std::uint32_t last_mask = 0;
+  std::uint8_t last_index = 0;
+  bool any = false;
   for (std::uint32_t rgb = 0; rgb < (1u << 24); ++rgb) {
-    const std::uint32_t m = table.classify(rgb >> 16, (rgb >> 8) & 255, rgb & 255);
-    auto it = index.find(m);
-    if (it == index.end()) {
-      if (palette_.size() == 256)
-        throw InputError("ColorCube: more than 256 distinct class masks; use ColorTable");
-      it = index.emplace(m, static_cast<std::uint8_t>(palette_.size())).first;
-      palette_.push_back(m);
+    const std::uint32_t m = table.classify(lut.quantize(rgb >> 16, (rgb >> 8) & 255, rgb & 255));
+    if (!any || m != last_mask) {
+      auto it = index.find(m);
+      if (it == index.end()) {
+        if (palette_.size() == 256)
+          throw InputError("ColorCube: more than 256 distinct class masks; use ColorTable");
+        it = index.emplace(m, static_cast<std::uint8_t>(palette_.size())).first;
+        palette_.push_back(m);
+      }
+      last_mask = m;
+      last_index = it->second;
+      any = true;
     }
-    cube_[rgb] = it->second;
+    cube_[rgb] = last_index;
   }
 }
 
@@ -31,6 +41,44 @@ void ColorCube::classify_image(const cv::Mat& rgb, cv::Mat& masks) const {
     std::uint32_t* dst = masks.ptr<std::uint32_t>(y);
     for (int x = 0; x < rgb.cols; ++x, src += 3) dst[x] = classify(src[0], src[1], src[2]);
   }
+}
+
+// Rendered frames are flat-shaded: a pixel equal to its left neighbour reuses its index,
+// and a new segment starts only where the index (hence the mask) changes.
+void ColorCube::segment_row(const std::uint8_t* rgb, int width, std::vector<MaskSegment>& segments,
+                            std::uint8_t* index_row) const {
+  segments.clear();
+  std::uint32_t prev_key = 0xFFFFFFFFu;
+  int idx = 0, cur = -1;
+  for (int x = 0; x < width; ++x, rgb += 3) {
+    const std::uint32_t key = (static_cast<std::uint32_t>(rgb[0]) << 16) |
+                              (static_cast<std::uint32_t>(rgb[1]) << 8) | rgb[2];
+    if (key != prev_key) {
+      idx = cube_[key];
+      prev_key = key;
+    }
+    if (index_row) index_row[x] = static_cast<std::uint8_t>(idx);
+    if (idx != cur) {
+      segments.push_back({x, palette_[idx]});
+      cur = idx;
+    }
+  }
+}
+
+// Classify and seed-fill in one pass over the rows.
+std::vector<Region> seed_fill_fast(const cv::Mat& rgb, const ColorCube& cube,
+                                   const ColorSpec& spec, cv::Mat* index) {
+  if (rgb.type() != CV_8UC3) throw InputError("seed_fill_fast: expected CV_8UC3 RGB");
+  if (index) index->create(rgb.rows, rgb.cols, CV_8UC1);
+  SeedFill fill(spec, rgb.cols);
+  std::vector<MaskSegment> segments;
+  segments.reserve(256);
+  for (int y = 0; y < rgb.rows; ++y) {
+    cube.segment_row(rgb.ptr<std::uint8_t>(y), rgb.cols, segments,
+                     index ? index->ptr<std::uint8_t>(y) : nullptr);
+    fill.add_row(segments.data(), segments.size());
+  }
+  return fill.finish();
 }
 
 }  // namespace spotkick::vision

@@ -1,5 +1,8 @@
 #include "vision/color_table.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "common/error.hpp"
 #include "vision/hsi.hpp"
 
@@ -37,7 +40,13 @@ void check_box(const ColorBox& box, const std::string& name) {
 }  // namespace
 
 // Builds the three per-axis tables once; the object is read-only afterwards.
-ColorTable::ColorTable(const ColorSpec& spec) : a_(spec.a) {
+ColorTable::ColorTable(const ColorSpec& spec) {
+  if (!std::isfinite(spec.a)) throw InputError("ColorTable: formula (2) slope a is not finite");
+  // For an integer s, s > t holds exactly when s > floor(t); clamped to [-1, 255] it
+  // still decides every s in 0..255 the same way.
+  for (int i = 0; i < 256; ++i)
+    chroma_threshold_[i] = static_cast<int>(
+        std::clamp(std::floor(255.0 - spec.a * static_cast<double>(i)), -1.0, 255.0));
   if (spec.classes.size() > static_cast<size_t>(kMaxClasses))
     throw InputError("ColorTable: more than 16 classes");
   for (size_t j = 0; j < spec.classes.size(); ++j) {
@@ -50,13 +59,6 @@ ColorTable::ColorTable(const ColorSpec& spec) : a_(spec.a) {
     mark_box(c.strict, strict_bit(k), h_class_, s_class_, i_class_);
     mark_box(c.loose, loose_bit(k), h_class_, s_class_, i_class_);
   }
-}
-
-// Two ANDs and the formula (2) mask, as in section 2.1 of the paper.
-std::uint32_t ColorTable::classify(std::uint8_t r, std::uint8_t g, std::uint8_t b) const {
-  const Hsi8 q = quantize_hsi(r, g, b);
-  const std::uint32_t m = h_class_[q.h] & s_class_[q.s] & i_class_[q.i];
-  return m & (is_chromatic(q, a_) ? chromatic_bits_ : achromatic_bits_);
 }
 
 // Row by row so that non-continuous (ROI) images work too.

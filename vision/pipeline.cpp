@@ -20,6 +20,8 @@
 #include <cmath>
 #include <utility>
 
+#include "common/error.hpp"
+
 namespace spotkick::vision {
 
 namespace {
@@ -82,14 +84,14 @@ struct PostCandidate {
 };
 
 // Post candidates inside one goal region, from its column profile (file comment).
-void find_posts(const cv::Mat& masks, const Region& r, std::uint32_t bit,
-                std::vector<PostCandidate>& out) {
+// LOOSE_AT(x, y) tells whether pixel (x, y) has the goal class's loose bit.
+template <class LooseAt>
+void find_posts(const LooseAt& loose_at, const Region& r, std::vector<PostCandidate>& out) {
   const int n_cols = r.x1 - r.x0 + 1;
   std::vector<int> count(n_cols, 0), bottom(n_cols, -1);
   for (int y = r.y0; y <= r.y1; ++y) {
-    const std::uint32_t* row = masks.ptr<std::uint32_t>(y);
     for (int k = 0; k < n_cols; ++k)
-      if (row[r.x0 + k] & bit) {
+      if (loose_at(r.x0 + k, y)) {
         ++count[k];
         bottom[k] = y;
       }
@@ -115,13 +117,14 @@ void find_posts(const cv::Mat& masks, const Region& r, std::uint32_t bit,
 }
 
 // See the file comment, goal posts.
-GoalPercept goal_percept(const std::vector<Region>& regions, const cv::Mat& masks, int c,
-                         const CameraModel& cam) {
+template <class LooseAt>
+GoalPercept goal_percept(const std::vector<Region>& regions, const LooseAt& loose_at, int c,
+                         const cv::Size& image, const CameraModel& cam) {
   std::vector<PostCandidate> posts;
   for (const Region& r : regions)
-    if (r.class_index == c && r.kept) find_posts(masks, r, loose_bit(c), posts);
+    if (r.class_index == c && r.kept) find_posts(loose_at, r, posts);
   posts.erase(std::remove_if(posts.begin(), posts.end(),
-                             [&](const PostCandidate& p) { return p.bottom >= masks.rows - 1; }),
+                             [&](const PostCandidate& p) { return p.bottom >= image.height - 1; }),
               posts.end());
   std::sort(posts.begin(), posts.end(), [](const PostCandidate& a, const PostCandidate& b) {
     return a.height > b.height;
@@ -170,29 +173,63 @@ KeeperPercept keeper_percept(const Region& r, const CameraModel& cam) {
 
 }  // namespace
 
-// Builds the look-up tables once and resolves the percept classes by name.
-Pipeline::Pipeline(ColorSpec spec, SceneGeometry geometry)
+// Builds the look-up tables once (and the cube for the fast path) and resolves the
+// percept classes by name.
+Pipeline::Pipeline(ColorSpec spec, SceneGeometry geometry, ClassifierPath path)
     : spec_(std::move(spec)), geometry_(geometry), table_(spec_) {
   ball_class_ = spec_.index_of("ball");
   goal_class_ = spec_.index_of("goal");
   keeper_class_ = spec_.index_of("keeper");
+  if (path == ClassifierPath::fast) {
+    try {
+      cube_ = std::make_shared<const ColorCube>(table_);
+    } catch (const InputError&) {
+      cube_.reset();  // more than 256 distinct masks: the exact path serves
+    }
+  }
 }
 
-// classify -> seed fill -> percepts; a class missing from the file is never seen.
+// Percepts from the regions; a class missing from the file is never seen.
+template <class LooseAt>
+Percepts Pipeline::percepts(const std::vector<Region>& regions, const LooseAt& loose_at,
+                            const cv::Size& image, const CameraModel& camera,
+                            double time_s) const {
+  Percepts p;
+  p.time_s = time_s;
+  if (ball_class_ >= 0)
+    if (const Region* r = largest_kept(regions, ball_class_))
+      p.ball = ball_percept(*r, camera, image, geometry_.ball_radius_m);
+  if (goal_class_ >= 0) p.goal = goal_percept(regions, loose_at, goal_class_, image, camera);
+  if (keeper_class_ >= 0)
+    if (const Region* r = largest_kept(regions, keeper_class_))
+      p.keeper = keeper_percept(*r, camera);
+  return p;
+}
+
+// Fast path: cube -> run-length rows -> regions, and a palette-index image for the posts.
 VisionResult Pipeline::process(const cv::Mat& rgb, const CameraModel& camera,
                                double time_s) const {
+  if (!cube_) return process_exact(rgb, camera, time_s);
+  VisionResult out;
+  cv::Mat index;
+  out.regions = seed_fill_fast(rgb, *cube_, spec_, &index);
+  const std::uint32_t bit = goal_class_ >= 0 ? loose_bit(goal_class_) : 0u;
+  const std::vector<std::uint32_t>& palette = cube_->palette();
+  const auto loose_at = [&](int x, int y) { return (palette[index.at<std::uint8_t>(y, x)] & bit) != 0; };
+  out.percepts = percepts(out.regions, loose_at, rgb.size(), camera, time_s);
+  return out;
+}
+
+// Exact path: ColorTable masks -> seed fill -> percepts.
+VisionResult Pipeline::process_exact(const cv::Mat& rgb, const CameraModel& camera,
+                                     double time_s) const {
   VisionResult out;
   cv::Mat masks;
   table_.classify_image(rgb, masks);
   out.regions = seed_fill(masks, spec_);
-  out.percepts.time_s = time_s;
-  if (ball_class_ >= 0)
-    if (const Region* r = largest_kept(out.regions, ball_class_))
-      out.percepts.ball = ball_percept(*r, camera, rgb.size(), geometry_.ball_radius_m);
-  if (goal_class_ >= 0) out.percepts.goal = goal_percept(out.regions, masks, goal_class_, camera);
-  if (keeper_class_ >= 0)
-    if (const Region* r = largest_kept(out.regions, keeper_class_))
-      out.percepts.keeper = keeper_percept(*r, camera);
+  const std::uint32_t bit = goal_class_ >= 0 ? loose_bit(goal_class_) : 0u;
+  const auto loose_at = [&](int x, int y) { return (masks.at<std::uint32_t>(y, x) & bit) != 0; };
+  out.percepts = percepts(out.regions, loose_at, rgb.size(), camera, time_s);
   return out;
 }
 

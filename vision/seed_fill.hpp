@@ -3,6 +3,7 @@
 // one raster pass; each region is kept when lambda = N_Thl / N_Thh meets Table 1.
 #pragma once
 
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -25,5 +26,49 @@ struct Region {
 /// Regions of every class of SPEC in a CV_32SC1 class-mask image (ColorTable output),
 /// in class order, then raster order of each region's first pixel.
 std::vector<Region> seed_fill(const cv::Mat& masks, const ColorSpec& spec);
+
+/// Pixels [x, next segment's x) of one row share the class mask MASK.
+struct MaskSegment {
+  int x = 0;               ///< first pixel, px
+  std::uint32_t mask = 0;  ///< ColorTable bits
+};
+
+/// The same seed fill fed row by row with run-length rows (the fast path builds them
+/// straight from the image, without a mask image). seed_fill(masks) is this class fed
+/// with each row's runs of equal masks, so both give identical regions.
+class SeedFill {
+ public:
+  SeedFill(const ColorSpec& spec, int width);
+
+  /// The next row (rows come in order from 0): segments in ascending x, the first at
+  /// x = 0; neighbours may share a mask.
+  void add_row(const MaskSegment* segments, size_t n);
+  /// Regions of all rows added, as seed_fill returns them. Call once.
+  std::vector<Region> finish();
+
+ private:
+  struct Run {
+    int y = 0, xs = 0, xe = 0;  // inclusive
+    int cls = 0;
+    int strict = 0;
+    int parent = 0;
+  };
+  // Per-class runs of the row above and the current row.
+  struct ClassRows {
+    std::vector<int> prev, cur;  // run indices, ascending x
+    size_t next_prev = 0;        // first run of `prev` that may still touch a new run
+    int loose_start = 0, strict_start = 0, strict_count = 0;
+  };
+  int find_root(int i);
+  void unite(int a, int b);
+  void close_run(int c, int xe);
+
+  const ColorSpec& spec_;
+  int width_ = 0;
+  int y_ = 0;
+  std::uint32_t class_bits_ = 0;
+  std::vector<ClassRows> rows_;
+  std::vector<Run> runs_;
+};
 
 }  // namespace spotkick::vision

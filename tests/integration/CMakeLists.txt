@@ -1,6 +1,7 @@
 # End-to-end tests: the spotkick program run as a user runs it.
 add_executable(integration_tests
   cli_test.cpp
+  batch_test.cpp
   episode_test.cpp
 )
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json

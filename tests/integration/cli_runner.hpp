@@ -23,12 +23,12 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
-/// Runs `spotkick ARGS` (ARGS is passed to sh as written).
-inline CliResult run_cli(const std::string& args) {
+/// Runs `ENV spotkick ARGS` (passed to sh as written; ENV like "A=1 B=2" or empty).
+inline CliResult run_cli_env(const std::string& env, const std::string& args) {
   static int counter = 0;
   const std::string base = ::testing::TempDir() + "/spotkick_cli_" + std::to_string(::getpid()) +
                            "_" + std::to_string(counter++);
-  const std::string cmd = std::string(SPOTKICK_BIN) + " " + args + " >" + base + ".out 2>" +
+  const std::string cmd = env + " " + std::string(SPOTKICK_BIN) + " " + args + " >" + base + ".out 2>" +
                           base + ".err";
   const int raw = std::system(cmd.c_str());
   CliResult r;
@@ -38,6 +38,9 @@ inline CliResult run_cli(const std::string& args) {
   r.err = slurp(base + ".err");
   return r;
 }
+
+/// Runs `spotkick ARGS`.
+inline CliResult run_cli(const std::string& args) { return run_cli_env("", args); }
 
 inline std::string asset(const std::string& rel) {
   return std::string(SPOTKICK_SOURCE_DIR) + "/assets/" + rel;

@@ -1,7 +1,9 @@
 add_executable(robot_tests
+  gait_generator_test.cpp
   gait_player_test.cpp
   kick_motion_test.cpp
   kinematics_test.cpp
+  motion_file_test.cpp
   robot_model_test.cpp
 )
 target_link_libraries(robot_tests PRIVATE spotkick::robot GTest::gtest_main)

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "common/error.hpp"
+
 namespace spotkick::robot {
 namespace {
 
@@ -95,6 +97,44 @@ TEST(GaitPlayer, KickRunsOnlyFromStandingAndCompletes) {
   }
   EXPECT_EQ(g.kicks_done(), 1);
   EXPECT_NEAR(n * 0.002, 0.95, 0.01);
+}
+
+}  // namespace
+}  // namespace spotkick::robot
+
+namespace spotkick::robot {
+namespace {
+
+TEST(GaitPlayer, KicksPlayTheKickMotionFileStretchedByStrength) {
+  const RobotModel m = RobotModel::load(kKicker);
+  const MotionLibrary lib =
+      MotionLibrary::load(std::string(SPOTKICK_SOURCE_DIR) + "/assets/motions", m);
+  for (double strength : {1.0, 0.5}) {
+    GaitPlayer g(m, GaitParams{}, Pose2{}, Rng(1), &lib);
+    MotionRequest kick;
+    kick.kind = MotionRequest::Kind::kick;
+    kick.kick = {Foot::left, strength};
+    g.step(0.002, kick, HeadRequest{});
+    const Motion& mo = lib.kick(Foot::left);
+    double t = 0.0, worst = 0.0;
+    while (g.kicking()) {
+      g.step(0.002, MotionRequest{}, HeadRequest{});
+      t += 0.002;
+      if (!g.kicking()) break;
+      JointAngles q = g.joint_angles();
+      mo.sample(t, 1.0 / strength, q);
+      for (int j : mo.joints) worst = std::max(worst, std::abs(q[j] - g.joint_angles()[j]));
+    }
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_NEAR(t, mo.duration_s(1.0 / strength), 0.003);
+  }
+}
+
+TEST(GaitPlayer, RejectsMotionsSolvedForAnotherPelvisHeight) {
+  const RobotModel m = RobotModel::load(kKicker);
+  GaitParams p;
+  p.hip_height_m = 0.21;
+  EXPECT_THROW(GaitPlayer(m, p, Pose2{}, Rng(1)), InputError);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@ add_executable(sim_tests
   render_egl_test.cpp
   render_gl_test.cpp
   scenario_test.cpp
+  stats_test.cpp
   world_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE spotkick::sim GTest::gtest_main)
