@@ -1,7 +1,8 @@
 // A kick as a keyframe motion: the kicking ankle follows a Cartesian path (lift back, fast
 // swing forward at sole height just above the ground, follow through, return) that is turned
-// into leg joint keyframes through leg IK when the motion is made; playback interpolates the
-// joint angles linearly between keys. The support leg keeps its standing angles.
+// into leg joint keyframes through leg IK when the motion is made. The gait generator writes
+// these keys into assets/motions/kick_{left,right}.yaml (strength 1), which the GaitPlayer
+// plays; at() remains for tests and tools that want the path without a file.
 #pragma once
 
 #include <vector>

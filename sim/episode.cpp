@@ -74,13 +74,13 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
 
   Rng noise_rng = Rng::split(seed, "camera_noise");
   robot::GaitPlayer gait(kicker, s.kicker.gait, s.kicker.start, Rng::split(seed, "gait_slip"));
-  KeeperAgent keeper(s);
+  KeeperAgent keeper(s, Rng::split(seed, "keeper"));
   Referee referee(s);
   behavior::PenaltyBehavior behavior(model.automaton, field_info(s));
 
   std::vector<Eigen::Isometry3d> links =
       robot::forward_kinematics(kicker, gait.joint_angles(), gait.world_from_root());
-  World world(s, kicker, links, keeper.pose_at(0.0));
+  World world(s, kicker, links, keeper.pose());
 
   context.make_current();
   Renderer renderer(context, s.camera.width, s.camera.height);
@@ -115,7 +115,7 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
       dyn.kicker_links = &links;
       dyn.skip_link = head_link;
       dyn.keeper_present = keeper.present();
-      dyn.keeper_pose = keeper.pose_at(t);
+      dyn.keeper_pose = keeper.pose();
       renderer.render(build_draw_list(s, field_items, dyn), view, image);
       if (s.camera.noise_sigma > 0) add_noise(image, s.camera.noise_sigma, noise_rng);
       result.profile.render_s += seconds_since(t0);
@@ -172,7 +172,8 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
     gait.step(dt, request, head);
     links = robot::forward_kinematics(kicker, gait.joint_angles(), gait.world_from_root());
     world.set_kicker_links(links);
-    const Eigen::Isometry3d keeper_pose = keeper.pose_at(t + dt);
+    const BallState before = world.ball();
+    const Eigen::Isometry3d keeper_pose = keeper.step(t, dt, before.position, before.velocity);
     world.set_keeper(keeper_pose);
     world.step(dt);
     const BallState ball = world.ball();

@@ -77,12 +77,21 @@ void read_keeper(YamlMap& m, KeeperDef& k) {
     if (s == "none") k.script = KeeperScript::none;
     else if (s == "static") k.script = KeeperScript::static_pose;
     else if (s == "sway") k.script = KeeperScript::sway;
-    else v->fail("unknown keeper script '" + s + "' (none, static, sway)");
+    else if (s == "random_walk") k.script = KeeperScript::random_walk;
+    else if (s == "track_ball") k.script = KeeperScript::track_ball;
+    else if (s == "dive") k.script = KeeperScript::dive;
+    else v->fail("unknown keeper script '" + s +
+                 "' (none, static, sway, random_walk, track_ball, dive)");
   }
   k.y_m = m.get_double("y_m", k.y_m);
   k.amplitude_m = m.get_double("amplitude_m", k.amplitude_m, 0.0, 10.0);
   k.period_s = m.get_double("period_s", k.period_s, 0.1, 1000.0);
   k.phase_rad = m.get_double("phase_deg", k.phase_rad / kDeg) * kDeg;
+  k.speed_mps = m.get_double("speed_mps", k.speed_mps, 0.0, 5.0);
+  k.reaction_delay_s = m.get_double("reaction_delay_s", k.reaction_delay_s, 0.0, 10.0);
+  k.max_speed_mps = m.get_double("max_speed_mps", k.max_speed_mps, 0.0, 5.0);
+  k.noise_m = m.get_double("noise_m", k.noise_m, 0.0, 5.0);
+  k.dive_speed_mps = m.get_double("dive_speed_mps", k.dive_speed_mps, 0.0, 10.0);
   k.width_m = m.get_double("width_m", k.width_m, 0.05, 2.0);
   k.height_m = m.get_double("height_m", k.height_m, 0.1, 2.0);
   k.depth_m = m.get_double("depth_m", k.depth_m, 0.05, 1.0);
@@ -122,7 +131,10 @@ void validate(Scenario& s, YamlMap& top) {
   if (std::abs(k.x) > hx + s.field.border_m || std::abs(k.y) > hy + s.field.border_m)
     fail("kicker.start", "kicker starts off the carpet");
   const double reach = std::abs(s.keeper.y_m) +
-                       (s.keeper.script == KeeperScript::sway ? s.keeper.amplitude_m : 0.0);
+                       (s.keeper.script == KeeperScript::sway ||
+                                s.keeper.script == KeeperScript::random_walk
+                            ? s.keeper.amplitude_m
+                            : 0.0);
   if (s.keeper.script != KeeperScript::none && reach > 0.5 * s.goal.width_m)
     fail("keeper.y_m", "keeper would leave the goal (|y_m| + amplitude_m > goal width / 2)");
   if (s.physics_rate_hz < s.camera.rate_hz)

@@ -44,7 +44,7 @@ struct KickerDef {
   robot::GaitParams gait;
 };
 
-enum class KeeperScript { none, static_pose, sway };
+enum class KeeperScript { none, static_pose, sway, random_walk, track_ball, dive };
 
 struct KeeperDef {
   KeeperScript script = KeeperScript::static_pose;
@@ -52,6 +52,11 @@ struct KeeperDef {
   double amplitude_m = 0.6;    ///< sway
   double period_s = 4.0;       ///< sway
   double phase_rad = 0.0;      ///< sway
+  double speed_mps = 0.2;      ///< random_walk
+  double reaction_delay_s = 0.3;  ///< track_ball, dive
+  double max_speed_mps = 0.3;  ///< track_ball
+  double noise_m = 0.05;       ///< track_ball: std-dev of the seen ball y
+  double dive_speed_mps = 1.5; ///< dive
   double width_m = 0.30;       ///< box figure: lateral extent
   double height_m = 0.50;
   double depth_m = 0.15;

@@ -1,4 +1,5 @@
 add_executable(sim_tests
+  keeper_agent_test.cpp
   kick_world_test.cpp
   referee_test.cpp
   render_egl_test.cpp

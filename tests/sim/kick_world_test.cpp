@@ -5,6 +5,7 @@
 // printed for the record; the bounds are what those measurements meet with a margin.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numeric>
@@ -13,7 +14,6 @@
 #include "robot/gait_player.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/motion_library.hpp"
-#include "sim/keeper_agent.hpp"
 #include "sim/world.hpp"
 
 namespace spotkick::sim {
@@ -159,16 +159,16 @@ TEST(KickWorld, BallSpeedChangesAtMost10PercentBetween240And480Hz) {
   const Rig rig;
   for (robot::Foot foot : {robot::Foot::right, robot::Foot::left}) {
     std::vector<double> v240, v480;
-    for (int seed = 1; seed <= 5; ++seed) {
+    for (int seed = 1; seed <= kSeeds; ++seed) {
       v240.push_back(kick(rig, foot, {3.0, 0.0}, jitter_of(seed), 240.0, 0.3).speed_mps);
       v480.push_back(kick(rig, foot, {3.0, 0.0}, jitter_of(seed), 480.0, 0.3).speed_mps);
     }
     const double a = stats(v240).mean, b = stats(v480).mean;
     std::cout << "[kick_world] " << (foot == robot::Foot::right ? "right" : "left")
-              << " foot, 5 seeds: mean speed " << a << " m/s at 240 Hz, " << b
+              << " foot, " << kSeeds << " seeds: mean speed " << a << " m/s at 240 Hz, " << b
               << " m/s at 480 Hz (" << 100.0 * (a - b) / b << " %)\n";
     EXPECT_LT(std::abs(a - b) / b, 0.10);
-    for (int i = 0; i < 5; ++i) EXPECT_LT(std::abs(v240[i] - v480[i]) / v480[i], 0.10) << i;
+    for (int i = 0; i < kSeeds; ++i) EXPECT_LT(std::abs(v240[i] - v480[i]) / v480[i], 0.10) << i;
   }
 }
 

@@ -49,7 +49,7 @@ TEST(Scenario, BadInputNamesFileLineAndKey) {
   EXPECT_EQ(error_of("ball:\n  radius_m: -0.1\n"),
             "s.yaml:2: key 'ball.radius_m': value '-0.1' outside [0.01, 1]");
   EXPECT_EQ(error_of("keeper: {script: dance}\n"),
-            "s.yaml:1: key 'keeper.script': unknown keeper script 'dance' (none, static, sway)");
+            "s.yaml:1: key 'keeper.script': unknown keeper script 'dance' (none, static, sway, random_walk, track_ball, dive)");
   EXPECT_NE(error_of("keeper: {y_m: 2.0}\n").find("keeper would leave the goal"),
             std::string::npos);
   EXPECT_NE(error_of("ball: {spot: [9, 0]}\n").find("ball spot is off the field"),
@@ -60,7 +60,9 @@ TEST(Scenario, BadInputNamesFileLineAndKey) {
 }
 
 TEST(Scenario, ShippedScenariosLoad) {
-  for (const char* name : {"default"}) {
+  for (const char* name : {"default", "no_keeper", "keeper_static_centre", "keeper_static_left",
+                           "keeper_sway", "keeper_track", "keeper_dive", "ball_offset",
+                           "dim_light", "spot_light"}) {
     const std::string path =
         std::string(SPOTKICK_SOURCE_DIR) + "/assets/scenarios/" + name + ".yaml";
     EXPECT_NO_THROW(load_scenario(path)) << path;

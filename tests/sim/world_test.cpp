@@ -21,7 +21,7 @@ struct Fixture {
 
 TEST(World, BallRestsOnItsSpot) {
   Fixture f;
-  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario).pose_at(0));
+  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
   for (int i = 0; i < 500; ++i) w.step(0.002);
   const BallState b = w.ball();
   EXPECT_NEAR(b.position.x(), 3.0, 1e-3);
@@ -31,7 +31,7 @@ TEST(World, BallRestsOnItsSpot) {
 
 TEST(World, RollingBallSlowsDownAndStops) {
   Fixture f;
-  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario).pose_at(0));
+  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
   const double r = f.scenario.ball.radius_m;
   w.set_ball({0.0, 0.0, r}, {1.0, 0.0, 0.0}, {0.0, 1.0 / r, 0.0});  // rolling without slip
   double x_prev = 0.0;
@@ -46,7 +46,7 @@ TEST(World, RollingBallSlowsDownAndStops) {
 
 TEST(World, BallShotAtTheKeeperBouncesBackAndReportsTheTouch) {
   Fixture f;
-  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario).pose_at(0));
+  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
   w.set_ball({3.8, 0.0, 0.2}, {4.0, 0.0, 0.0});
   bool touched = false;
   for (int i = 0; i < 300; ++i) {
@@ -65,7 +65,7 @@ TEST(World, MovingKinematicFootPushesTheBall) {
   base.translation() = Eigen::Vector3d(2.75, 0.045, 0.23);
   const robot::JointAngles q(f.kicker.joints().size(), 0.0);
   std::vector<Eigen::Isometry3d> links = robot::forward_kinematics(f.kicker, q, base);
-  World w(f.scenario, f.kicker, links, KeeperAgent(f.scenario).pose_at(0));
+  World w(f.scenario, f.kicker, links, KeeperAgent(f.scenario, Rng(1)).pose());
   // Slide the whole robot forward at 2 m/s through the ball on the spot.
   for (int i = 0; i < 100; ++i) {
     base.translation().x() += 2.0 * 0.002;

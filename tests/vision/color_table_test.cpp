@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <random>
 
 #include "vision/hsi.hpp"
@@ -110,63 +110,74 @@ TEST(ColorTable, AgreesWithBruteForceOnRandomSpecsAndImages) {
   }
 }
 
-// The renderer's colour of ALBEDO at light SCALE on a face with lambert factor F (n.l).
-cv::Vec3b lit(const double albedo[3], double scale, double f, const double tint[3]) {
+// The renderer's colour (sim/render_scene.hpp Lighting, neutral tint) of ALBEDO under a
+// profile's AMBIENT and DIFFUSE light, on a face with lambert factor F (n.l), times the
+// spot factor SPOT (1 outside spot lighting).
+cv::Vec3b lit(const double albedo[3], double ambient, double diffuse, double f, double spot) {
   cv::Vec3b p;
   for (int k = 0; k < 3; ++k)
-    p[k] = static_cast<uchar>(
-        std::floor(255 * std::min(1.0, albedo[k] * (0.45 + 0.55 * f) * scale) * tint[k] + 0.5));
+    p[k] = static_cast<uchar>(std::floor(
+        255 * std::clamp(albedo[k] * (ambient + diffuse * f) * spot, 0.0, 1.0) + 0.5));
   return p;
 }
 
-// How many of the lit colours of ALBEDO get class J's loose (and strict) bit.
-std::pair<int, int> coverage(const ColorTable& table, int j, const double albedo[3],
-                             std::initializer_list<double> scales, bool tinted, int& total) {
-  const double tints[3][3] = {{1, 1, 1}, {1.0, 0.92, 0.8}, {0.85, 0.93, 1.0}};
-  int loose = 0, strict = 0;
-  total = 0;
-  for (double scale : scales)
-    for (double f = 0; f <= 1.0001; f += 0.1)
-      for (int t = 0; t < (tinted ? 3 : 1); ++t) {
-        const cv::Vec3b p = lit(albedo, scale, f, tints[t]);
-        const std::uint32_t m = table.classify(p[0], p[1], p[2]);
-        loose += (m & loose_bit(j)) != 0;
-        strict += (m & strict_bit(j)) != 0;
-        ++total;
-      }
-  return {loose, strict};
+struct Profile {
+  double ambient, diffuse, spot_min;  // spot_min: darkest spot factor (1 = no spot)
+};
+const Profile kUniform{0.45, 0.55, 1.0}, kBright{0.60, 0.70, 1.0}, kSpot{0.50, 0.60, 0.55},
+    kDim{0.22, 0.28, 1.0};
+// The ground's lambert factor: n = z, to_sun = normalized(-0.4, 0.3, 1.0).
+const double kGroundF = 1.0 / std::sqrt(0.16 + 0.09 + 1.0);
+
+// Whether every lit colour of ALBEDO (faces F in FACES, spot factors down to the
+// profile's darkest) gets class J's strict and loose bits and no other class's bit.
+void expect_covered(const ColorTable& table, int j, const double albedo[3], const Profile& p,
+                    std::initializer_list<double> faces, const char* what) {
+  for (double f : faces)
+    for (double spot = 1.0; spot >= p.spot_min - 1e-9; spot -= 0.05) {
+      const cv::Vec3b c = lit(albedo, p.ambient, p.diffuse, f, spot);
+      const std::uint32_t m = table.classify(c[0], c[1], c[2]);
+      EXPECT_EQ(m, strict_bit(j) | loose_bit(j))
+          << what << " f " << f << " spot " << spot << " rgb " << int(c[0]) << "," << int(c[1])
+          << "," << int(c[2]);
+    }
 }
 
-// The claims of assets/colors/README.md, measured on the renderer's albedos.
+// The claims of assets/colors/README.md, on the albedos of sim/scene_draw.hpp.
 TEST(ColorTable, ShippedFilesCoverTheRenderedColours) {
   const double ball[3] = {1.0, 0.45, 0.05}, goal[3] = {0.95, 0.85, 0.10},
-               keeper[3] = {0.10, 0.25, 0.85}, line[3] = {0.95, 0.95, 0.95};
-  int n = 0;
+               keeper[3] = {0.05, 0.20, 0.90}, field[3] = {0.02, 0.50, 0.06},
+               line[3] = {0.95, 0.95, 0.95}, body[3] = {0.30, 0.30, 0.33},
+               feet[3] = {0.18, 0.18, 0.20};
+  const std::initializer_list<double> any_face = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5,
+                                                  0.6, 0.7, 0.8, 0.9, 1.0};
   const ColorTable normal(shipped("default.yaml"));
-  for (const double* albedo : {ball, goal}) {
-    const auto [loose, strict] = coverage(normal, albedo == ball ? 0 : 1, albedo,
-                                          {0.75, 0.9, 1.0, 1.15, 1.3}, true, n);
-    EXPECT_EQ(loose, n);
-    EXPECT_EQ(strict, n);
+  for (const Profile& p : {kUniform, kBright, kSpot}) {
+    expect_covered(normal, 0, ball, p, any_face, "default ball");
+    expect_covered(normal, 1, goal, p, any_face, "default goal");
+    expect_covered(normal, 2, keeper, p, any_face, "default keeper");
+    expect_covered(normal, 3, field, p, {kGroundF}, "default field");
+    expect_covered(normal, 4, line, p, {kGroundF}, "default line");
   }
-  // Keeper: every face at neutral light scale >= 1, ambient-only faces included.
-  auto [k_loose, k_strict] = coverage(normal, 2, keeper, {1.0, 1.15, 1.3}, false, n);
-  EXPECT_EQ(k_loose, n);
-  EXPECT_EQ(k_strict, n);
-  // Line: only the darker faces stay achromatic under a = 1.5 (README).
-  auto [l_loose, l_strict] = coverage(normal, 4, line, {0.65, 0.7}, false, n);
-  EXPECT_EQ(l_loose, n);
   const ColorTable dim(shipped("dim.yaml"));
-  for (const double* albedo : {ball, goal}) {
-    const auto [loose, strict] =
-        coverage(dim, albedo == ball ? 0 : 1, albedo, {0.45, 0.5, 0.55, 0.6}, true, n);
-    EXPECT_EQ(loose, n);
-    EXPECT_EQ(strict, n);
-  }
-  std::tie(k_loose, k_strict) = coverage(dim, 2, keeper, {0.5, 0.55, 0.6}, false, n);
-  EXPECT_GE(k_loose, n * 8 / 10);
-  std::tie(l_loose, l_strict) = coverage(dim, 4, line, {0.45, 0.5}, false, n);
-  EXPECT_GE(l_loose, n / 2);
+  expect_covered(dim, 0, ball, kDim, any_face, "dim ball");
+  expect_covered(dim, 1, goal, kDim, any_face, "dim goal");
+  expect_covered(dim, 2, keeper, kDim, any_face, "dim keeper");
+  expect_covered(dim, 3, field, kDim, {kGroundF}, "dim field");
+  expect_covered(dim, 4, line, kDim, {kGroundF}, "dim line");
+  // The unlit background and the kicker's grey links belong to no class.
+  const cv::Vec3b sky(140, 153, 166);
+  EXPECT_EQ(normal.classify(sky[0], sky[1], sky[2]), 0u);
+  EXPECT_EQ(dim.classify(sky[0], sky[1], sky[2]), 0u);
+  for (const double* grey : {body, feet})
+    for (double f : any_face) {
+      for (const Profile& p : {kUniform, kBright, kSpot}) {
+        const cv::Vec3b c = lit(grey, p.ambient, p.diffuse, f, 1.0);
+        EXPECT_EQ(normal.classify(c[0], c[1], c[2]) & 0xFFFFu, 0u) << "strict bit on a grey link";
+      }
+      const cv::Vec3b c = lit(grey, kDim.ambient, kDim.diffuse, f, 1.0);
+      EXPECT_EQ(dim.classify(c[0], c[1], c[2]), 0u) << "grey link classified in dim light";
+    }
 }
 
 }  // namespace

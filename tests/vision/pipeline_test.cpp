@@ -1,6 +1,7 @@
 // The whole pipeline on synthetic images: a tiny ray caster shades boxes, a sphere and the
-// ground with the renderer's lighting formula (albedo * (0.45 + 0.55 max(0, n.l))), so
-// the percepts can be checked against the scene that made them.
+// ground with the renderer's albedos (sim/scene_draw.hpp) and uniform lighting formula
+// (albedo * (0.45 + 0.55 max(0, n.l)), sun toward (-0.4, 0.3, 1)), so the percepts can be
+// checked against the scene that made them. Real rendered frames: rendered_frames_test.cpp.
 #include "vision/pipeline.hpp"
 
 #include <gtest/gtest.h>
@@ -11,8 +12,8 @@
 namespace spotkick::vision {
 namespace {
 
-const Eigen::Vector3d kField(0.10, 0.55, 0.15), kBall(1.0, 0.45, 0.05),
-    kGoal(0.95, 0.85, 0.10), kKeeper(0.10, 0.25, 0.85), kSky(0.55, 0.60, 0.65);
+const Eigen::Vector3d kField(0.02, 0.50, 0.06), kBall(1.0, 0.45, 0.05),
+    kGoal(0.95, 0.85, 0.10), kKeeper(0.05, 0.20, 0.90), kSky(0.55, 0.60, 0.65);
 
 struct Box { Eigen::Vector3d lo, hi, albedo; };
 struct Sphere { Eigen::Vector3d c; double r; Eigen::Vector3d albedo; };
@@ -59,7 +60,7 @@ std::optional<std::pair<double, Eigen::Vector3d>> hit_box(const Box& b, const Ei
 
 // Renders SCENE through CAM with one sample per pixel centre, 8-bit RGB.
 cv::Mat render(const Scene& scene, const CameraModel& cam, double light_scale = 1.0) {
-  const Eigen::Vector3d to_sun = Eigen::Vector3d(0.3, 0.2, 1.0).normalized();
+  const Eigen::Vector3d to_sun = Eigen::Vector3d(-0.4, 0.3, 1.0).normalized();
   cv::Mat img(cam.intrinsics.height, cam.intrinsics.width, CV_8UC3);
   const Eigen::Vector3d o = cam.parent_from_camera.translation();
   for (int v = 0; v < img.rows; ++v)
