@@ -1,13 +1,196 @@
+// `spotkick vision IMAGE`: the vision core on one image. Prints every region (kept or not)
+// in class order, then raster order; with a camera, the percepts too.
+//
+// Colours: --colors FILE, else the scenario's colour file (--scenario), else
+// assets/colors/default.yaml found from the executable (<prefix>/bin/spotkick or
+// build/<preset>/app/spotkick, two levels up: ../../assets or ../../../assets).
+//
+// Camera file (--camera): a JSON object like `spotkick render --json`'s "camera":
+//   {"width": 320, "height": 240, "fx": 277.1, "fy": 277.1, "cx": 159.5, "cy": 119.5,
+//    "world_from_camera": [16 numbers, row-major 4x4, OpenCV camera axes]}
+// Percepts are then in the frame the pose is given in (the field frame for render's output;
+// give a robot-frame pose to get robot-frame percepts). The whole render output (with
+// "camera" as a key) is accepted too. --scenario instead takes the head camera of the
+// scenario's kicker at its start posture, in the robot frame.
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "common/error.hpp"
+#include "common/rng.hpp"
+#include "robot/gait_player.hpp"
+#include "robot/kinematics.hpp"
+#include "sim/episode.hpp"
+#include "sim/scenario.hpp"
+#include "vision/pipeline.hpp"
 
 namespace spotkick::app {
 
-// Placeholder until the vision command lands (issue 3).
+namespace {
+
+using nlohmann::ordered_json;
+
+// assets/colors/default.yaml next to the executable's install or build tree.
+std::string default_colors() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    for (const char* up : {"../share/spotkick/assets", "../../assets", "../../../assets"}) {
+      const std::filesystem::path p = exe.parent_path() / up / "colors/default.yaml";
+      if (std::filesystem::exists(p)) return p.lexically_normal().string();
+    }
+  throw InputError("vision: no --colors given and assets/colors/default.yaml not found "
+                   "near the executable");
+}
+
+// A camera file (see the file comment); errors name the file and the key.
+vision::CameraModel read_camera(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read camera file");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not JSON: " + e.what());
+  }
+  if (j.contains("camera")) j = j["camera"];
+  vision::CameraModel cam;
+  const auto number = [&](const char* key) {
+    if (!j.contains(key) || !j[key].is_number())
+      throw_input_error(path, 0, key, "missing or not a number");
+    return j[key].get<double>();
+  };
+  cam.intrinsics.width = static_cast<int>(number("width"));
+  cam.intrinsics.height = static_cast<int>(number("height"));
+  cam.intrinsics.fx = number("fx");
+  cam.intrinsics.fy = number("fy");
+  cam.intrinsics.cx = number("cx");
+  cam.intrinsics.cy = number("cy");
+  const nlohmann::json& m = j.contains("world_from_camera") ? j["world_from_camera"] : nlohmann::json();
+  if (!m.is_array() || m.size() != 16)
+    throw_input_error(path, 0, "world_from_camera", "expected 16 numbers (row-major 4x4)");
+  Eigen::Matrix4d pose;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      if (!m[4 * r + c].is_number()) throw_input_error(path, 0, "world_from_camera", "not a number");
+      pose(r, c) = m[4 * r + c].get<double>();
+    }
+  cam.parent_from_camera.matrix() = pose;
+  return cam;
+}
+
+// The head camera of SCENARIO's kicker at its start posture, in the robot frame.
+vision::CameraModel scenario_camera(const sim::Scenario& s) {
+  const robot::RobotModel kicker = robot::RobotModel::load(s.kicker.urdf);
+  const robot::GaitPlayer gait(kicker, s.kicker.gait, s.kicker.start, Rng::split(1, "gait_slip"));
+  const std::vector<Eigen::Isometry3d> links =
+      robot::forward_kinematics(kicker, gait.joint_angles(), gait.robot_from_root());
+  vision::CameraModel cam;
+  cam.intrinsics = vision::CameraIntrinsics::from_hfov(s.camera.width, s.camera.height, s.camera.hfov_rad);
+  cam.parent_from_camera = sim::optical_from_link_pose(links[kicker.link_index("camera")]);
+  return cam;
+}
+
+ordered_json xy(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
+
+ordered_json percepts_json(const vision::Percepts& p) {
+  using vision::SeenStatus;
+  const auto seen = [](SeenStatus s) { return s == SeenStatus::seen; };
+  ordered_json ball = {{"seen", seen(p.ball.status)}};
+  if (seen(p.ball.status)) {
+    ball["position_m"] = xy(p.ball.position_m);
+    ball["image_center_px"] = xy(p.ball.image_center_px);
+    ball["image_radius_px"] = p.ball.image_radius_px;
+    ball["confidence"] = p.ball.confidence;
+  }
+  ordered_json goal = ordered_json::object();
+  if (seen(p.goal.left_post)) goal["left_post_m"] = xy(p.goal.left_post_m);
+  if (seen(p.goal.right_post)) goal["right_post_m"] = xy(p.goal.right_post_m);
+  if (seen(p.goal.unknown_post)) goal["unknown_post_m"] = xy(p.goal.unknown_post_m);
+  ordered_json keeper = {{"seen", seen(p.keeper.status)}};
+  if (seen(p.keeper.status)) {
+    keeper["position_m"] = xy(p.keeper.position_m);
+    keeper["half_width_m"] = p.keeper.half_width_m;
+  }
+  return {{"ball", ball}, {"goal", goal}, {"keeper", keeper}};
+}
+
+// Kept regions: box and class name, in a colour per class.
+void draw_overlay(cv::Mat& bgr, const std::vector<vision::Region>& regions,
+                  const vision::ColorSpec& spec) {
+  for (const vision::Region& r : regions) {
+    if (!r.kept) continue;
+    const int c = r.class_index;
+    const cv::Scalar colour((c * 97) % 256, 255 - (c * 53) % 200, (c * 151 + 80) % 256);
+    cv::rectangle(bgr, cv::Point(r.x0, r.y0), cv::Point(r.x1, r.y1), colour, 1);
+    cv::putText(bgr, spec.classes[c].name, cv::Point(r.x0, std::max(10, r.y0 - 2)),
+                cv::FONT_HERSHEY_PLAIN, 0.8, colour, 1);
+  }
+}
+
+}  // namespace
+
 int cmd_vision(const VisionArgs& args) {
-  throw InputError("vision: not implemented yet (" + args.image + ")");
+  std::optional<sim::Scenario> scenario;
+  if (!args.scenario.empty()) scenario = sim::load_scenario(args.scenario);
+  const std::string colors = !args.colors.empty() ? args.colors
+                             : scenario           ? scenario->colors_file
+                                                  : default_colors();
+  vision::SceneGeometry geometry;
+  if (scenario) geometry.ball_radius_m = scenario->ball.radius_m;
+  const vision::Pipeline pipeline(vision::load_color_spec(colors), geometry);
+
+  if (!std::filesystem::is_regular_file(args.image))
+    throw InputError(args.image + ": no such image file");
+  cv::Mat bgr = cv::imread(args.image, cv::IMREAD_COLOR);
+  if (bgr.empty()) throw InputError(args.image + ": cannot read image");
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+
+  std::optional<vision::CameraModel> camera;
+  if (!args.camera.empty()) camera = read_camera(args.camera);
+  else if (scenario) camera = scenario_camera(*scenario);
+  if (camera && (camera->intrinsics.width != rgb.cols || camera->intrinsics.height != rgb.rows))
+    throw InputError(args.image + ": image is " + std::to_string(rgb.cols) + "x" +
+                     std::to_string(rgb.rows) + " but the camera is " +
+                     std::to_string(camera->intrinsics.width) + "x" +
+                     std::to_string(camera->intrinsics.height));
+
+  const vision::VisionResult result =
+      pipeline.process(rgb, camera ? *camera : vision::CameraModel{}, 0.0);
+  const vision::ColorSpec& spec = pipeline.spec();
+
+  if (!args.overlay_png.empty()) {
+    draw_overlay(bgr, result.regions, spec);
+    if (!cv::imwrite(args.overlay_png, bgr)) throw InputError(args.overlay_png + ": cannot write PNG");
+  }
+
+  if (args.json) {
+    ordered_json regions = ordered_json::array();
+    for (const vision::Region& r : result.regions)
+      regions.push_back({{"class", spec.classes[r.class_index].name},
+                         {"n_loose", r.n_loose},
+                         {"n_strict", r.n_strict},
+                         {"lambda", r.lambda},
+                         {"kept", r.kept},
+                         {"bbox", {r.x0, r.y0, r.x1, r.y1}},
+                         {"centroid", {r.cx, r.cy}}});
+    ordered_json out = {{"width", rgb.cols}, {"height", rgb.rows}, {"regions", regions}};
+    if (camera) out["percepts"] = percepts_json(result.percepts);
+    std::cout << out.dump() << std::endl;
+  } else {
+    int kept = 0;
+    for (const vision::Region& r : result.regions) kept += r.kept;
+    std::cerr << args.image << ": " << rgb.cols << "x" << rgb.rows << ", "
+              << result.regions.size() << " regions, " << kept << " kept\n";
+  }
+  return 0;
 }
 
 }  // namespace spotkick::app

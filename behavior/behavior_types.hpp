@@ -17,6 +17,7 @@ enum class RefereeSignal { none, goal, no_goal };
 struct FieldInfo {
   double goal_line_x_m = 4.5;      ///< x of the attacked goal line
   double goal_half_width_m = 1.3;  ///< inner half width between the posts
+  double post_radius_m = 0.05;
   double ball_radius_m = 0.07;
 };
 
@@ -33,7 +34,7 @@ struct BehaviorParams {
   double kick_tol_yaw_rad = 0.08;
   double approach_standoff_m = 0.30;  ///< q1/q2 stop this far behind the ball
   double ball_clearance_m = 0.25;     ///< keep the body this far from the ball while circling
-  double look_goal_s = 1.0;           ///< q2 looks at the goal this long
+  double look_goal_s = 1.8;           ///< q2 looks at the left post, right post and keeper this long
   double scan_turn_after_s = 4.0;     ///< q0 turns after scanning this long
   double kick_strength = 1.0;         ///< 0.3..1
 };

@@ -37,6 +37,9 @@ PenaltyBehavior::PenaltyBehavior(const Automaton& automaton, FieldInfo field,
       throw InputError("behaviour table: state '" + s.id + "' has no option (known: q0..q5)");
   }
   belief_.target = {field.goal_line_x_m, 0.0};
+  const double post_y = field.goal_half_width_m + field.post_radius_m;
+  belief_.left_post = {field.goal_line_x_m, post_y};
+  belief_.right_post = {field.goal_line_x_m, -post_y};
 }
 
 BehaviorOutput PenaltyBehavior::tick(const BehaviorInput& in) {

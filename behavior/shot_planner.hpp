@@ -10,12 +10,12 @@
 namespace spotkick::behavior {
 
 struct ShotPlannerParams {
-  double aim_error_m = 0.10;  ///< margin for the kick's lateral error at the goal line
+  double aim_error_m = 0.15;  ///< margin for the kick's lateral error at the goal line (measured sd ~0.09 m before post sightings)
 };
 
-/// Aim point on the goal line (field frame) given the keeper's centre y and half width
-/// (nullopt: no keeper seen -> goal centre).
-Eigen::Vector2d choose_target(const FieldInfo& field, std::optional<double> keeper_y,
-                              double keeper_half_width_m, const ShotPlannerParams& params = {});
+/// Aim offset along the goal line from its mid point (+ toward the left post), given the
+/// keeper's centre offset and half width on that line (nullopt: no keeper -> 0, the centre).
+double choose_target(const FieldInfo& field, std::optional<double> keeper_y,
+                     double keeper_half_width_m, const ShotPlannerParams& params = {});
 
 }  // namespace spotkick::behavior

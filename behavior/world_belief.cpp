@@ -1,5 +1,6 @@
 #include "behavior/world_belief.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace spotkick::behavior {
@@ -15,7 +16,56 @@ void WorldBelief::update(const BehaviorInput& in, bool head_on_ball) {
   if (in.percepts.keeper.status == vision::SeenStatus::seen) {
     keeper = to_field(in.percepts.keeper.position_m);
     keeper_half_width_m = in.percepts.keeper.half_width_m;
+    keeper_track.push_back({in.time_s, *keeper});
   }
+  if (collect_posts) {
+    const vision::GoalPercept& g = in.percepts.goal;
+    const auto add = [&](int side, const Eigen::Vector2d& robot_frame) {
+      const Eigen::Vector2d p = to_field(robot_frame);
+      const Eigen::Vector2d& believed = side == 0 ? left_post : right_post;
+      if ((p - believed).norm() > 0.6) return;  // not the post we expect: a false sighting
+      post_sum[side] += p;
+      ++post_count[side];
+    };
+    if (g.left_post == vision::SeenStatus::seen) add(0, g.left_post_m);
+    if (g.right_post == vision::SeenStatus::seen) add(1, g.right_post_m);
+    if (g.unknown_post == vision::SeenStatus::seen) {
+      // A lone post is the believed post nearest to it.
+      const Eigen::Vector2d p = to_field(g.unknown_post_m);
+      add((p - left_post).norm() <= (p - right_post).norm() ? 0 : 1, g.unknown_post_m);
+    }
+  }
+  while (!keeper_track.empty() && keeper_track.front().first < in.time_s - keeper_window_s)
+    keeper_track.pop_front();
+}
+
+void WorldBelief::adopt_seen_posts() {
+  const bool l = post_count[0] > 0, r = post_count[1] > 0;
+  const Eigen::Vector2d seen_l = l ? Eigen::Vector2d(post_sum[0] / post_count[0]) : left_post;
+  const Eigen::Vector2d seen_r = r ? Eigen::Vector2d(post_sum[1] / post_count[1]) : right_post;
+  if (l && r) {
+    left_post = seen_l;
+    right_post = seen_r;
+  } else if (l || r) {
+    const Eigen::Vector2d shift = l ? Eigen::Vector2d(seen_l - left_post)
+                                    : Eigen::Vector2d(seen_r - right_post);
+    left_post += shift;
+    right_post += shift;
+  }
+  post_sum[0] = post_sum[1] = Eigen::Vector2d::Zero();
+  post_count[0] = post_count[1] = 0;
+}
+
+std::optional<std::pair<double, double>> WorldBelief::keeper_swept() const {
+  if (keeper_track.empty()) return std::nullopt;
+  const Eigen::Vector2d mid = goal_mid(), axis = goal_axis();
+  double lo = 1e9, hi = -1e9;
+  for (const auto& [t, p] : keeper_track) {
+    const double s = (p - mid).dot(axis);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  return std::make_pair(lo - keeper_half_width_m, hi + keeper_half_width_m);
 }
 
 Eigen::Vector2d WorldBelief::to_robot(const Eigen::Vector2d& field) const {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <deque>
 #include <optional>
 
 #include "behavior/behavior_types.hpp"
@@ -14,8 +15,23 @@ struct WorldBelief {
   robot::Pose2 robot;                        ///< odometry pose
   std::optional<Eigen::Vector2d> ball;       ///< field frame, last seen
   int frames_since_ball = 1 << 20;           ///< control ticks since the ball was seen
-  std::optional<Eigen::Vector2d> keeper;     ///< field frame
+  std::optional<Eigen::Vector2d> keeper;     ///< field frame, last seen
   double keeper_half_width_m = 0.15;
+  /// Keeper sightings (time, field y) of the last keeper_window_s: a moving keeper is
+  /// planned around by the whole interval it swept, since its position when the ball
+  /// arrives is seconds away from any sighting.
+  std::deque<std::pair<double, Eigen::Vector2d>> keeper_track;
+  double keeper_window_s = 6.0;
+  /// The interval the keeper's body covered in the window, as offsets along the goal line
+  /// from the goal's mid point toward the left post (nullopt: never seen).
+  std::optional<std::pair<double, double>> keeper_swept() const;
+  /// Goal posts (post centre at the goal line) in the odometry frame: where the field says
+  /// until q2 sees them, then where vision saw them, so the aim survives odometry drift.
+  Eigen::Vector2d left_post = Eigen::Vector2d(4.5, 1.35);
+  Eigen::Vector2d right_post = Eigen::Vector2d(4.5, -1.35);
+  Eigen::Vector2d post_sum[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  ///< L, R
+  int post_count[2] = {0, 0};
+  bool collect_posts = false;  ///< q2 is looking at the goal: accumulate post sightings
   Eigen::Vector2d target = Eigen::Vector2d(4.5, 0.0);  ///< chosen aim point
   bool target_chosen = false;  ///< q2 has looked at the goal and chosen the target
   robot::Foot foot = robot::Foot::right;                ///< chosen kicking foot
@@ -23,6 +39,12 @@ struct WorldBelief {
   /// Folds one tick's input into the belief. A frame without the ball counts toward
   /// "lost" only when HEAD_ON_BALL (the head was pointed at the believed ball).
   void update(const BehaviorInput& in, bool head_on_ball);
+  /// Mid point of the goal and unit vector from the right to the left post.
+  Eigen::Vector2d goal_mid() const { return 0.5 * (left_post + right_post); }
+  Eigen::Vector2d goal_axis() const { return (left_post - right_post).normalized(); }
+  /// Replaces the believed posts by the average of the sightings collected (either post
+  /// alone corrects the goal's position; both also its direction).
+  void adopt_seen_posts();
   /// A field-frame point in the robot frame.
   Eigen::Vector2d to_robot(const Eigen::Vector2d& field) const;
   /// A robot-frame point in the field frame.

@@ -1,13 +1,14 @@
 // Vision core timings, one thread, with their baselines in the same run:
 //   exact   = ColorTable::classify_image + seed_fill (the paper's path, bit-exact),
-//   opencv  = cvtColor RGB->HSV + inRange per class + connectedComponentsWithStats per class,
-//   cube    = ColorCube::classify_image + seed_fill (fast path, same output as exact),
-//   memcpy  = copying the frame (memory bandwidth floor).
-// Frames: tests/vision/testdata/*.png when present, else a synthetic field scene.
+//   cube    = seed_fill_fast: ColorCube straight into run-length rows (Pipeline::process),
+//   opencv  = cvtColor BGR->HSV + inRange per class + connectedComponentsWithStats per class,
+//   memcpy  = copying the frame (memory bandwidth floor),
+//   cube build = compiling the 16 MiB ColorCube (once per Pipeline).
+// Frames: tests/vision/testdata/uniform_d1.0_b0_{640,320}.png (rendered by `spotkick
+// render`, 5 classes of assets/colors/default.yaml).
 #include <benchmark/benchmark.h>
 
 #include <cstring>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <opencv2/core/utility.hpp>
@@ -22,47 +23,24 @@ namespace {
 
 using namespace spotkick::vision;
 
-// Lit albedo (renderer formula at full diffuse on the ground) as an RGB scalar.
-cv::Scalar lit(double r, double g, double b, double shade = 0.967) {
-  return cv::Scalar(255 * r * shade, 255 * g * shade, 255 * b * shade);
-}
-
-// A plausible 640x480 head-camera frame: sky, field, lines, ball, goal, keeper.
-cv::Mat synthetic_frame() {
-  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(140, 153, 166));
-  cv::rectangle(img, cv::Point(0, 150), cv::Point(639, 479), lit(0.10, 0.55, 0.15), -1);
-  cv::line(img, cv::Point(0, 250), cv::Point(639, 235), lit(0.95, 0.95, 0.95), 6);
-  cv::line(img, cv::Point(120, 479), cv::Point(260, 250), lit(0.95, 0.95, 0.95), 5);
-  cv::circle(img, cv::Point(330, 380), 40, lit(0.95, 0.95, 0.95), 4);
-  cv::rectangle(img, cv::Point(150, 60), cv::Point(160, 200), lit(0.95, 0.85, 0.10, 0.6), -1);
-  cv::rectangle(img, cv::Point(480, 60), cv::Point(490, 200), lit(0.95, 0.85, 0.10, 0.6), -1);
-  cv::rectangle(img, cv::Point(150, 60), cv::Point(490, 70), lit(0.95, 0.85, 0.10), -1);
-  cv::rectangle(img, cv::Point(360, 130), cv::Point(400, 205), lit(0.10, 0.25, 0.85, 0.6), -1);
-  cv::circle(img, cv::Point(300, 330), 22, lit(1.0, 0.45, 0.05), -1, cv::LINE_AA);
-  cv::circle(img, cv::Point(306, 336), 12, lit(1.0, 0.45, 0.05, 0.5), -1, cv::LINE_AA);
-  cv::Mat noise(img.size(), CV_8UC3);
-  cv::randn(noise, cv::Scalar::all(0), cv::Scalar::all(3));
-  cv::add(img, noise, img);  // saturating; a little sensor-like texture
-  return img;
-}
-
-// The frames to time, keyed by width: the first PNG of testdata (RGB) or the synthetic one.
-const cv::Mat& frame(int width) {
-  static std::map<int, cv::Mat> frames;
-  if (frames.empty()) {
-    cv::Mat big;
-    const std::filesystem::path dir = std::filesystem::path(SPOTKICK_SOURCE_DIR) / "tests/vision/testdata";
-    if (std::filesystem::is_directory(dir))
-      for (const auto& e : std::filesystem::directory_iterator(dir))
-        if (e.path().extension() == ".png" && big.empty()) {
-          cv::Mat bgr = cv::imread(e.path().string(), cv::IMREAD_COLOR);
-          if (!bgr.empty()) cv::cvtColor(bgr, big, cv::COLOR_BGR2RGB);
-        }
-    if (big.empty()) big = synthetic_frame();
-    cv::resize(big, frames[640], cv::Size(640, 480), 0, 0, cv::INTER_AREA);
-    cv::resize(big, frames[320], cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+// The rendered frame of WIDTH (640 or 320) as loaded (BGR) and as the pipeline gets it (RGB).
+struct Frame {
+  cv::Mat bgr, rgb;
+};
+const Frame& frame(int width) {
+  static std::map<int, Frame> frames;
+  Frame& f = frames[width];
+  if (f.bgr.empty()) {
+    const std::string path = std::string(SPOTKICK_SOURCE_DIR) +
+                             "/tests/vision/testdata/uniform_d1.0_b0_" + std::to_string(width) + ".png";
+    f.bgr = cv::imread(path, cv::IMREAD_COLOR);
+    if (f.bgr.empty()) {
+      std::cerr << "bench_vision: cannot read " << path << "\n";
+      std::exit(2);
+    }
+    cv::cvtColor(f.bgr, f.rgb, cv::COLOR_BGR2RGB);
   }
-  return frames.at(width);
+  return f;
 }
 
 const ColorSpec& spec() {
@@ -71,8 +49,13 @@ const ColorSpec& spec() {
   return s;
 }
 
+const ColorCube& cube() {
+  static const ColorCube c{ColorTable(spec())};  // built once, outside the timing
+  return c;
+}
+
 void BM_Exact(benchmark::State& state) {
-  const cv::Mat& rgb = frame(static_cast<int>(state.range(0)));
+  const cv::Mat& rgb = frame(static_cast<int>(state.range(0))).rgb;
   const ColorTable table(spec());
   cv::Mat masks;
   for (auto _ : state) {
@@ -83,25 +66,31 @@ void BM_Exact(benchmark::State& state) {
 }
 
 void BM_Cube(benchmark::State& state) {
-  const cv::Mat& rgb = frame(static_cast<int>(state.range(0)));
-  static const ColorCube cube{ColorTable(spec())};  // built once, outside the timing
-  cv::Mat masks;
+  const cv::Mat& rgb = frame(static_cast<int>(state.range(0))).rgb;
+  const ColorCube& c = cube();
   for (auto _ : state) {
-    cube.classify_image(rgb, masks);
-    std::vector<Region> regions = seed_fill(masks, spec());
+    std::vector<Region> regions = seed_fill_fast(rgb, c, spec());
     benchmark::DoNotOptimize(regions.data());
+  }
+}
+
+void BM_CubeBuild(benchmark::State& state) {
+  const ColorTable table(spec());
+  for (auto _ : state) {
+    const ColorCube c(table);
+    benchmark::DoNotOptimize(c.palette_size());
   }
 }
 
 void BM_OpenCv(benchmark::State& state) {
   cv::setNumThreads(1);
-  const cv::Mat& rgb = frame(static_cast<int>(state.range(0)));
-  // HSV boxes (OpenCV hue 0..180) roughly like the colour file's five loose boxes.
-  const cv::Scalar lo[5] = {{5, 150, 12}, {22, 150, 16}, {105, 120, 12}, {53, 100, 12}, {0, 0, 70}};
-  const cv::Scalar hi[5] = {{22, 255, 255}, {38, 255, 255}, {124, 255, 255}, {72, 255, 255}, {180, 60, 255}};
+  const cv::Mat& bgr = frame(static_cast<int>(state.range(0))).bgr;
+  // HSV boxes (OpenCV hue 0..180, value = max channel) like the colour file's loose boxes.
+  const cv::Scalar lo[5] = {{3, 130, 15}, {22, 120, 15}, {107, 120, 12}, {50, 130, 12}, {0, 0, 90}};
+  const cv::Scalar hi[5] = {{21, 255, 255}, {38, 255, 255}, {127, 255, 255}, {73, 255, 255}, {180, 16, 255}};
   cv::Mat hsv, bin, labels, stats, centroids;
   for (auto _ : state) {
-    cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
     int n = 0;
     for (int c = 0; c < 5; ++c) {
       cv::inRange(hsv, lo[c], hi[c], bin);
@@ -112,7 +101,7 @@ void BM_OpenCv(benchmark::State& state) {
 }
 
 void BM_Memcpy(benchmark::State& state) {
-  const cv::Mat& rgb = frame(static_cast<int>(state.range(0)));
+  const cv::Mat& rgb = frame(static_cast<int>(state.range(0))).rgb;
   cv::Mat copy(rgb.size(), rgb.type());
   const size_t bytes = rgb.total() * rgb.elemSize();
   for (auto _ : state) {
@@ -125,6 +114,7 @@ BENCHMARK(BM_Exact)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(tr
 BENCHMARK(BM_Cube)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OpenCv)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Memcpy)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CubeBuild)->Repetitions(3)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
 
 // Console output plus the medians, so main can print the ratios.
 class MedianReporter : public benchmark::ConsoleReporter {
@@ -155,7 +145,8 @@ int main(int argc, char** argv) {
       std::cout << "width " << size << " (medians): exact " << exact << " us, cube " << cube
                 << " us, opencv " << cv << " us, memcpy " << mem << " us; exact/opencv "
                 << exact / cv << ", cube/opencv " << cube / cv << ", exact/memcpy "
-                << exact / mem << ", cube/memcpy " << cube / mem << "\n";
+                << exact / mem << ", cube/memcpy " << cube / mem << "; targets at 640: cube/opencv"
+                << " <= 0.0667, cube/memcpy <= 12, exact/opencv <= 0.333\n";
   }
   return 0;
 }

@@ -101,7 +101,12 @@ void GaitPlayer::start_step() {
   swing_ = other(swing_);
   // Slip: this step's real displacement differs from the commanded one by a seeded factor.
   slip_scale_ = 1.0 + params_.slip_sigma * rng_.normal();
-  slip_yaw_rate_ = params_.slip_yaw_sigma_rad * rng_.normal() / params_.step_period_s;
+  // Yaw slip grows with how hard the step is driven: a step that only brings the feet home
+  // does not slip (else standing still would never settle and a kick could not start).
+  const double effort = std::min(1.0, std::abs(velocity_.x()) / params_.max_vx_mps +
+                                          std::abs(velocity_.y()) / params_.max_vy_mps +
+                                          std::abs(velocity_.z()) / params_.max_omega_radps);
+  slip_yaw_rate_ = effort * params_.slip_yaw_sigma_rad * rng_.normal() / params_.step_period_s;
   swing_from_ = foot_[index_of(swing_)];
   // Land where the nominal stance will be when the step ends, at the current velocity.
   const double t = params_.step_period_s;

@@ -26,6 +26,7 @@ behavior::FieldInfo field_info(const Scenario& s) {
   behavior::FieldInfo f;
   f.goal_line_x_m = s.goal_line_x();
   f.goal_half_width_m = 0.5 * s.goal.width_m;
+  f.post_radius_m = 0.5 * s.goal.post_diameter_m;
   f.ball_radius_m = s.ball.radius_m;
   return f;
 }
@@ -56,12 +57,13 @@ Eigen::Isometry3d optical_from_link_pose(const Eigen::Isometry3d& world_from_cam
 EpisodeModel EpisodeModel::load(const std::string& scenario_path) {
   Scenario scenario = load_scenario(scenario_path);
   robot::RobotModel kicker = robot::RobotModel::load(scenario.kicker.urdf);
+  robot::MotionLibrary motions = robot::MotionLibrary::load(scenario.kicker.motions_dir, kicker);
   behavior::Automaton automaton = behavior::Automaton::load(scenario.behavior_file);
   vision::SceneGeometry geometry;
   geometry.ball_radius_m = scenario.ball.radius_m;
   vision::Pipeline pipeline(vision::load_color_spec(scenario.colors_file), geometry);
-  return EpisodeModel{std::move(scenario), std::move(kicker), std::move(automaton),
-                      std::move(pipeline)};
+  return EpisodeModel{std::move(scenario), std::move(kicker), std::move(motions),
+                      std::move(automaton), std::move(pipeline)};
 }
 
 EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglContext& context,
@@ -73,7 +75,8 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
   result.seed = seed;
 
   Rng noise_rng = Rng::split(seed, "camera_noise");
-  robot::GaitPlayer gait(kicker, s.kicker.gait, s.kicker.start, Rng::split(seed, "gait_slip"));
+  robot::GaitPlayer gait(kicker, s.kicker.gait, s.kicker.start, Rng::split(seed, "gait_slip"),
+                         &model.motions);
   KeeperAgent keeper(s, Rng::split(seed, "keeper"));
   Referee referee(s);
   behavior::PenaltyBehavior behavior(model.automaton, field_info(s));

@@ -15,6 +15,7 @@
 
 #include "behavior/automaton.hpp"
 #include "behavior/behavior_types.hpp"
+#include "robot/motion_library.hpp"
 #include "robot/robot_model.hpp"
 #include "sim/referee.hpp"
 #include "sim/render_egl.hpp"
@@ -27,6 +28,7 @@ namespace spotkick::sim {
 struct EpisodeModel {
   Scenario scenario;
   robot::RobotModel kicker;
+  robot::MotionLibrary motions;  ///< the kicker's keyframe motions, checked against its URDF
   behavior::Automaton automaton;
   vision::Pipeline pipeline;
 

@@ -154,8 +154,10 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   if (!spot_given) s.ball.spot = {s.goal_line_x() - s.field.penalty_mark_m, 0.0};
   s.kicker.start = {s.ball.spot.x() - 1.0, s.ball.spot.y(), 0.0};
   s.kicker.urdf = std::string(SPOTKICK_ASSET_DIR) + "/robot/kicker.urdf";
+  s.kicker.motions_dir = std::string(SPOTKICK_ASSET_DIR) + "/motions";
   section(top, "kicker", [&](YamlMap& m) {
     s.kicker.urdf = resolve(base_dir, m.get_string("urdf", s.kicker.urdf));
+    s.kicker.motions_dir = resolve(base_dir, m.get_string("motions", s.kicker.motions_dir));
     if (std::optional<YamlValue> v = m.maybe("start")) {
       const std::vector<double> p = v->as_doubles(3);
       s.kicker.start = {p[0], p[1], p[2] * kDeg};

@@ -40,6 +40,7 @@ struct BallDef {
 
 struct KickerDef {
   std::string urdf;                 ///< path, resolved against the scenario's folder
+  std::string motions_dir;          ///< keyframe motion files (assets/motions by default)
   robot::Pose2 start{2.0, 0.0, 0.0};
   robot::GaitParams gait;
 };

@@ -1,5 +1,6 @@
 #include "vision/color_cube.hpp"
 
+#include <cstring>
 #include <unordered_map>
 
 #include "common/error.hpp"
@@ -43,24 +44,33 @@ void ColorCube::classify_image(const cv::Mat& rgb, cv::Mat& masks) const {
   }
 }
 
-// Rendered frames are flat-shaded: a pixel equal to its left neighbour reuses its index,
-// and a new segment starts only where the index (hence the mask) changes.
+// Rendered frames are flat-shaded: after a pixel, as long as the next four equal it (one
+// 12-byte compare) they are skipped together; a pixel that differs is looked up in the
+// cube, and a new segment starts only where the index (hence the mask) changes.
 void ColorCube::segment_row(const std::uint8_t* rgb, int width, std::vector<MaskSegment>& segments,
                             std::uint8_t* index_row) const {
   segments.clear();
   std::uint32_t prev_key = 0xFFFFFFFFu;
+  std::uint8_t pattern[12];
   int idx = 0, cur = -1;
-  for (int x = 0; x < width; ++x, rgb += 3) {
-    const std::uint32_t key = (static_cast<std::uint32_t>(rgb[0]) << 16) |
-                              (static_cast<std::uint32_t>(rgb[1]) << 8) | rgb[2];
+  for (int x = 0; x < width;) {
+    const std::uint8_t* p = rgb + 3 * x;
+    const std::uint32_t key = (static_cast<std::uint32_t>(p[0]) << 16) |
+                              (static_cast<std::uint32_t>(p[1]) << 8) | p[2];
     if (key != prev_key) {
       idx = cube_[key];
       prev_key = key;
+      for (int k = 0; k < 12; k += 3) std::memcpy(pattern + k, p, 3);
+      if (idx != cur) {
+        segments.push_back({x, palette_[idx]});
+        cur = idx;
+      }
     }
     if (index_row) index_row[x] = static_cast<std::uint8_t>(idx);
-    if (idx != cur) {
-      segments.push_back({x, palette_[idx]});
-      cur = idx;
+    ++x;
+    while (x + 4 <= width && std::memcmp(rgb + 3 * x, pattern, 12) == 0) {
+      if (index_row) std::memset(index_row + x, idx, 4);
+      x += 4;
     }
   }
 }

@@ -206,16 +206,19 @@ Percepts Pipeline::percepts(const std::vector<Region>& regions, const LooseAt& l
   return p;
 }
 
-// Fast path: cube -> run-length rows -> regions, and a palette-index image for the posts.
+// Fast path: cube -> run-length rows -> regions; the posts look pixels up in the cube again
+// (only inside goal regions, so no per-pixel image is kept).
 VisionResult Pipeline::process(const cv::Mat& rgb, const CameraModel& camera,
                                double time_s) const {
   if (!cube_) return process_exact(rgb, camera, time_s);
   VisionResult out;
-  cv::Mat index;
-  out.regions = seed_fill_fast(rgb, *cube_, spec_, &index);
+  out.regions = seed_fill_fast(rgb, *cube_, spec_);
   const std::uint32_t bit = goal_class_ >= 0 ? loose_bit(goal_class_) : 0u;
-  const std::vector<std::uint32_t>& palette = cube_->palette();
-  const auto loose_at = [&](int x, int y) { return (palette[index.at<std::uint8_t>(y, x)] & bit) != 0; };
+  const ColorCube& cube = *cube_;
+  const auto loose_at = [&](int x, int y) {
+    const cv::Vec3b& p = rgb.at<cv::Vec3b>(y, x);
+    return (cube.classify(p[0], p[1], p[2]) & bit) != 0;
+  };
   out.percepts = percepts(out.regions, loose_at, rgb.size(), camera, time_s);
   return out;
 }

@@ -8,19 +8,37 @@ namespace spotkick::behavior {
 void AdjustDirection::enter(const OptionContext& ctx) {
   Option::enter(ctx);
   ctx.belief.target_chosen = false;
+  ctx.belief.collect_posts = true;
 }
 
 OptionOutput AdjustDirection::tick(OptionContext& ctx) {
   const double now = ctx.in.time_s;
   WorldBelief& b = ctx.belief;
   OptionOutput out;
-  if (child() == "look_goal") {
+  // Each look lasts a third of look_goal_s (the head needs ~0.2 s to get there).
+  const double look_s = ctx.params.look_goal_s / 3.0;
+  if (child() == "look_left_post" || child() == "look_right_post" || child() == "look_keeper") {
     out.looking_at_ball = false;
-    out.head = look_at(b, Eigen::Vector2d(ctx.field.goal_line_x_m, 0.0), 0.1);
-    if (child_time(now) >= ctx.params.look_goal_s) {
-      std::optional<double> keeper_y;
-      if (b.keeper) keeper_y = b.keeper->y();
-      b.target = choose_target(ctx.field, keeper_y, b.keeper_half_width_m);
+    const Eigen::Vector2d at = child() == "look_left_post"    ? b.left_post
+                               : child() == "look_right_post" ? b.right_post
+                                                              : b.goal_mid();
+    out.head = look_at(b, at, 0.0);
+    if (child_time(now) < look_s) return out;
+    if (child() == "look_left_post") {
+      go("look_right_post", now);
+    } else if (child() == "look_right_post") {
+      go("look_keeper", now);
+    } else {
+      b.collect_posts = false;
+      b.adopt_seen_posts();
+      // Plan around the whole interval the keeper swept recently, not its last sighting.
+      std::optional<double> keeper_s;
+      double keeper_half = 0.0;
+      if (const auto swept = b.keeper_swept()) {
+        keeper_s = 0.5 * (swept->first + swept->second);
+        keeper_half = 0.5 * (swept->second - swept->first);
+      }
+      b.target = b.goal_mid() + choose_target(ctx.field, keeper_s, keeper_half) * b.goal_axis();
       b.target_chosen = true;
       go("circle", now);
     }

@@ -1,5 +1,6 @@
-// q2 adjust shoot direction: look at the goal and keeper (look_goal), choose the target with
-// the shot planner, then circle the ball to the stand-off pose on the new target line.
+// q2 adjust shoot direction: look at the left post, the right post and the keeper (the
+// posts' sightings replace where odometry believes the goal is), choose the target with the
+// shot planner, then circle the ball to the stand-off pose on the new target line.
 #pragma once
 
 #include "behavior/option.hpp"
@@ -8,7 +9,7 @@ namespace spotkick::behavior {
 
 class AdjustDirection : public Option {
  public:
-  AdjustDirection() : Option("look_goal") {}
+  AdjustDirection() : Option("look_left_post") {}
   void enter(const OptionContext& ctx) override;
   OptionOutput tick(OptionContext& ctx) override;
 };

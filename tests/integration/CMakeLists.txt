@@ -10,3 +10,9 @@ target_include_directories(integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(integration_tests PRIVATE SPOTKICK_BIN="$<TARGET_FILE:spotkick>")
 add_dependencies(integration_tests spotkick)
 gtest_discover_tests(integration_tests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 30)
+
+# The statistics gate over the shipped scenarios (bounds in assets/expectations.yaml).
+add_test(NAME stats_gate
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/stats_gate.sh $<TARGET_FILE:spotkick>
+                 50 ${CMAKE_BINARY_DIR}/stats-gate)
+set_tests_properties(stats_gate PROPERTIES LABELS stats TIMEOUT 2400 RUN_SERIAL TRUE)

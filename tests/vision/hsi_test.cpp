@@ -125,5 +125,19 @@ TEST(IsChromatic, Formula2IsAStrictInequality) {
   EXPECT_FALSE(is_chromatic(q, 0.5));
 }
 
+// The table-driven quantiser is the reference function itself, on every colour.
+TEST(HsiLut, EqualsQuantizeHsiOnEveryColour) {
+  const HsiLut& lut = HsiLut::instance();
+  EXPECT_EQ(&lut, &HsiLut::instance());  // one shared instance
+  long bad = 0;
+  for (int r = 0; r < 256; ++r)
+    for (int g = 0; g < 256; ++g)
+      for (int b = 0; b < 256; ++b) {
+        const Hsi8 want = quantize_hsi(r, g, b), got = lut.quantize(r, g, b);
+        bad += want.h != got.h || want.s != got.s || want.i != got.i;
+      }
+  EXPECT_EQ(bad, 0);
+}
+
 }  // namespace
 }  // namespace spotkick::vision
