@@ -64,8 +64,10 @@ TEST(Batch, ResumesAfterSigkillWithEveryEpisodeExactlyOnce) {
   const std::string dir = fresh_dir("kill");
   const std::string cmd = std::string(SPOTKICK_BIN) + " batch " + kScenario +
                           " --episodes 6 --jobs 2 --seed 9 --out " + dir;
-  // Kill it hard part-way (episodes take ~1-3 s each).
-  std::system(("timeout -s KILL 4 " + cmd + " >/dev/null 2>&1").c_str());
+  // Kill it hard as soon as the first episode line is out.
+  std::system(("mkdir -p " + dir + "; (" + cmd + " >/dev/null 2>&1 & pid=$!; while [ ! -s " + dir +
+               "/episodes.jsonl ]; do sleep 0.02; done; kill -9 $pid; wait $pid) 2>/dev/null")
+                  .c_str());
   const size_t before = canonical({dir + "/episodes.jsonl"}).size();
   EXPECT_LT(before, 6u);
   const CliResult r = run_cli("batch " + kScenario + " --episodes 6 --jobs 2 --seed 9 --out " + dir);
