@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bin="$1"
-episodes="${2:-${SPOTKICK_STATS_EPISODES:-50}}"
+episodes="${2:-${SPOTKICK_STATS_EPISODES:-100}}"
 out="${3:-build/stats-gate}"
 jobs="${SPOTKICK_JOBS:-$(nproc)}"
 scenarios=(assets/scenarios/*.yaml)

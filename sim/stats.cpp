@@ -54,7 +54,9 @@ Interval wilson_interval(long long k, long long n) {
   const double denom = 1.0 + z2 / n;
   const double centre = (p + z2 / (2.0 * n)) / denom;
   const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / denom;
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 (k = n) the bound is exactly 0 (1); rounding must not make it 1e-17 off, or a
+  // "max: 0" gate would fail on a clean run.
+  return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 std::vector<ScenarioStats> summarize(const std::vector<EpisodeRecord>& records) {
@@ -165,9 +167,8 @@ std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& st
         continue;
       }
       if ((lo && *value < *lo) || (hi && *value > *hi)) {
-        std::snprintf(buf, sizeof buf, "%s = %.3f outside [%s, %s]", where.c_str(), *value,
-                      lo ? std::to_string(*lo).c_str() : "-inf",
-                      hi ? std::to_string(*hi).c_str() : "inf");
+        std::snprintf(buf, sizeof buf, "%s = %g outside [%g, %g]", where.c_str(), *value,
+                      lo.value_or(-INFINITY), hi.value_or(INFINITY));
         failures.push_back(buf);
       }
     }

@@ -17,6 +17,10 @@ TEST(Wilson, MatchesPublishedValuesAndItsDefiningEquation) {
   const Interval b = wilson_interval(0, 10);
   EXPECT_DOUBLE_EQ(b.lo, 0.0);
   EXPECT_NEAR(b.hi, 0.2775, 1e-4);
+  for (long long n = 1; n <= 1000; ++n) {
+    EXPECT_EQ(wilson_interval(0, n).lo, 0.0) << n;
+    EXPECT_EQ(wilson_interval(n, n).hi, 1.0) << n;
+  }
   // The endpoints solve |p_hat - p| = z sqrt(p (1 - p) / n).
   const double z = 1.959963984540054;
   for (long long n : {7LL, 50LL, 333LL})
