@@ -7,6 +7,8 @@ add_executable(spotkick
   cmd_run.cpp
   cmd_stats.cpp
   cmd_vision.cpp
+  overlay.cpp
+  recorder.cpp
   main.cpp
 )
-target_link_libraries(spotkick PRIVATE spotkick::sim CLI11::CLI11 opencv_imgcodecs opencv_imgproc)
+target_link_libraries(spotkick PRIVATE spotkick::sim CLI11::CLI11 opencv_imgcodecs opencv_imgproc opencv_videoio)

@@ -1,9 +1,8 @@
-#include <sys/stat.h>
-
 #include <fstream>
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/recorder.hpp"
 #include "common/error.hpp"
 #include "sim/episode.hpp"
 #include "sim/result_json.hpp"
@@ -14,16 +13,15 @@ int cmd_run(const RunArgs& args) {
   const sim::EpisodeModel model = sim::EpisodeModel::load(args.scenario);
   std::unique_ptr<sim::EglContext> context = sim::EglContext::create();
   sim::EpisodeOptions options;
-  options.keep_trace = !args.record_dir.empty();
-  const sim::EpisodeResult result = sim::run_episode(model, args.seed, *context, options);
-
+  std::unique_ptr<Recorder> recorder;
   if (!args.record_dir.empty()) {
-    mkdir(args.record_dir.c_str(), 0755);
-    const std::string path = args.record_dir + "/trace.jsonl";
-    std::ofstream out(path);
-    if (!out) throw InputError(path + ": cannot write");
-    for (const behavior::TraceEntry& e : result.trace) out << sim::trace_to_json(e).dump() << "\n";
+    recorder = std::make_unique<Recorder>(args.record_dir, model.scenario.camera.rate_hz,
+                                          model.pipeline.spec());
+    options.overview_width = Recorder::kOverviewWidth;
+    options.overview_height = Recorder::kOverviewHeight;
+    options.on_frame = [&](const sim::FrameInfo& f) { recorder->add(f); };
   }
+  const sim::EpisodeResult result = sim::run_episode(model, args.seed, *context, options);
   nlohmann::ordered_json j = sim::result_to_json(result);
   if (args.profile) {
     j["profile_s"] = {{"render", result.profile.render_s},

@@ -22,6 +22,7 @@
 #include <optional>
 
 #include "app/commands.hpp"
+#include "app/overlay.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
 #include "robot/gait_player.hpp"
@@ -121,19 +122,6 @@ ordered_json percepts_json(const vision::Percepts& p) {
   return {{"ball", ball}, {"goal", goal}, {"keeper", keeper}};
 }
 
-// Kept regions: box and class name, in a colour per class.
-void draw_overlay(cv::Mat& bgr, const std::vector<vision::Region>& regions,
-                  const vision::ColorSpec& spec) {
-  for (const vision::Region& r : regions) {
-    if (!r.kept) continue;
-    const int c = r.class_index;
-    const cv::Scalar colour((c * 97) % 256, 255 - (c * 53) % 200, (c * 151 + 80) % 256);
-    cv::rectangle(bgr, cv::Point(r.x0, r.y0), cv::Point(r.x1, r.y1), colour, 1);
-    cv::putText(bgr, spec.classes[c].name, cv::Point(r.x0, std::max(10, r.y0 - 2)),
-                cv::FONT_HERSHEY_PLAIN, 0.8, colour, 1);
-  }
-}
-
 }  // namespace
 
 int cmd_vision(const VisionArgs& args) {
@@ -167,7 +155,7 @@ int cmd_vision(const VisionArgs& args) {
   const vision::ColorSpec& spec = pipeline.spec();
 
   if (!args.overlay_png.empty()) {
-    draw_overlay(bgr, result.regions, spec);
+    draw_regions(bgr, result.regions, spec);
     if (!cv::imwrite(args.overlay_png, bgr)) throw InputError(args.overlay_png + ": cannot write PNG");
   }
 

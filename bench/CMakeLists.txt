@@ -6,3 +6,7 @@ target_compile_definitions(bench_vision PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_S
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE spotkick::sim benchmark::benchmark)
 target_compile_definitions(bench_render PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_episode bench_episode.cpp)
+target_link_libraries(bench_episode PRIVATE spotkick::sim benchmark::benchmark)
+target_compile_definitions(bench_episode PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

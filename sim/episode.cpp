@@ -54,6 +54,21 @@ Eigen::Isometry3d optical_from_link_pose(const Eigen::Isometry3d& world_from_cam
   return t;
 }
 
+CameraView overview_camera(const Scenario& s, int width, int height) {
+  const Eigen::Vector3d eye(s.ball.spot.x() - 2.2, s.ball.spot.y() - 2.6, 2.2);
+  const Eigen::Vector3d at(s.goal_line_x() - 0.6, 0.0, 0.2);
+  const Eigen::Vector3d z = (at - eye).normalized();            // optical axis
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // image right
+  const Eigen::Vector3d y = z.cross(x);                         // image down
+  CameraView view;
+  view.intrinsics = vision::CameraIntrinsics::from_hfov(width, height, 60.0 * M_PI / 180.0);
+  view.world_from_camera.linear().col(0) = x;
+  view.world_from_camera.linear().col(1) = y;
+  view.world_from_camera.linear().col(2) = z;
+  view.world_from_camera.translation() = eye;
+  return view;
+}
+
 EpisodeModel EpisodeModel::load(const std::string& scenario_path) {
   Scenario scenario = load_scenario(scenario_path);
   robot::RobotModel kicker = robot::RobotModel::load(scenario.kicker.urdf);
@@ -95,7 +110,13 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
   camera_in_robot.intrinsics = view.intrinsics;
   const int camera_link = kicker.link_index("camera");
   const int head_link = kicker.link_index("head");
-  cv::Mat image;
+  cv::Mat image, overview_image;
+  std::unique_ptr<Renderer> overview;
+  CameraView overview_view;
+  if (options.overview_width > 0) {
+    overview = std::make_unique<Renderer>(context, options.overview_width, options.overview_height);
+    overview_view = overview_camera(s, options.overview_width, options.overview_height);
+  }
 
   const double dt = 1.0 / s.physics_rate_hz;
   const long long max_steps = static_cast<long long>(std::ceil((s.time_limit_s + 1.0) / dt));
@@ -160,6 +181,11 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
         frame.ball_position = dyn.ball_position;
         frame.keeper_position = dyn.keeper_pose.translation();
         frame.image = &image;
+        if (overview) {
+          dyn.skip_link = -1;
+          overview->render(build_draw_list(s, field_items, dyn), overview_view, overview_image);
+          frame.overview = &overview_image;
+        }
         frame.vision = &seen;
         frame.trace = &out.trace;
         options.on_frame(frame);

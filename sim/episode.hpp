@@ -19,6 +19,7 @@
 #include "robot/robot_model.hpp"
 #include "sim/referee.hpp"
 #include "sim/render_egl.hpp"
+#include "sim/render_scene.hpp"
 #include "sim/scenario.hpp"
 #include "vision/pipeline.hpp"
 
@@ -49,6 +50,7 @@ struct FrameInfo {
   Eigen::Vector3d ball_position = Eigen::Vector3d::Zero();  ///< ground truth, field frame
   Eigen::Vector3d keeper_position = Eigen::Vector3d::Zero();  ///< ground truth, field frame
   const cv::Mat* image = nullptr;  ///< RGB head-camera frame
+  const cv::Mat* overview = nullptr;  ///< RGB frame of the fixed overview camera (when asked)
   const vision::VisionResult* vision = nullptr;
   const behavior::TraceEntry* trace = nullptr;
 };
@@ -57,6 +59,8 @@ struct EpisodeOptions {
   bool keep_trace = false;                          ///< fill EpisodeResult::trace
   std::function<void(const FrameInfo&)> on_frame;   ///< called every control tick
   long long max_ticks = -1;                         ///< stop after this many ticks (-1: no limit)
+  int overview_width = 0;   ///< > 0: also render the overview camera at this size per tick
+  int overview_height = 0;
 };
 
 struct EpisodeResult {
@@ -74,6 +78,9 @@ struct EpisodeResult {
 /// Runs one episode on CONTEXT (this thread's EGL context) with SEED.
 EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglContext& context,
                           const EpisodeOptions& options = {});
+
+/// A fixed camera behind and beside the penalty area, looking at the goal mouth.
+CameraView overview_camera(const Scenario& scenario, int width, int height);
 
 /// The head camera's optical frame (OpenCV axes) from the camera link's pose.
 Eigen::Isometry3d optical_from_link_pose(const Eigen::Isometry3d& world_from_camera_link);

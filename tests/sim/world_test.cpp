@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "robot/kinematics.hpp"
 #include "sim/keeper_agent.hpp"
 
@@ -9,7 +13,9 @@ namespace spotkick::sim {
 namespace {
 
 struct Fixture {
-  Scenario scenario = parse_scenario("keeper: {script: static}\n", "t.yaml", ".");
+  explicit Fixture(const std::string& yaml = "keeper: {script: static}\n")
+      : scenario(parse_scenario(yaml, "t.yaml", ".")) {}
+  Scenario scenario;
   robot::RobotModel kicker =
       robot::RobotModel::load(std::string(SPOTKICK_SOURCE_DIR) + "/assets/robot/kicker.urdf");
   std::vector<Eigen::Isometry3d> far_away() const {
@@ -75,6 +81,139 @@ TEST(World, MovingKinematicFootPushesTheBall) {
   }
   (void)foot;
   EXPECT_GT(w.ball().velocity.x(), 1.0);
+}
+
+
+// --- Rolling resistance against the closed form -------------------------------------------
+//
+// What Bullet 3.24 does (btSequentialImpulseConstraintSolver.cpp, btManifoldResult.cpp):
+//  * The contact's rolling coefficient is combined as
+//      mu_r = ball.rolling * ground.friction + ground.rolling * ball.friction
+//    (btManifoldResult::calculateCombinedRollingFriction). The ground has friction 1 and
+//    rolling friction 0, so mu_r = BallDef::rolling_friction (a length, in m).
+//  * convertContact adds, for one point per manifold, three angular-only rows
+//    (addTorsionalFrictionConstraint): about the normal with the spinning coefficient and
+//    about the two tangent axes (btPlaneSpace1 of the normal: y and x for a flat ground)
+//    with mu_r. Each row drives the relative angular velocity about its axis to zero; its
+//    impulse is clamped to +- min(mu_r * P_n, mu_r), where P_n is the contact's normal
+//    impulse of this step (the min() is a cap that only bites for P_n > 1 N s; here
+//    P_n = m g dt ~ 4e-3 N s).
+//  So the rolling friction is a resistance torque of at most tau = mu_r N = mu_r m g about
+//  the axis of rolling, and the ordinary (Coulomb) friction row at the contact keeps the ball
+//  from slipping.
+//
+// Rolling without slip (v = w r) on flat ground, with F the tangential contact force
+// (positive backwards) and I = 2/5 m r^2 (a solid btSphereShape):
+//    m dv/dt = -F
+//    I dw/dt =  F r - mu_r m g
+//  Substituting dw/dt = (dv/dt) / r and eliminating F:
+//    (I / r + m r) dv/dt = -mu_r m g   =>   a = -dv/dt = mu_r g r / (r^2 + I/m)
+//                                          = (5/7) mu_r g / r           (constant)
+//  so the ball stops after d = v0^2 / (2 a) = 7 r v0^2 / (10 mu_r g), in t = v0 / a.
+//  The needed F / N = (5/7) mu_r / r ~ 0.015 is far below the Coulomb limit (0.5), so it
+//  indeed does not slip. With the defaults (r 0.07 m, mu_r 0.0015 m): a = 0.150 m/s^2.
+double closed_form_roll_distance(const Scenario& s, double v0) {
+  constexpr double kGroundFriction = 1.0, kGroundRolling = 0.0, kG = 9.81;  // as world.cpp
+  const double mu_r = s.ball.rolling_friction * kGroundFriction + kGroundRolling * s.ball.friction;
+  const double a = (5.0 / 7.0) * mu_r * kG / s.ball.radius_m;
+  return v0 * v0 / (2.0 * a);
+}
+
+// Rolls the ball without slip along +x at V0 from (x0, 2.0) until it stops; the distance.
+double measured_roll_distance(const Fixture& f, double v0, double* seconds = nullptr) {
+  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
+  const double r = f.scenario.ball.radius_m, x0 = -2.0, dt = 0.002;
+  w.set_ball({x0, 2.0, r}, {v0, 0.0, 0.0}, {0.0, v0 / r, 0.0});
+  int i = 0;
+  for (; i < 60 * 500; ++i) {
+    w.step(dt);
+    if (i > 10 && w.ball().velocity.norm() < 1e-4) break;
+  }
+  if (seconds) *seconds = i * dt;
+  return w.ball().position.x() - x0;
+}
+
+TEST(World, RollDistanceMatchesTheRollingResistanceClosedForm) {
+  Fixture f;
+  for (double v0 : {0.5, 1.0}) {
+    double t = 0.0;
+    const double d = measured_roll_distance(f, v0, &t);
+    const double expected = closed_form_roll_distance(f.scenario, v0);
+    EXPECT_NEAR(d, expected, 0.10 * expected) << "v0 " << v0 << " m/s, stopped after " << t << " s";
+  }
+}
+
+TEST(World, RollDistanceScalesWithTheSquareOfTheSpeed) {
+  Fixture f;
+  const double d1 = measured_roll_distance(f, 0.6), d2 = measured_roll_distance(f, 1.2);
+  EXPECT_NEAR(d2 / d1, 4.0, 0.4);
+}
+
+TEST(World, RollDistanceFollowsTheRollingCoefficient) {
+  Fixture f("keeper: {script: static}\nball: {rolling_friction: 0.006}\n");
+  const double d = measured_roll_distance(f, 1.5);
+  const double expected = closed_form_roll_distance(f.scenario, 1.5);
+  EXPECT_NEAR(d, expected, 0.10 * expected);
+}
+
+// --- Goal frame ---------------------------------------------------------------------------
+
+// Bullet combines restitution as the product (btManifoldResult::calculateCombinedRestitution);
+// posts and crossbar have 0.6 (world.cpp).
+constexpr double kPostRestitution = 0.6;
+
+TEST(World, BallShotAtAPostBouncesBackOffIt) {
+  Fixture f("keeper: {script: none}\n");
+  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
+  const double gx = f.scenario.goal_line_x();
+  const double post_y = 0.5 * f.scenario.goal.width_m + 0.5 * f.scenario.goal.post_diameter_m;
+  const double v_in = 5.0;
+  w.set_ball({gx - 0.6, post_y, 0.3}, {v_in, 0.0, 0.0});  // straight at the post's axis
+  double max_x = -1e9;
+  for (int i = 0; i < 150; ++i) {  // 0.3 s: to the post in 0.1 s, then away
+    w.step(0.002);
+    max_x = std::max(max_x, w.ball().position.x());
+  }
+  const BallState b = w.ball();
+  const double e = f.scenario.ball.restitution * kPostRestitution;
+  EXPECT_LT(b.velocity.x(), -0.1 * v_in);                 // it came back
+  EXPECT_LT(b.velocity.head<2>().norm(), e * v_in + 0.5);  // not faster than e allows
+  EXPECT_LT(max_x, gx - f.scenario.ball.radius_m + 0.01);  // it never got into the post
+  EXPECT_LT(b.position.x(), gx - 0.2);
+}
+
+TEST(World, BallShotIntoTheGoalStopsInTheNet) {
+  Fixture f("keeper: {script: none}\n");
+  const double gx = f.scenario.goal_line_x(), r = f.scenario.ball.radius_m;
+  const double back = gx + f.scenario.goal.depth_m;  // inner face of the back net
+  for (double v : {6.0, 20.0}) {  // 20 m/s: 4 cm a step, CCD territory for a 2 cm net
+    World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
+    w.set_ball({gx - 1.0, 0.5, 0.4}, {v, 0.0, 0.0});
+    double max_x = -1e9;
+    for (int i = 0; i < 2000; ++i) {  // 4 s
+      w.step(0.002);
+      max_x = std::max(max_x, w.ball().position.x());
+    }
+    const BallState b = w.ball();
+    EXPECT_LT(max_x, back) << v << " m/s";                   // never beyond the goal depth
+    EXPECT_LT(max_x + r, back + 0.02) << v << " m/s";        // at most a little into the net
+    EXPECT_GT(b.position.x(), gx + r) << v << " m/s";        // wholly over the line, still
+    EXPECT_LT(b.velocity.norm(), 0.1) << v << " m/s";        // at rest in the net
+  }
+}
+TEST(WorldDiag, Net) {
+  Fixture f("keeper: {script: none}\n");
+  const double gx = f.scenario.goal_line_x();
+  for (double v : {6.0, 20.0}) {
+    World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
+    w.set_ball({gx - 1.0, 0.5, 0.4}, {v, 0.0, 0.0});
+    for (int i = 0; i < 2000; ++i) {
+      w.step(0.002);
+      const BallState b = w.ball();
+      if (b.position.x() > gx - 0.2 && i % 5 == 0 && i < 600)
+        std::printf("v%g i%d x %.3f y %.3f z %.3f  v %.2f %.2f %.2f w %.1f %.1f %.1f\n", v, i, b.position.x(), b.position.y(), b.position.z(), b.velocity.x(), b.velocity.y(), b.velocity.z(), b.angular_velocity.x(), b.angular_velocity.y(), b.angular_velocity.z());
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,68 @@
+// Episode speed: real-time factor of one episode (320x240 head camera at 30 Hz, one
+// thread) with the wall time split by phase, and batch throughput with 1 and 2 jobs. The
+// baselines printed beside them: real time (factor 1) for the episode, the 1-job batch for
+// the 2-job batch.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <string>
+
+#include "sim/batch.hpp"
+#include "sim/episode.hpp"
+
+namespace {
+
+const std::string kScenario = std::string(SPOTKICK_SOURCE_DIR) + "/assets/scenarios/default.yaml";
+
+void BM_Episode(benchmark::State& state) {
+  const spotkick::sim::EpisodeModel model = spotkick::sim::EpisodeModel::load(kScenario);
+  auto context = spotkick::sim::EglContext::create();
+  double sim_s = 0, wall_s = 0;
+  spotkick::sim::PhaseProfile total;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const spotkick::sim::EpisodeResult r = spotkick::sim::run_episode(model, seed++, *context);
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    sim_s += r.sim_time_s;
+    total.render_s += r.profile.render_s;
+    total.vision_s += r.profile.vision_s;
+    total.behavior_s += r.profile.behavior_s;
+    total.physics_s += r.profile.physics_s;
+  }
+  state.counters["real_time_factor"] = sim_s / wall_s;
+  state.counters["baseline_real_time"] = 1.0;
+  state.counters["render_pct"] = 100 * total.render_s / wall_s;
+  state.counters["vision_pct"] = 100 * total.vision_s / wall_s;
+  state.counters["behavior_pct"] = 100 * total.behavior_s / wall_s;
+  state.counters["physics_pct"] = 100 * total.physics_s / wall_s;
+  state.counters["ms_per_tick_render"] = 1000 * total.render_s / (sim_s * 30.0);
+  state.counters["ms_per_tick_vision"] = 1000 * total.vision_s / (sim_s * 30.0);
+}
+BENCHMARK(BM_Episode)->Unit(benchmark::kMillisecond)->Iterations(6);
+
+void BM_Batch(benchmark::State& state) {
+  const int jobs = static_cast<int>(state.range(0));
+  const long long episodes = 8;
+  double wall_s = 0;
+  int run = 0;
+  for (auto _ : state) {
+    spotkick::sim::BatchOptions opt;
+    opt.scenario_files = {kScenario};
+    opt.episodes = episodes;
+    opt.jobs = jobs;
+    opt.out_dir = "/tmp/spotkick_bench_batch_" + std::to_string(jobs) + "_" + std::to_string(run++);
+    std::system(("rm -rf " + opt.out_dir).c_str());
+    const auto t0 = std::chrono::steady_clock::now();
+    spotkick::sim::run_batch(opt);
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::system(("rm -rf " + opt.out_dir).c_str());
+  }
+  state.counters["episodes_per_s"] = episodes * state.iterations() / wall_s;
+}
+BENCHMARK(BM_Batch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

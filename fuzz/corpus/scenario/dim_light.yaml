@@ -1,0 +1,4 @@
+# Dim venue light (half the default) with the colour file measured for it.
+lighting: {profile: dim}
+colors: ../colors/dim.yaml
+keeper: {script: static, y_m: 0.0}

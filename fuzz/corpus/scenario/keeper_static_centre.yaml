@@ -1,0 +1,2 @@
+# The keeper stands still in the middle of the goal.
+keeper: {script: static, y_m: 0.0}

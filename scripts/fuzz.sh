@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz/) with clang in build/fuzz and runs one for a while.
+#
+#   scripts/fuzz.sh TARGET SECONDS [libFuzzer flags...]   one target, e.g. scenario 600
+#   scripts/fuzz.sh all SECONDS                           each target in turn (CI: all 30)
+#   scripts/fuzz.sh list                                  the target names
+#
+# Targets: scenario color_spec motion automaton urdf vision (binaries fuzz_<name>).
+# Seeds come from fuzz/corpus/<name>/ (read only); inputs that add coverage collect in
+# build/fuzz/corpus/<name>/, crashes in build/fuzz/crashes/<name>/. Reproduce a crash with
+#   build/fuzz/fuzz/fuzz_<name> build/fuzz/crashes/<name>/crash-...
+# Exit status: 0 when every target ran its time without a crash, 1 otherwise.
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${SPOTKICK_FUZZ_BUILD_DIR:-$root/build/fuzz}
+# The CMake source to configure (normally the project itself).
+source_dir=${SPOTKICK_FUZZ_SOURCE_DIR:-$root}
+targets=(scenario color_spec motion automaton urdf vision)
+
+usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+[[ $# -ge 1 ]] || usage
+what=$1
+if [[ $what == list ]]; then printf '%s\n' "${targets[@]}"; exit 0; fi
+[[ $# -ge 2 && $2 =~ ^[0-9]+$ ]] || usage
+seconds=$2
+shift 2
+if [[ $what != all ]] && ! printf '%s\n' "${targets[@]}" | grep -qx "$what"; then
+  echo "fuzz.sh: unknown target '$what' (${targets[*]}, all)" >&2
+  exit 2
+fi
+
+command -v clang++ >/dev/null || {
+  echo "fuzz.sh: clang++ not found (Debian: apt-get install clang libclang-rt-14-dev)" >&2
+  exit 2
+}
+
+# Coverage instrumentation and sanitizers for every object, not only the fuzz drivers;
+# -O1 without NDEBUG so SPOTKICK_ASSERT stays armed.
+san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+if [[ ! -f $build/build.ninja ]]; then
+  CC=clang CXX=clang++ cmake -S "$source_dir" -B "$build" -G Ninja \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+    -DCMAKE_CXX_FLAGS="$san" \
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DSPOTKICK_FUZZ=ON -DSPOTKICK_BUILD_BENCH=OFF -DSPOTKICK_BUILD_TESTS=OFF >/dev/null
+fi
+if [[ $what == all ]]; then run=("${targets[@]}"); else run=("$what"); fi
+cmake --build "$build" --target "${run[@]/#/fuzz_}"
+
+bin_dir=$(dirname "$(find "$build" -name fuzz_scenario -type f -perm -u+x | head -1)")
+status=0
+for t in "${run[@]}"; do
+  corpus=$build/corpus/$t
+  crashes=$build/crashes/$t
+  mkdir -p "$corpus" "$crashes"
+  dict=()
+  [[ -f $root/fuzz/$t.dict ]] && dict=(-dict="$root/fuzz/$t.dict")
+  case $t in
+    motion | urdf) max_len=20000 ;;
+    *) max_len=4096 ;;
+  esac
+  echo "== fuzz_$t for ${seconds}s" >&2
+  if ! "$bin_dir/fuzz_$t" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 \
+      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$crashes/" "${dict[@]}" "$@" \
+      "$corpus" "$root/fuzz/corpus/$t"; then
+    echo "fuzz.sh: fuzz_$t FAILED; reproducers in $crashes/" >&2
+    status=1
+  fi
+done
+exit $status

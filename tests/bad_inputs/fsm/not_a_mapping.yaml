@@ -1,0 +1,3 @@
+# bad input case (tests/bad_inputs/cases.txt)
+- q0
+- q1

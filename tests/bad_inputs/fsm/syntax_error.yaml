@@ -1,0 +1,3 @@
+# bad input case (tests/bad_inputs/cases.txt)
+states: [{id: q0, name: find ball}
+letters: []

@@ -1,0 +1,3 @@
+# bad input case (tests/bad_inputs/cases.txt)
+keeper: {script: sway}
+wind_mps: 3
