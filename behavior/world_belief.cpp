@@ -60,10 +60,27 @@ std::optional<std::pair<double, double>> WorldBelief::keeper_swept() const {
   if (keeper_track.empty()) return std::nullopt;
   const Eigen::Vector2d mid = goal_mid(), axis = goal_axis();
   double lo = 1e9, hi = -1e9;
+  // Least-squares slope of the recent sightings (offset along the goal line over time).
+  const double t_last = keeper_track.back().first;
+  double n = 0, st = 0, ss = 0, stt = 0, sts = 0;
   for (const auto& [t, p] : keeper_track) {
     const double s = (p - mid).dot(axis);
     lo = std::min(lo, s);
     hi = std::max(hi, s);
+    if (t < t_last - keeper_velocity_window_s) continue;
+    n += 1;
+    st += t;
+    ss += s;
+    stt += t * t;
+    sts += t * s;
+  }
+  const double denom = n * stt - st * st;
+  if (n >= 3 && denom > 1e-9) {
+    const double velocity = (n * sts - st * ss) / denom;
+    const double s_last = (keeper_track.back().second - mid).dot(axis);
+    const double s_lead = s_last + velocity * keeper_lead_s;
+    lo = std::min(lo, s_lead);
+    hi = std::max(hi, s_lead);
   }
   return std::make_pair(lo - keeper_half_width_m, hi + keeper_half_width_m);
 }

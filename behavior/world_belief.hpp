@@ -22,6 +22,10 @@ struct WorldBelief {
   /// arrives is seconds away from any sighting.
   std::deque<std::pair<double, Eigen::Vector2d>> keeper_track;
   double keeper_window_s = 6.0;
+  /// The interval is also stretched to where the keeper's recent velocity (a line fitted to
+  /// the last keeper_velocity_window_s of sightings) takes it in keeper_lead_s: lead it.
+  double keeper_velocity_window_s = 1.0;
+  double keeper_lead_s = 1.5;
   /// The interval the keeper's body covered in the window, as offsets along the goal line
   /// from the goal's mid point toward the left post (nullopt: never seen).
   std::optional<std::pair<double, double>> keeper_swept() const;

@@ -133,7 +133,15 @@ std::vector<double> YamlValue::as_doubles(size_t n) const {
 // ---------------------------------------------------------------- YamlMap
 
 YamlMap::YamlMap(YAML::Node node, std::string file, std::string prefix)
-    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)) {}
+    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)) {
+  // yaml-cpp keeps every entry of a repeated key and node_[key] finds only the first, so
+  // `a: 1` then `a: 2` would silently read 1.
+  std::set<std::string> seen;
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (!seen.insert(it->first.Scalar()).second)
+      throw_input_error(file_, node_line(it->first), full_key(it->first.Scalar()),
+                        "duplicate key (also given above)");
+}
 
 std::string YamlMap::full_key(const std::string& key) const {
   return prefix_.empty() ? key : prefix_ + "." + key;

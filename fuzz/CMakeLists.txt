@@ -9,6 +9,7 @@ endif()
 
 function(spotkick_fuzzer name)
   add_executable(${name} ${name}.cpp)
+  target_compile_features(${name} PRIVATE cxx_std_17)
   target_include_directories(${name} PRIVATE ${spotkick_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SPOTKICK_SOURCE_DIR="${spotkick_SOURCE_DIR}")
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined

@@ -48,7 +48,7 @@ fi
 if [[ $what == all ]]; then run=("${targets[@]}"); else run=("$what"); fi
 cmake --build "$build" --target "${run[@]/#/fuzz_}"
 
-bin_dir=$(dirname "$(find "$build" -name fuzz_scenario -type f -perm -u+x | head -1)")
+bin_dir=$build/fuzz  # add_subdirectory(fuzz): the targets land in build/fuzz/fuzz/
 status=0
 for t in "${run[@]}"; do
   corpus=$build/corpus/$t

@@ -3,6 +3,7 @@ add_library(spotkick_sim
   batch.cpp
   episode.cpp
   keeper_agent.cpp
+  oracle_percepts.cpp
   referee.cpp
   result_json.cpp
   render_egl.cpp

@@ -8,6 +8,7 @@
 #include "robot/gait_player.hpp"
 #include "robot/kinematics.hpp"
 #include "sim/keeper_agent.hpp"
+#include "sim/oracle_percepts.hpp"
 #include "sim/render_gl.hpp"
 #include "sim/scene_draw.hpp"
 #include "sim/world.hpp"
@@ -90,6 +91,12 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
   result.seed = seed;
 
   Rng noise_rng = Rng::split(seed, "camera_noise");
+  Rng oracle_rng = Rng::split(seed, "oracle");
+  OracleParams oracle;
+  oracle.noise_rel = s.perception.oracle_noise_rel;
+  oracle.miss_rate = s.perception.oracle_miss_rate;
+  // Oracle episodes skip rendering unless someone watches the frames.
+  const bool render = !s.perception.oracle || static_cast<bool>(options.on_frame);
   robot::GaitPlayer gait(kicker, s.kicker.gait, s.kicker.start, Rng::split(seed, "gait_slip"),
                          &model.motions);
   KeeperAgent keeper(s, Rng::split(seed, "keeper"));
@@ -140,8 +147,10 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
       dyn.skip_link = head_link;
       dyn.keeper_present = keeper.present();
       dyn.keeper_pose = keeper.pose();
-      renderer.render(build_draw_list(s, field_items, dyn), view, image);
-      if (s.camera.noise_sigma > 0) add_noise(image, s.camera.noise_sigma, noise_rng);
+      if (render) {
+        renderer.render(build_draw_list(s, field_items, dyn), view, image);
+        if (s.camera.noise_sigma > 0) add_noise(image, s.camera.noise_sigma, noise_rng);
+      }
       result.profile.render_s += seconds_since(t0);
 
       // ---- perceive: the camera pose the robot knows (its own kinematics, robot frame)
@@ -149,7 +158,20 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
       const std::vector<Eigen::Isometry3d> own =
           robot::forward_kinematics(kicker, gait.joint_angles(), gait.robot_from_root());
       camera_in_robot.parent_from_camera = optical_from_link_pose(own[camera_link]);
-      const vision::VisionResult seen = model.pipeline.process(image, camera_in_robot, t);
+      vision::VisionResult seen;
+      if (s.perception.oracle) {
+        vision::CameraModel camera_in_world;
+        camera_in_world.intrinsics = view.intrinsics;
+        camera_in_world.parent_from_camera = view.world_from_camera;
+        OracleTruth truth;
+        truth.ball = dyn.ball_position;
+        truth.keeper = dyn.keeper_pose.translation();
+        truth.keeper_present = keeper.present();
+        seen.percepts = oracle_percepts(s, truth, camera_in_world, gait.pose().to_isometry(),
+                                        oracle, oracle_rng, t);
+      } else {
+        seen = model.pipeline.process(image, camera_in_robot, t);
+      }
       result.profile.vision_s += seconds_since(t0);
 
       // ---- decide

@@ -167,6 +167,15 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   section(top, "keeper", [&](YamlMap& m) { read_keeper(m, s.keeper); });
   section(top, "camera", [&](YamlMap& m) { read_camera(m, s.camera); });
   section(top, "lighting", [&](YamlMap& m) { read_lighting(m, s.lighting); });
+  section(top, "perception", [&](YamlMap& m) {
+    if (std::optional<YamlValue> v = m.maybe("source")) {
+      const std::string src = v->as_string();
+      if (src != "vision" && src != "oracle") v->fail("unknown source '" + src + "' (vision, oracle)");
+      s.perception.oracle = src == "oracle";
+    }
+    s.perception.oracle_noise_rel = m.get_double("oracle_noise_rel", s.perception.oracle_noise_rel, 0.0, 1.0);
+    s.perception.oracle_miss_rate = m.get_double("oracle_miss_rate", s.perception.oracle_miss_rate, 0.0, 1.0);
+  });
   section(top, "physics",
           [&](YamlMap& m) { s.physics_rate_hz = m.get_double("rate_hz", 500.0, 60.0, 5000.0); });
   s.time_limit_s = top.get_double("time_limit_s", s.time_limit_s, 1.0, 3600.0);

@@ -71,6 +71,13 @@ struct CameraDef {
   double noise_sigma = 0.0;        ///< Gaussian pixel noise, 8-bit levels
 };
 
+/// Where percepts come from: the rendered camera through vision, or ground truth (oracle).
+struct PerceptionDef {
+  bool oracle = false;
+  double oracle_noise_rel = 0.02;  ///< position std-dev / distance
+  double oracle_miss_rate = 0.0;
+};
+
 struct LightingDef {
   std::string profile = "uniform";  ///< uniform, bright, dim, spot
   double color_temperature_k = 6500.0;
@@ -86,6 +93,7 @@ struct Scenario {
   KeeperDef keeper;
   CameraDef camera;
   LightingDef lighting;
+  PerceptionDef perception;
   double physics_rate_hz = 500.0;
   double time_limit_s = 60.0;
   std::string colors_file;    ///< resolved path

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "robot/kinematics.hpp"
 #include "sim/keeper_agent.hpp"
@@ -119,7 +118,9 @@ double closed_form_roll_distance(const Scenario& s, double v0) {
   return v0 * v0 / (2.0 * a);
 }
 
-// Rolls the ball without slip along +x at V0 from (x0, 2.0) until it stops; the distance.
+// Rolls the ball without slip along +x at V0 from (x0, 2.0) until it stops (horizontal speed
+// under 1 mm/s); the distance. (Once its spin is gone Bullet leaves a creep of ~0.3 mm/s that
+// neither friction row removes; it is far below the referee's 3 cm/s "stopped".)
 double measured_roll_distance(const Fixture& f, double v0, double* seconds = nullptr) {
   World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
   const double r = f.scenario.ball.radius_m, x0 = -2.0, dt = 0.002;
@@ -127,7 +128,7 @@ double measured_roll_distance(const Fixture& f, double v0, double* seconds = nul
   int i = 0;
   for (; i < 60 * 500; ++i) {
     w.step(dt);
-    if (i > 10 && w.ball().velocity.norm() < 1e-4) break;
+    if (i > 10 && w.ball().velocity.head<2>().norm() < 1e-3) break;
   }
   if (seconds) *seconds = i * dt;
   return w.ball().position.x() - x0;
@@ -182,38 +183,47 @@ TEST(World, BallShotAtAPostBouncesBackOffIt) {
   EXPECT_LT(b.position.x(), gx - 0.2);
 }
 
-TEST(World, BallShotIntoTheGoalStopsInTheNet) {
+// Shoots the ball from 1 m before the goal line at (0.5 m, HEIGHT) straight into the goal at
+// SPEED, with no keeper, for 4 s; the furthest centre x and the final state.
+struct NetShot {
+  double max_x = -1e9;
+  BallState end;
+};
+NetShot shoot_into_the_net(double speed, double height) {
   Fixture f("keeper: {script: none}\n");
-  const double gx = f.scenario.goal_line_x(), r = f.scenario.ball.radius_m;
-  const double back = gx + f.scenario.goal.depth_m;  // inner face of the back net
-  for (double v : {6.0, 20.0}) {  // 20 m/s: 4 cm a step, CCD territory for a 2 cm net
-    World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
-    w.set_ball({gx - 1.0, 0.5, 0.4}, {v, 0.0, 0.0});
-    double max_x = -1e9;
-    for (int i = 0; i < 2000; ++i) {  // 4 s
-      w.step(0.002);
-      max_x = std::max(max_x, w.ball().position.x());
-    }
-    const BallState b = w.ball();
-    EXPECT_LT(max_x, back) << v << " m/s";                   // never beyond the goal depth
-    EXPECT_LT(max_x + r, back + 0.02) << v << " m/s";        // at most a little into the net
-    EXPECT_GT(b.position.x(), gx + r) << v << " m/s";        // wholly over the line, still
-    EXPECT_LT(b.velocity.norm(), 0.1) << v << " m/s";        // at rest in the net
+  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
+  w.set_ball({f.scenario.goal_line_x() - 1.0, 0.5, height}, {speed, 0.0, 0.0});
+  NetShot shot;
+  for (int i = 0; i < 2000; ++i) {
+    w.step(0.002);
+    shot.max_x = std::max(shot.max_x, w.ball().position.x());
   }
+  shot.end = w.ball();
+  return shot;
 }
-TEST(WorldDiag, Net) {
-  Fixture f("keeper: {script: none}\n");
-  const double gx = f.scenario.goal_line_x();
-  for (double v : {6.0, 20.0}) {
-    World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
-    w.set_ball({gx - 1.0, 0.5, 0.4}, {v, 0.0, 0.0});
-    for (int i = 0; i < 2000; ++i) {
-      w.step(0.002);
-      const BallState b = w.ball();
-      if (b.position.x() > gx - 0.2 && i % 5 == 0 && i < 600)
-        std::printf("v%g i%d x %.3f y %.3f z %.3f  v %.2f %.2f %.2f w %.1f %.1f %.1f\n", v, i, b.position.x(), b.position.y(), b.position.z(), b.velocity.x(), b.velocity.y(), b.velocity.z(), b.angular_velocity.x(), b.angular_velocity.y(), b.angular_velocity.z());
+
+TEST(World, BallShotIntoTheGoalDoesNotPassTheBackNet) {
+  const Scenario s = parse_scenario("keeper: {script: none}\n", "t.yaml", ".");
+  const double back = s.goal_line_x() + s.goal.depth_m;  // inner face of the back net
+  // Up to 30 m/s (6 cm a step, more than the 2 cm net is thick): CCD must hold the ball.
+  for (double v : {3.0, 6.0, 12.0, 20.0, 30.0})
+    for (double z : {0.1, 0.4, 0.9}) {
+      const NetShot shot = shoot_into_the_net(v, z);
+      EXPECT_LT(shot.max_x, back) << v << " m/s at " << z << " m";  // centre stays inside
+      // The surface goes at most Bullet's allowed CCD penetration (4 cm) into the net.
+      EXPECT_LT(shot.max_x + s.ball.radius_m, back + 0.04) << v << " m/s at " << z << " m";
     }
-  }
+}
+
+TEST(World, BallShotIntoTheGoalComesToRestInTheNet) {
+  const Scenario s = parse_scenario("keeper: {script: none}\n", "t.yaml", ".");
+  for (double v : {3.0, 6.0, 20.0})
+    for (double z : {0.1, 0.4, 0.9}) {
+      const NetShot shot = shoot_into_the_net(v, z);
+      // Still wholly over the goal line and at rest after 4 s: the net took the ball's energy.
+      EXPECT_GT(shot.end.position.x(), s.goal_line_x() + s.ball.radius_m) << v << " m/s at " << z << " m";
+      EXPECT_LT(shot.end.velocity.head<2>().norm(), 0.05) << v << " m/s at " << z << " m";
+    }
 }
 
 }  // namespace

@@ -1,2 +1,3 @@
 # bad input case (tests/bad_inputs/cases.txt)
 kicker: {urdf: ../urdf/no_camera_link.urdf}
+time_limit_s: 5  # short while the bug lets the episode run
