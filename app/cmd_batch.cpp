@@ -29,6 +29,7 @@ int cmd_batch(const BatchArgs& args) {
   opt.jobs = args.jobs;
   opt.seed = args.seed;
   opt.out_dir = args.out_dir;
+  opt.behavior_table = args.behavior;
   std::tie(opt.shard_index, opt.shard_count) =
       args.shard.empty() ? sim::shard_from_environment(args.shards) : parse_shard(args.shard);
   opt.progress_bar = ::isatty(STDERR_FILENO);

@@ -50,6 +50,7 @@ struct BatchArgs {
   std::string out_dir = "results";
   std::string shard;   ///< "K/N"; empty: from the environment
   int shards = 0;      ///< N for Kubernetes' JOB_COMPLETION_INDEX
+  std::string behavior;  ///< behaviour table replacing the scenarios' own
   bool json = false;
 };
 int cmd_batch(const BatchArgs& args);

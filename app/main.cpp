@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
                         "K/N: run indices i with i % N == K (default: from SLURM_ARRAY_TASK_ID/"
                         "SLURM_ARRAY_TASK_COUNT or JOB_COMPLETION_INDEX with --shards)");
   batch_cmd->add_option("--shards", batch.shards, "N for Kubernetes' JOB_COMPLETION_INDEX");
+  batch_cmd->add_option("--behavior", batch.behavior,
+                        "Behaviour table replacing each scenario's (compare variants)");
   batch_cmd->add_flag("--json", batch.json, "Print the summary as JSON");
 
   StatsArgs stats;

@@ -114,7 +114,7 @@ BatchReport run_batch(const BatchOptions& opt) {
   std::vector<std::unique_ptr<EpisodeModel>> models;
   std::set<std::string> names;
   for (const std::string& file : opt.scenario_files) {
-    models.push_back(std::make_unique<EpisodeModel>(EpisodeModel::load(file)));
+    models.push_back(std::make_unique<EpisodeModel>(EpisodeModel::load(file, opt.behavior_table)));
     if (!names.insert(models.back()->scenario.name).second)
       throw InputError(file + ": scenario name '" + models.back()->scenario.name +
                        "' is used twice in this batch");

@@ -14,6 +14,7 @@ namespace spotkick::sim {
 
 struct BatchOptions {
   std::vector<std::string> scenario_files;
+  std::string behavior_table;   ///< replaces every scenario's behaviour table when set
   long long episodes = 100;     ///< per scenario
   int jobs = 1;                 ///< worker threads
   std::uint64_t seed = 1;

@@ -70,8 +70,10 @@ CameraView overview_camera(const Scenario& s, int width, int height) {
   return view;
 }
 
-EpisodeModel EpisodeModel::load(const std::string& scenario_path) {
+EpisodeModel EpisodeModel::load(const std::string& scenario_path,
+                                const std::string& behavior_table) {
   Scenario scenario = load_scenario(scenario_path);
+  if (!behavior_table.empty()) scenario.behavior_file = behavior_table;
   robot::RobotModel kicker = robot::RobotModel::load(scenario.kicker.urdf);
   robot::MotionLibrary motions = robot::MotionLibrary::load(scenario.kicker.motions_dir, kicker);
   behavior::Automaton automaton = behavior::Automaton::load(scenario.behavior_file);

@@ -33,8 +33,10 @@ struct EpisodeModel {
   behavior::Automaton automaton;
   vision::Pipeline pipeline;
 
-  /// Loads the scenario and everything it names; throws InputError.
-  static EpisodeModel load(const std::string& scenario_path);
+  /// Loads the scenario and everything it names (BEHAVIOR_TABLE, when not empty, replaces
+  /// the scenario's behaviour table); throws InputError.
+  static EpisodeModel load(const std::string& scenario_path,
+                           const std::string& behavior_table = "");
 };
 
 /// Wall time spent per phase, s (not deterministic; never part of a golden result).

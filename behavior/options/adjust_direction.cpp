@@ -1,6 +1,6 @@
 #include "behavior/options/adjust_direction.hpp"
 
-#include "behavior/approach_planner.hpp"
+#include "behavior/options/approach_ball.hpp"
 #include "behavior/shot_planner.hpp"
 
 namespace spotkick::behavior {
@@ -44,11 +44,7 @@ OptionOutput AdjustDirection::tick(OptionContext& ctx) {
     }
     return out;
   }
-  out.head = look_at_ball(b, ctx.field);
-  if (!b.ball) return out;
-  const robot::Pose2 goal = standoff_pose(*b.ball, b.target, ctx.params.approach_standoff_m);
-  out.motion = walk(walk_command(b.robot, goal, *b.ball, b.target, ctx.params));
-  return out;
+  return walk_to_standoff(ctx);
 }
 
 }  // namespace spotkick::behavior

@@ -4,7 +4,9 @@
 
 namespace spotkick::behavior {
 
-OptionOutput ApproachBall::tick(OptionContext& ctx) {
+OptionOutput ApproachBall::tick(OptionContext& ctx) { return walk_to_standoff(ctx); }
+
+OptionOutput walk_to_standoff(const OptionContext& ctx) {
   OptionOutput out;
   const WorldBelief& b = ctx.belief;
   out.head = look_at_ball(b, ctx.field);
