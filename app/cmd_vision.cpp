@@ -1,3 +1,6 @@
+#include <sys/stat.h>
+
+#include <cmath>
 // `spotkick vision IMAGE`: the vision core on one image. Prints every region (kept or not)
 // in class order, then raster order; with a camera, the percepts too.
 //
@@ -52,6 +55,9 @@ std::string default_colors() {
 
 // A camera file (see the file comment); errors name the file and the key.
 vision::CameraModel read_camera(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot open: no such file");
+  if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a file");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read camera file");
   nlohmann::json j;
@@ -67,8 +73,15 @@ vision::CameraModel read_camera(const std::string& path) {
       throw_input_error(path, 0, key, "missing or not a number");
     return j[key].get<double>();
   };
-  cam.intrinsics.width = static_cast<int>(number("width"));
-  cam.intrinsics.height = static_cast<int>(number("height"));
+  const auto size = [&](const char* key) {
+    const double v = number(key);
+    if (!(v >= 1 && v <= 16384) || v != std::floor(v))
+      throw_input_error(path, 0, key, "must be a whole number of pixels in 1..16384, got " +
+                                          std::to_string(v));
+    return static_cast<int>(v);
+  };
+  cam.intrinsics.width = size("width");
+  cam.intrinsics.height = size("height");
   cam.intrinsics.fx = number("fx");
   cam.intrinsics.fy = number("fy");
   cam.intrinsics.cx = number("cx");

@@ -1,8 +1,10 @@
 #include "robot/robot_model.hpp"
 
 #include <sys/stat.h>
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -55,6 +57,16 @@ Shape to_shape(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin,
   return s;
 }
 
+// Collects urdfdom's log: it reports a bad element, drops it and goes on, so anything it
+// logs as an error or warning is bad input that must not pass silently.
+class CollectLog : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN && first.empty()) first = text;
+  }
+  std::string first;
+};
+
 }  // namespace
 
 RobotModel RobotModel::load(const std::string& path) {
@@ -64,8 +76,13 @@ RobotModel RobotModel::load(const std::string& path) {
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
+  CollectLog log;
+  console_bridge::useOutputHandler(&log);
   const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(text.str());
-  if (!urdf_model) throw_input_error(path, 0, "", "not a valid URDF (urdfdom could not parse it)");
+  console_bridge::restorePreviousOutputHandler();
+  if (!urdf_model || !log.first.empty())
+    throw_input_error(path, 0, "", "not a valid URDF: " +
+                                       (log.first.empty() ? "urdfdom could not parse it" : log.first));
 
   RobotModel model;
   model.name_ = urdf_model->getName();
@@ -81,7 +98,10 @@ RobotModel RobotModel::load(const std::string& path) {
         if (const urdf::JointSharedPtr uj = ulink->parent_joint) {
           link.parent_from_joint = to_isometry(uj->parent_to_joint_origin_transform);
           if (uj->type == urdf::Joint::REVOLUTE || uj->type == urdf::Joint::CONTINUOUS) {
-            link.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z).normalized();
+            const Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
+            if (!(axis.norm() > 1e-9) || !axis.allFinite())
+              throw_input_error(path, 0, uj->name, "joint axis must be a non-zero vector");
+            link.axis = axis.normalized();
             Joint joint;
             joint.name = uj->name;
             joint.link = static_cast<int>(model.links_.size());
@@ -100,7 +120,13 @@ RobotModel RobotModel::load(const std::string& path) {
             throw_input_error(path, 0, uj->name, "only revolute, continuous and fixed joints");
           }
         }
-        if (ulink->inertial) link.mass_kg = ulink->inertial->mass;
+        if (ulink->inertial) {
+          link.mass_kg = ulink->inertial->mass;
+          if (!(link.mass_kg >= 0) || !std::isfinite(link.mass_kg))
+            throw_input_error(path, 0, ulink->name,
+                              "mass must be finite and not negative, got " +
+                                  std::to_string(link.mass_kg));
+        }
         for (const urdf::VisualSharedPtr& v : ulink->visual_array) {
           Shape s = to_shape(v->geometry, v->origin, path, ulink->name);
           if (v->material)

@@ -165,6 +165,7 @@ BatchReport run_batch(const BatchOptions& opt) {
         const nlohmann::ordered_json fields = result_to_json(result);
         for (const auto& [key, value] : fields.items())
           if (key != "scenario") line[key] = value;
+        if (result.outcome == Outcome::error) ++errors;
       } catch (const std::exception& e) {
         // One bad episode never aborts the batch: it is recorded with its reason.
         line["seed"] = seed;

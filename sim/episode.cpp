@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "behavior/penalty_behavior.hpp"
+#include "common/error.hpp"
 #include "common/rng.hpp"
 #include "robot/gait_player.hpp"
 #include "robot/kinematics.hpp"
@@ -43,6 +44,15 @@ void add_noise(cv::Mat& rgb, double sigma, Rng& rng) {
   }
 }
 
+// Empty when the state is sane, else what is wrong with it.
+std::string numerical_trouble(const BallState& ball, const Eigen::Isometry3d& root) {
+  if (!ball.position.allFinite() || !ball.velocity.allFinite()) return "ball state is not finite";
+  if (ball.velocity.norm() > 50.0) return "ball speed exploded (> 50 m/s)";
+  if (ball.position.norm() > 1000.0) return "ball left the world (> 1 km)";
+  if (!root.matrix().allFinite()) return "kicker pose is not finite";
+  return "";
+}
+
 }  // namespace
 
 Eigen::Isometry3d optical_from_link_pose(const Eigen::Isometry3d& world_from_camera_link) {
@@ -75,6 +85,9 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   Scenario scenario = load_scenario(scenario_path);
   if (!behavior_table.empty()) scenario.behavior_file = behavior_table;
   robot::RobotModel kicker = robot::RobotModel::load(scenario.kicker.urdf);
+  for (const char* link : {"camera", "head"})
+    if (kicker.link_index(link) < 0)
+      throw InputError(scenario.kicker.urdf + ": the kicker needs a link named '" + link + "'");
   robot::MotionLibrary motions = robot::MotionLibrary::load(scenario.kicker.motions_dir, kicker);
   behavior::Automaton automaton = behavior::Automaton::load(scenario.behavior_file);
   vision::SceneGeometry geometry;
@@ -229,7 +242,20 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
     const Eigen::Isometry3d keeper_pose = keeper.step(t, dt, before.position, before.velocity);
     world.set_keeper(keeper_pose);
     world.step(dt);
+    if (s.fault_corrupt_ball_at_s >= 0 && t < s.fault_corrupt_ball_at_s &&
+        t + dt >= s.fault_corrupt_ball_at_s)
+      world.set_ball(Eigen::Vector3d::Constant(NAN), Eigen::Vector3d::Constant(NAN));
     const BallState ball = world.ball();
+    // Numerical trouble ends the episode with its reason instead of poisoning the result.
+    const std::string trouble = numerical_trouble(ball, gait.world_from_root());
+    if (!trouble.empty()) {
+      ++result.warnings;
+      result.error = trouble + " at t=" + std::to_string(t + dt) + " s";
+      result.outcome = Outcome::error;
+      result.sim_time_s = t + dt;
+      result.shot = referee.record();
+      return result;
+    }
     BallObservation obs;
     obs.time_s = t + dt;
     obs.position = ball.position;

@@ -73,6 +73,8 @@ struct EpisodeResult {
   ShotRecord shot;
   size_t trace_len = 0;
   std::string final_state;  ///< the automaton's state path at the end, e.g. "q5/wait"
+  int warnings = 0;          ///< numerical trouble detected (the episode then ends in error)
+  std::string error;         ///< why the outcome is `error`
   std::vector<behavior::TraceEntry> trace;
   PhaseProfile profile;
 };

@@ -11,6 +11,7 @@ std::string to_string(Outcome o) {
     case Outcome::miss: return "miss";
     case Outcome::out: return "out";
     case Outcome::timeout: return "timeout";
+    case Outcome::error: return "error";
   }
   return "?";
 }

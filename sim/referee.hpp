@@ -15,7 +15,8 @@
 
 namespace spotkick::sim {
 
-enum class Outcome { goal, save, miss, out, timeout };
+/// `error`: the episode stopped on numerical trouble (never decided by the referee).
+enum class Outcome { goal, save, miss, out, timeout, error };
 std::string to_string(Outcome o);
 
 struct RefereeParams {

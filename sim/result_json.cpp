@@ -21,6 +21,8 @@ nlohmann::ordered_json result_to_json(const EpisodeResult& r) {
           : nlohmann::ordered_json(nullptr);
   j["keeper_touched"] = r.shot.keeper_touched;
   j["final_state"] = r.final_state;
+  j["warnings"] = r.warnings;
+  if (r.outcome == Outcome::error) j["error"] = r.error;
   return j;
 }
 

@@ -176,6 +176,9 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
     s.perception.oracle_noise_rel = m.get_double("oracle_noise_rel", s.perception.oracle_noise_rel, 0.0, 1.0);
     s.perception.oracle_miss_rate = m.get_double("oracle_miss_rate", s.perception.oracle_miss_rate, 0.0, 1.0);
   });
+  section(top, "fault", [&](YamlMap& m) {
+    s.fault_corrupt_ball_at_s = m.get_double("corrupt_ball_at_s", -1.0, -1.0, 3600.0);
+  });
   section(top, "physics",
           [&](YamlMap& m) { s.physics_rate_hz = m.get_double("rate_hz", 500.0, 60.0, 5000.0); });
   s.time_limit_s = top.get_double("time_limit_s", s.time_limit_s, 1.0, 3600.0);

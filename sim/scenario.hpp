@@ -96,6 +96,9 @@ struct Scenario {
   PerceptionDef perception;
   double physics_rate_hz = 500.0;
   double time_limit_s = 60.0;
+  /// Fault injection for testing error handling: the ball's state becomes NaN at this time
+  /// (key fault.corrupt_ball_at_s; negative: never).
+  double fault_corrupt_ball_at_s = -1.0;
   std::string colors_file;    ///< resolved path
   std::string behavior_file;  ///< resolved path
 

@@ -84,6 +84,9 @@ World::World(const Scenario& s, const robot::RobotModel& kicker,
   btDiscreteDynamicsWorld& w = bt_->world;
   w.setGravity(btVector3(0, 0, -9.81));
   w.getDispatchInfo().m_deterministicOverlappingPairs = true;
+  // Push penetrations apart by split impulse only: Baumgarte (erp * depth / dt, Bullet's
+  // default for depths under 4 cm) would throw the ball back out of the net at metres a second.
+  w.getSolverInfo().m_splitImpulsePenetrationThreshold = 0;
 
   // Ground: friction 1 so the ball's own coefficients set the combined values.
   btRigidBody* ground = bt_->add(bt_->keep(new btStaticPlaneShape(btVector3(0, 0, 1), 0)),
@@ -108,10 +111,11 @@ World::World(const Scenario& s, const robot::RobotModel& kicker,
            0.0, kTagStatic, kStatic, kBall)
       ->setRestitution(0.6);
   const double d = s.goal.depth_m, t = 0.02;
-  bt_->add_static_box({t, s.goal.width_m + 4 * r, top}, {gx + d + t / 2, 0, top / 2}, 1.0, 0.05);
+  // The net swallows the ball: no bounce and no grip (a stiff, rough box would spin it back out).
+  bt_->add_static_box({t, s.goal.width_m + 4 * r, top}, {gx + d + t / 2, 0, top / 2}, 0.0, 0.0);
   for (double side : {-1.0, 1.0})
-    bt_->add_static_box({d, t, top}, {gx + d / 2, side * (hw + 2 * r + t / 2), top / 2}, 1.0, 0.05);
-  bt_->add_static_box({d, s.goal.width_m + 4 * r, t}, {gx + d / 2, 0, top + t / 2}, 1.0, 0.05);
+    bt_->add_static_box({d, t, top}, {gx + d / 2, side * (hw + 2 * r + t / 2), top / 2}, 0.0, 0.0);
+  bt_->add_static_box({d, s.goal.width_m + 4 * r, t}, {gx + d / 2, 0, top + t / 2}, 0.0, 0.0);
 
   // Ball: dynamic sphere with rolling and spinning friction and continuous collision.
   const BallDef& bd = s.ball;

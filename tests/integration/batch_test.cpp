@@ -89,5 +89,25 @@ TEST(Batch, ResumesAfterSigkillWithEveryEpisodeExactlyOnce) {
   EXPECT_EQ(s["scenarios"][0]["episodes"], 6);
 }
 
+TEST(Batch, AnEpisodeWithNumericalTroubleIsRecordedAndTheBatchGoesOn) {
+  const std::string dir = fresh_dir("fault");
+  const std::string fault = ::testing::TempDir() + "/fault_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(fault) << "name: fault\nfault: {corrupt_ball_at_s: 0.5}\n";
+  const CliResult r = run_cli("batch " + fault + " " + asset("scenarios/no_keeper.yaml") +
+                              " --episodes 2 --jobs 2 --out " + dir);
+  EXPECT_EQ(r.status, 1);  // errors make the batch fail, after it ran everything
+  const auto rows = canonical({dir + "/episodes.jsonl"});
+  ASSERT_EQ(rows.size(), 4u);
+  for (const std::string& row : rows) {
+    const nlohmann::json j = nlohmann::json::parse(row);
+    if (j["scenario"] == "fault") {
+      EXPECT_EQ(j["outcome"], "error");
+      EXPECT_NE(j["error"].get<std::string>().find("not finite"), std::string::npos);
+    } else {
+      EXPECT_EQ(j["outcome"], "goal");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace spotkick::testing

@@ -1,4 +1,5 @@
 add_executable(sim_tests
+  episode_test.cpp
   keeper_agent_test.cpp
   kick_world_test.cpp
   oracle_percepts_test.cpp
