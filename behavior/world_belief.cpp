@@ -7,7 +7,12 @@ namespace spotkick::behavior {
 
 void WorldBelief::update(const BehaviorInput& in, bool head_on_ball) {
   robot = in.odometry;
-  if (in.percepts.ball.status == vision::SeenStatus::seen) {
+  // While the head looks elsewhere (at the goal), a "ball" far from the believed one is a
+  // false detection (camera noise on the far field), not the ball having jumped.
+  const bool plausible =
+      head_on_ball || !ball ||
+      (to_field(in.percepts.ball.position_m) - *ball).norm() < 0.5;
+  if (in.percepts.ball.status == vision::SeenStatus::seen && plausible) {
     ball = to_field(in.percepts.ball.position_m);
     frames_since_ball = 0;
   } else if (head_on_ball && frames_since_ball < (1 << 20)) {
