@@ -1,9 +1,11 @@
 # Bounds of the CI statistics gate (scripts/stats_gate.sh, ctest label `stats`), checked by
 # `spotkick stats --expect`. A rate bound fails only when the whole Wilson 95% interval lies
 # on the wrong side of it, so sampling noise does not flap CI; the other metrics are checked
-# on their value. Numbers come from 50-episode runs per scenario (seed 2026) on 2026-12-13:
-# goal rate 100% everywhere except keeper_dive (40%, interval [28%, 54%]); median time to
-# shot 9.4-11.7 s. The issue's targets are no keeper >= 95%, static centred keeper >= 90%,
+# on their value. Numbers from 100-episode runs per scenario (seed 2026) on 2026-12-13:
+# goal rate 99-100% everywhere except keeper_dive; median time to shot 9.4-11.7 s; mean shot
+# speed 3.45 m/s. keeper_dive: 52% [39%, 64%] over 60 episodes with its jittered reaction
+# delay (the gate caught the kick slowing from 3.72 to 3.45 m/s when penetration recovery
+# became split-impulse only: the dive keeper then saved 100 of 100). The issue's targets are no keeper >= 95%, static centred keeper >= 90%,
 # swaying keeper >= 70%, median time to shot <= 25 s.
 scenarios:
   no_keeper:

@@ -23,6 +23,9 @@ KeeperAgent::KeeperAgent(const Scenario& s, Rng rng)
       y_(s.keeper.y_m),
       walk_target_(s.keeper.y_m) {
   if (def_.script == KeeperScript::sway) y_ += def_.amplitude_m * std::sin(def_.phase_rad);
+  dive_delay_s_ = def_.reaction_delay_s;
+  if (def_.script == KeeperScript::dive && def_.reaction_jitter_s > 0)
+    dive_delay_s_ = std::max(0.0, def_.reaction_delay_s + def_.reaction_jitter_s * rng_.normal());
   update_pose();
 }
 
@@ -66,7 +69,7 @@ const Eigen::Isometry3d& KeeperAgent::step(double t, double dt, const Eigen::Vec
       break;
     }
     case KeeperScript::dive:
-      if (in_play_since_ && now - *in_play_since_ >= def_.reaction_delay_s) {
+      if (in_play_since_ && now - *in_play_since_ >= dive_delay_s_) {
         if (!dive_target_) {
           // Straight-line prediction from the ball's velocity when the keeper reacts.
           const double vx = ball_v.x();

@@ -5,8 +5,9 @@
 //   random_walk  toward a new uniform target in y_m +- amplitude_m every period_s, at speed_mps
 //   track_ball   toward the ball's y seen reaction_delay_s ago with noise_m Gaussian noise,
 //                at most max_speed_mps
-//   dive         at y_m until the ball is in play, then after reaction_delay_s toward the
-//                predicted crossing point at dive_speed_mps, tipping over sideways
+//   dive         at y_m until the ball is in play, then after reaction_delay_s (drawn per
+//                episode with std-dev reaction_jitter_s) toward the predicted crossing point
+//                at dive_speed_mps, tipping over sideways
 #pragma once
 
 #include <Eigen/Geometry>
@@ -37,6 +38,7 @@ class KeeperAgent {
   double line_x_, goal_x_, half_goal_;
   Eigen::Vector2d spot_;
   Rng rng_;
+  double dive_delay_s_ = 0.0;  // this episode's reaction delay of the dive
   double y_ = 0.0;
   double tilt_ = 0.0;          // rad about the keeper's forward axis (dive)
   double walk_target_ = 0.0;   // random_walk

@@ -77,3 +77,40 @@ TEST(KeeperAgent, DiveWaitsForTheKickThenGoesTowardTheCrossingPoint) {
 
 }  // namespace
 }  // namespace spotkick::sim
+
+namespace spotkick::sim {
+namespace {
+
+// Time at which the dive keeper first moves after a kick at t = 0.4 s, for SEED.
+double dive_start(const Scenario& s, std::uint64_t seed) {
+  KeeperAgent k(s, Rng(seed));
+  Eigen::Vector3d p(3.0, 0.0, 0.07);
+  const Eigen::Vector3d v(3.0, 0.9, 0.0);
+  for (int i = 0; i < 1000; ++i) {
+    const bool kicked = i >= 200;
+    if (kicked) p += v * 0.002;
+    k.step(i * 0.002, 0.002, p, kicked ? v : Eigen::Vector3d::Zero());
+    if (k.pose().translation().y() != 0.0) return i * 0.002;
+  }
+  return -1;
+}
+
+TEST(KeeperAgent, DiveReactionDelayIsDrawnPerEpisodeWithItsJitter) {
+  const Scenario s = parse_scenario(
+      "keeper: {script: dive, reaction_delay_s: 0.4, reaction_jitter_s: 0.05}\n", "k.yaml", ".");
+  double sum = 0, sum2 = 0;
+  const int n = 200;
+  for (int seed = 0; seed < n; ++seed) {
+    // In play once the ball has moved 5 cm: 8 steps of 3.13 m/s * 2 ms after the kick.
+    const double delay = dive_start(s, seed) - (0.4 + 8 * 0.002);
+    sum += delay;
+    sum2 += delay * delay;
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.4, 0.012);  // standard error 0.05 / sqrt(200) = 0.0035, plus 2 ms steps
+  EXPECT_NEAR(sd, 0.05, 0.012);
+  EXPECT_EQ(dive_start(s, 7), dive_start(s, 7));
+}
+
+}  // namespace
+}  // namespace spotkick::sim
