@@ -23,7 +23,7 @@ namespace {
 // eglGetPlatformDisplayEXT returns the same EGLDisplay for the same arguments, and
 // eglTerminate is not reference counted: one context's destructor would pull the display
 // from under every other thread's context. So displays are initialised once per process
-// and terminated when the last EglContext using them goes.
+// and kept for the life of the process (see release_display).
 std::mutex g_display_mutex;
 std::map<EGLDisplay, int>& display_refs() {
   static std::map<EGLDisplay, int> refs;
@@ -56,8 +56,9 @@ bool has_extension(const char* list, const char* ext) {
 /// Initialises DPY (once per process) and takes a reference; throws a step message.
 void acquire_display(EGLDisplay dpy) {
   std::lock_guard<std::mutex> lock(g_display_mutex);
+  const bool known = display_refs().count(dpy) != 0;
   int& refs = display_refs()[dpy];
-  if (refs == 0) {
+  if (!known) {
     EGLint major = 0, minor = 0;
     if (eglInitialize(dpy, &major, &minor) != EGL_TRUE) {
       const std::string msg = egl_failed("eglInitialize");
@@ -68,15 +69,14 @@ void acquire_display(EGLDisplay dpy) {
   ++refs;
 }
 
-/// Drops a reference to DPY; terminates it with the last one.
+/// Drops a reference to DPY. The display stays initialised for the rest of the process even
+/// after the last reference: terminating it unloads Mesa's driver, which leaves LLVM's
+/// per-process allocations unreachable (LeakSanitizer then reports them), and the next
+/// episode would pay for loading the driver again.
 void release_display(EGLDisplay dpy) {
   std::lock_guard<std::mutex> lock(g_display_mutex);
   auto it = display_refs().find(dpy);
-  if (it == display_refs().end()) return;
-  if (--it->second == 0) {
-    eglTerminate(dpy);
-    display_refs().erase(it);
-  }
+  if (it != display_refs().end() && it->second > 0) --it->second;
 }
 
 // ---------------------------------------------------------------------------------------

@@ -3,6 +3,7 @@
 #include "sim/render_egl.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -139,7 +140,9 @@ TEST(EglContext, ContextsOnTwoThreadsAtOnceRenderIdenticalBytes) {
 }
 
 TEST(EglContextDeathTest, NoPlatformNamesEachOneAndTheEglError) {
-  if (EglContext::create()->platform() == "device") {
+  // Decided without touching EGL: an initialised display lives for the whole process, so a
+  // context made here would let the death statement below succeed.
+  if (::access("/dev/nvidia0", F_OK) == 0) {
     GTEST_SKIP() << "an NVIDIA device is present; Mesa's driver path cannot break it";
   }
   // A fresh process (threadsafe style re-executes the binary) in which Mesa finds no DRI
