@@ -43,7 +43,6 @@ const Eigen::Isometry3d& KeeperAgent::step(double t, double dt, const Eigen::Vec
   const double now = t + dt;
   if (!in_play_since_ && (ball_p.head<2>() - spot_).norm() > 0.05) in_play_since_ = now;
   seen_.push_back({now, Eigen::Vector3d(ball_p.x(), ball_p.y(), 0.0)});
-  seen_.back().second.z() = ball_v.x();  // keep vx for the dive prediction
   // The newest observation at least reaction_delay_s old is what the keeper "sees".
   while (seen_.size() > 1 && seen_[1].first <= now - def_.reaction_delay_s) seen_.pop_front();
   const Eigen::Vector3d& seen = seen_.front().second;

@@ -43,7 +43,7 @@ class KeeperAgent {
   double tilt_ = 0.0;          // rad about the keeper's forward axis (dive)
   double walk_target_ = 0.0;   // random_walk
   double next_pick_s_ = 0.0;   // random_walk
-  std::deque<std::pair<double, Eigen::Vector3d>> seen_;  // (time, ball y and velocity), delayed
+  std::deque<std::pair<double, Eigen::Vector3d>> seen_;  // (time, ball position): track_ball's delay
   std::optional<double> in_play_since_;
   std::optional<double> dive_target_;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
