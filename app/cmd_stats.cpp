@@ -8,6 +8,11 @@
 
 namespace spotkick::app {
 
+namespace {
+constexpr double kKidSizeGoalWidthM = 2.6;
+constexpr double kKidSizeGoalHeightM = 1.2;
+}  // namespace
+
 int cmd_stats(const StatsArgs& args) {
   std::vector<sim::EpisodeRecord> records;
   for (const std::string& path : args.results) {
@@ -25,7 +30,8 @@ int cmd_stats(const StatsArgs& args) {
   if (args.json) std::cout << sim::stats_to_json(stats).dump() << std::endl;
   else std::cout << sim::stats_to_table(stats);
   if (!args.plot_png.empty())
-    sim::write_shot_map(records, 2.6, 1.2, args.plot_png,
+    // episodes.jsonl does not carry the goal size: draw the KidSize goal (DESIGN.md §8).
+    sim::write_shot_map(records, kKidSizeGoalWidthM, kKidSizeGoalHeightM, args.plot_png,
                         "spotkick shot map: " + std::to_string(records.size()) + " episodes");
   if (args.expect_file.empty()) return 0;
   const std::vector<std::string> failures = sim::check_expectations(stats, args.expect_file);

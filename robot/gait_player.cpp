@@ -151,10 +151,11 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
                                                                        : WalkRequest{};
   update_velocity(dt, target);
   const bool moving = velocity_.norm() > 1e-6;
-  const bool feet_home = std::hypot(foot_[kLeft].x - nominal_foot(pose_, Foot::left).x,
-                                    foot_[kLeft].y - nominal_foot(pose_, Foot::left).y) < 1e-4 &&
-                         std::hypot(foot_[kRight].x - nominal_foot(pose_, Foot::right).x,
-                                    foot_[kRight].y - nominal_foot(pose_, Foot::right).y) < 1e-4;
+  const auto home = [&](Foot f) {
+    const Pose2 n = nominal_foot(pose_, f);
+    return std::hypot(foot_[index_of(f)].x - n.x, foot_[index_of(f)].y - n.y) < 1e-4;
+  };
+  const bool feet_home = home(Foot::left) && home(Foot::right);
   if (!stepping_ && (moving || !feet_home)) start_step();
   if (stepping_) {
     advance_walk(dt);

@@ -65,7 +65,6 @@ TEST(World, BallShotAtTheKeeperBouncesBackAndReportsTheTouch) {
 
 TEST(World, MovingKinematicFootPushesTheBall) {
   Fixture f;
-  const int foot = f.kicker.link_index("r_foot");
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation() = Eigen::Vector3d(2.75, 0.045, 0.23);
   const robot::JointAngles q(f.kicker.joints().size(), 0.0);
@@ -78,7 +77,6 @@ TEST(World, MovingKinematicFootPushesTheBall) {
     w.set_kicker_links(links);
     w.step(0.002);
   }
-  (void)foot;
   EXPECT_GT(w.ball().velocity.x(), 1.0);
 }
 
