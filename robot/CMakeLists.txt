@@ -1,6 +1,7 @@
 # robot: humanoid model (URDF), kinematics, motion files and their generator, gait player.
 # No Bullet, no GL.
 add_library(spotkick_robot
+  figure_bounds.cpp
   gait_generator.cpp
   gait_player.cpp
   kick_motion.cpp

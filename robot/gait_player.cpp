@@ -138,12 +138,27 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
   q_[head_pan_] = std::clamp(q_[head_pan_], pan.lower_rad, pan.upper_rad);
   q_[head_tilt_] = std::clamp(q_[head_tilt_], tilt.lower_rad, tilt.upper_rad);
 
-  if (kick_time_) {
-    *kick_time_ += dt;
-    if (*kick_time_ >= kick_->duration_s(kick_stretch_)) {
-      kick_time_.reset();
-      ++kicks_done_;
+  if (playing_) {
+    motion_time_ += dt;
+    if (motion_time_ >= playing_->duration_s(motion_stretch_)) {
+      if (playing_kind_ == MotionRequest::Kind::dive) {
+        ++dives_done_;
+        // A dive may start mid-step; its file ends standing, with the feet home.
+        foot_[kLeft] = nominal_foot(pose_, Foot::left);
+        foot_[kRight] = nominal_foot(pose_, Foot::right);
+      } else {
+        ++kicks_done_;
+      }
+      playing_ = nullptr;
+      motion_time_ = 0.0;
     }
+    solve_legs();
+    return;
+  }
+  if (request.kind == MotionRequest::Kind::dive) {
+    stepping_ = false;
+    play(motions_->get(request.dive.side == Foot::left ? "dive_left" : "dive_right"),
+         MotionRequest::Kind::dive, 1.0);
     solve_legs();
     return;
   }
@@ -160,12 +175,17 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
   if (stepping_) {
     advance_walk(dt);
   } else if (request.kind == MotionRequest::Kind::kick) {
-    kick_foot_ = request.kick.foot;
-    kick_ = &motions_->kick(kick_foot_);
-    kick_stretch_ = 1.0 / std::clamp(request.kick.strength, 0.3, 1.0);
-    kick_time_ = 0.0;
+    play(motions_->kick(request.kick.foot), MotionRequest::Kind::kick,
+         1.0 / std::clamp(request.kick.strength, 0.3, 1.0));
   }
   solve_legs();
+}
+
+void GaitPlayer::play(const Motion& motion, MotionRequest::Kind kind, double stretch) {
+  playing_ = &motion;
+  playing_kind_ = kind;
+  motion_stretch_ = stretch;
+  motion_time_ = 0.0;
 }
 
 void GaitPlayer::solve_legs() {
@@ -173,8 +193,8 @@ void GaitPlayer::solve_legs() {
   const double lift_e = stepping_ ? std::sin(M_PI * std::min(1.0, step_time_ /
                                                                       params_.step_period_s))
                                   : 0.0;
-  if (kick_time_) {  // the kick file drives both legs (the support leg stands)
-    kick_->sample(*kick_time_, kick_stretch_, q_);
+  if (playing_) {  // the motion file drives both legs (a kick's support leg stands)
+    playing_->sample(motion_time_, motion_stretch_, q_);
     return;
   }
   for (Foot f : {Foot::left, Foot::right}) {

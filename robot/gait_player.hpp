@@ -5,7 +5,7 @@
 // document it and a test checks them against it, but walking is computed, not read). A kick
 // plays the kick_left / kick_right motion file (joint keyframes generated off-line through
 // leg IK by `spotkick gaitgen`, see gait_generator.hpp), its swing keys stretched by
-// 1 / strength. Slip noise scales each step's real displacement against the odometry the
+// 1 / strength; a dive plays dive_left / dive_right at once (the keeper). Slip noise scales each step's real displacement against the odometry the
 // robot believes.
 #pragma once
 
@@ -66,7 +66,10 @@ class GaitPlayer {
   /// Pelvis pose in the robot frame (for the camera pose behaviour knows).
   Eigen::Isometry3d robot_from_root() const;
 
-  bool kicking() const { return kick_time_.has_value(); }
+  bool kicking() const { return playing_ && playing_kind_ == MotionRequest::Kind::kick; }
+  bool diving() const { return playing_ && playing_kind_ == MotionRequest::Kind::dive; }
+  /// Seconds into the playing motion (0 when none plays).
+  double motion_time() const { return motion_time_; }
   bool stepping() const { return stepping_; }
   /// The foot swinging in the current (or last) step, and the step's phase 0..1.
   Foot swing_foot() const { return swing_; }
@@ -75,6 +78,7 @@ class GaitPlayer {
   const MotionLibrary& motions() const { return *motions_; }
   /// Number of kicks finished (behaviour watches it to know a kick ended).
   int kicks_done() const { return kicks_done_; }
+  int dives_done() const { return dives_done_; }
   const GaitParams& params() const { return params_; }
   const Eigen::Vector3d& velocity() const { return velocity_; }
 
@@ -104,11 +108,14 @@ class GaitPlayer {
   Foot swing_ = Foot::left;
   bool stepping_ = false;
   double step_time_ = 0.0;
-  std::optional<double> kick_time_;
-  Foot kick_foot_ = Foot::right;
-  const Motion* kick_ = nullptr;  // the playing kick motion
-  double kick_stretch_ = 1.0;     // swing keys last this many times their file duration
+  void play(const Motion& motion, MotionRequest::Kind kind, double stretch);
+
+  const Motion* playing_ = nullptr;  // the playing kick or dive motion, null when walking
+  MotionRequest::Kind playing_kind_ = MotionRequest::Kind::stand;
+  double motion_time_ = 0.0;
+  double motion_stretch_ = 1.0;  // a kick's swing keys last this many times their file duration
   int kicks_done_ = 0;
+  int dives_done_ = 0;
 };
 
 }  // namespace spotkick::robot

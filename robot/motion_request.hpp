@@ -17,11 +17,18 @@ struct KickRequest {
   double strength = 1.0;  ///< 0.3..1, scales the swing speed
 };
 
+/// A dive plays dive_left / dive_right at once, interrupting a step (a dive is a fall: it
+/// need not wait for the feet to come home). The base pose is the caller's (keeper_agent).
+struct DiveRequest {
+  Foot side = Foot::left;  ///< toward the robot's own left or right
+};
+
 struct MotionRequest {
-  enum class Kind { stand, walk, kick };
+  enum class Kind { stand, walk, kick, dive };
   Kind kind = Kind::stand;
   WalkRequest walk;
   KickRequest kick;
+  DiveRequest dive;
 };
 
 /// Head joint targets, rad; tilt > 0 looks down.

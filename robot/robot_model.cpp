@@ -4,6 +4,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -138,8 +139,16 @@ RobotModel RobotModel::load(const std::string& path) {
           link.collisions.push_back(to_shape(c->geometry, c->origin, path, ulink->name));
         const int index = static_cast<int>(model.links_.size());
         model.links_.push_back(link);
-        for (const urdf::JointSharedPtr& cj : ulink->child_joints)
+        for (const urdf::JointSharedPtr& cj : ulink->child_joints) {
+          // urdfdom accepts a link named as child twice; walking it would loop forever.
+          const bool seen = std::any_of(model.links_.begin(), model.links_.end(),
+                                        [&](const Link& l) { return l.name == cj->child_link_name; });
+          if (seen)
+            throw_input_error(path, 0, cj->name,
+                              "link '" + cj->child_link_name +
+                                  "' has more than one parent (the links must form a tree)");
           visit(urdf_model->getLink(cj->child_link_name), index);
+        }
       };
   visit(root, -1);
   return model;

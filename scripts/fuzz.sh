@@ -49,6 +49,8 @@ if [[ $what == all ]]; then run=("${targets[@]}"); else run=("$what"); fi
 cmake --build "$build" --target "${run[@]/#/fuzz_}"
 
 bin_dir=$build/fuzz  # add_subdirectory(fuzz): the targets land in build/fuzz/fuzz/
+# Known leaks of third-party code (each explained in the file).
+export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 for t in "${run[@]}"; do
   corpus=$build/corpus/$t

@@ -114,13 +114,13 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
   const bool render = !s.perception.oracle || static_cast<bool>(options.on_frame);
   robot::GaitPlayer gait(kicker, s.kicker.gait, s.kicker.start, Rng::split(seed, "gait_slip"),
                          &model.motions);
-  KeeperAgent keeper(s, Rng::split(seed, "keeper"));
+  KeeperAgent keeper(s, kicker, model.motions, Rng::split(seed, "keeper"));
   Referee referee(s);
   behavior::PenaltyBehavior behavior(model.automaton, field_info(s));
 
   std::vector<Eigen::Isometry3d> links =
       robot::forward_kinematics(kicker, gait.joint_angles(), gait.world_from_root());
-  World world(s, kicker, links, keeper.pose());
+  World world(s, kicker, links, keeper.links());
 
   context.make_current();
   Renderer renderer(context, s.camera.width, s.camera.height);
@@ -157,11 +157,10 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
       view.world_from_camera = optical_from_link_pose(links[camera_link]);
       DynamicScene dyn;
       dyn.ball_position = world.ball().position;
-      dyn.kicker = &kicker;
+      dyn.model = &kicker;
       dyn.kicker_links = &links;
       dyn.skip_link = head_link;
-      dyn.keeper_present = keeper.present();
-      dyn.keeper_pose = keeper.pose();
+      dyn.keeper_links = &keeper.links();
       if (render) {
         renderer.render(build_draw_list(s, field_items, dyn), view, image);
         if (s.camera.noise_sigma > 0) add_noise(image, s.camera.noise_sigma, noise_rng);
@@ -180,8 +179,10 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
         camera_in_world.parent_from_camera = view.world_from_camera;
         OracleTruth truth;
         truth.ball = dyn.ball_position;
-        truth.keeper = dyn.keeper_pose.translation();
+        truth.keeper = keeper.pose().translation();
         truth.keeper_present = keeper.present();
+        truth.keeper_half_width_m = keeper.half_width_m();
+        truth.keeper_height_m = keeper.height_m();
         seen.percepts = oracle_percepts(s, truth, camera_in_world, gait.pose().to_isometry(),
                                         oracle, oracle_rng, t);
       } else {
@@ -216,7 +217,7 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
         frame.world_from_camera = view.world_from_camera;
         frame.intrinsics = view.intrinsics;
         frame.ball_position = dyn.ball_position;
-        frame.keeper_position = dyn.keeper_pose.translation();
+        frame.keeper_position = keeper.pose().translation();
         frame.image = &image;
         if (overview) {
           dyn.skip_link = -1;
@@ -239,8 +240,8 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
     links = robot::forward_kinematics(kicker, gait.joint_angles(), gait.world_from_root());
     world.set_kicker_links(links);
     const BallState before = world.ball();
-    const Eigen::Isometry3d keeper_pose = keeper.step(t, dt, before.position, before.velocity);
-    world.set_keeper(keeper_pose);
+    keeper.step(t, dt, before.position, before.velocity);
+    world.set_keeper_links(keeper.links());
     world.step(dt);
     if (s.fault_corrupt_ball_at_s >= 0 && t < s.fault_corrupt_ball_at_s &&
         t + dt >= s.fault_corrupt_ball_at_s)
@@ -261,7 +262,7 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
     obs.position = ball.position;
     obs.velocity = ball.velocity;
     obs.keeper_contact = world.ball_touched_keeper();
-    obs.keeper_xy = keeper_pose.translation().head<2>();
+    obs.keeper_xy = keeper.pose().translation().head<2>();
     referee.observe(obs);
     result.profile.physics_s += seconds_since(t0);
   }

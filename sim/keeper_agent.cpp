@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "robot/figure_bounds.hpp"
+#include "robot/kinematics.hpp"
+
 namespace spotkick::sim {
 
 namespace {
@@ -11,81 +14,142 @@ double approach(double x, double target, double max_step) {
   return x + std::clamp(target - x, -max_step, max_step);
 }
 
+// Seconds in which the side-step speed command would close the distance to the target
+// (a proportional command, capped by the speed limit; the gait adds its acceleration limit).
+constexpr double kResponseS = 0.15;
+constexpr double kDiveTiltRad = 1.2;      // how far a dive tips the body over
+constexpr double kDiveTiltRateRadps = 4.0;
+
 }  // namespace
 
-KeeperAgent::KeeperAgent(const Scenario& s, Rng rng)
-    : def_(s.keeper),
-      line_x_(s.goal_line_x() - 0.5 * s.keeper.depth_m),
-      goal_x_(s.goal_line_x()),
-      half_goal_(0.5 * s.goal.width_m - 0.5 * s.keeper.width_m),
-      spot_(s.ball.spot),
-      rng_(rng),
-      y_(s.keeper.y_m),
-      walk_target_(s.keeper.y_m) {
-  if (def_.script == KeeperScript::sway) y_ += def_.amplitude_m * std::sin(def_.phase_rad);
+robot::GaitParams keeper_gait_params(const robot::GaitParams& kicker) {
+  robot::GaitParams g = kicker;
+  g.max_vy_mps = 0.30;  // 5.4 cm a step: within the hip roll limits of the kicker's legs
+  g.step_period_s = 0.18;
+  g.accel_mps2 = 2.0;
+  g.slip_sigma = 0.0;  // it must stay on its line
+  g.slip_yaw_sigma_rad = 0.0;
+  return g;
+}
+
+KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
+                         const robot::MotionLibrary& motions, Rng rng)
+    : def_(s.keeper), model_(model), goal_x_(s.goal_line_x()), spot_(s.ball.spot), rng_(rng) {
+  if (!present()) return;
+  const robot::GaitParams gait = keeper_gait_params(s.kicker.gait);
+  {
+    // The standing figure's size, in its own ground frame (x forward, y left).
+    const robot::GaitPlayer standing(model, gait, {}, Rng(0), &motions);
+    const Eigen::AlignedBox3d box = robot::visual_bounds(
+        model, robot::forward_kinematics(model, standing.joint_angles(),
+                                         standing.world_from_root()));
+    half_width_ = std::max(-box.min().y(), box.max().y());
+    height_ = box.max().z();
+    // Facing -x, its back (own -x) is toward the goal: heels on the goal line.
+    line_x_ = goal_x_ + box.min().x();
+  }
+  ankle_height_ = robot::LegGeometry::from_model(model, 'l').ankle_height_m;
+  half_goal_ = std::max(0.0, 0.5 * s.goal.width_m - half_width_);
+  double y = def_.y_m;
+  if (def_.script == KeeperScript::sway) y += def_.amplitude_m * std::sin(def_.phase_rad);
+  walk_target_ = y;
+  speed_limit_ = gait.max_vy_mps;
+  if (def_.script == KeeperScript::random_walk) speed_limit_ = std::min(speed_limit_, def_.speed_mps);
+  if (def_.script == KeeperScript::track_ball)
+    speed_limit_ = std::min(speed_limit_, def_.max_speed_mps);
   dive_delay_s_ = def_.reaction_delay_s;
   if (def_.script == KeeperScript::dive && def_.reaction_jitter_s > 0)
     dive_delay_s_ = std::max(0.0, def_.reaction_delay_s + def_.reaction_jitter_s * rng_.normal());
-  update_pose();
+  gait_.emplace(model, gait, robot::Pose2{line_x_, y, M_PI}, Rng(0), &motions);
+  update_links();
 }
 
-void KeeperAgent::update_pose() {
-  pose_ = Eigen::Isometry3d::Identity();
-  pose_.translation() = Eigen::Vector3d(line_x_, y_, 0.0);
-  // Facing the field (-x); a dive tips the body about its forward axis.
-  pose_.linear() = (Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()) *
-                    Eigen::AngleAxisd(tilt_, Eigen::Vector3d::UnitX()))
-                       .toRotationMatrix();
-}
-
-const Eigen::Isometry3d& KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
-                                           const Eigen::Vector3d& ball_v) {
-  const double now = t + dt;
-  if (!in_play_since_ && (ball_p.head<2>() - spot_).norm() > 0.05) in_play_since_ = now;
-  seen_.push_back({now, Eigen::Vector3d(ball_p.x(), ball_p.y(), 0.0)});
-  // The newest observation at least reaction_delay_s old is what the keeper "sees".
-  while (seen_.size() > 1 && seen_[1].first <= now - def_.reaction_delay_s) seen_.pop_front();
-  const Eigen::Vector3d& seen = seen_.front().second;
-
+double KeeperAgent::script_target(double now, const Eigen::Vector3d& seen) {
   switch (def_.script) {
-    case KeeperScript::none:
-    case KeeperScript::static_pose:
-      break;
     case KeeperScript::sway:
-      y_ = def_.y_m +
-           def_.amplitude_m * std::sin(2.0 * M_PI * now / def_.period_s + def_.phase_rad);
-      break;
+      return def_.y_m +
+             def_.amplitude_m * std::sin(2.0 * M_PI * now / def_.period_s + def_.phase_rad);
     case KeeperScript::random_walk:
       if (now >= next_pick_s_) {
         walk_target_ = def_.y_m + rng_.uniform(-def_.amplitude_m, def_.amplitude_m);
         next_pick_s_ = now + def_.period_s;
       }
-      y_ = approach(y_, walk_target_, def_.speed_mps * dt);
-      break;
-    case KeeperScript::track_ball: {
-      const double target = seen.y() + def_.noise_m * rng_.normal();
-      y_ = approach(y_, std::clamp(target, -half_goal_, half_goal_), def_.max_speed_mps * dt);
-      break;
-    }
+      return walk_target_;
+    case KeeperScript::track_ball:
+      return std::clamp(seen.y() + def_.noise_m * rng_.normal(), -half_goal_, half_goal_);
+    case KeeperScript::none:
+    case KeeperScript::static_pose:
     case KeeperScript::dive:
-      if (in_play_since_ && now - *in_play_since_ >= dive_delay_s_) {
-        if (!dive_target_) {
-          // Straight-line prediction from the ball's velocity when the keeper reacts.
-          const double vx = ball_v.x();
-          const double y_cross =
-              vx > 0.1 ? ball_p.y() + ball_v.y() / vx * (goal_x_ - ball_p.x()) : ball_p.y();
-          dive_target_ = std::clamp(y_cross, -half_goal_, half_goal_);
-        }
-        y_ = approach(y_, *dive_target_, def_.dive_speed_mps * dt);
-        const double side = *dive_target_ >= y_ ? 1.0 : -1.0;
-        // Facing -x, a positive roll about the keeper's own x axis tips it toward field +y.
-        tilt_ = approach(tilt_, side * 1.2, 4.0 * dt);
-      }
       break;
   }
-  y_ = std::clamp(y_, -half_goal_ - def_.amplitude_m, half_goal_ + def_.amplitude_m);
-  update_pose();
-  return pose_;
+  return def_.y_m;
+}
+
+void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
+                       const Eigen::Vector3d& ball_v) {
+  if (!present()) return;
+  const double now = t + dt;
+  if (!in_play_since_ && (ball_p.head<2>() - spot_).norm() > 0.05) in_play_since_ = now;
+  seen_.push_back({now, Eigen::Vector3d(ball_p.x(), ball_p.y(), 0.0)});
+  // The newest observation at least reaction_delay_s old is what the keeper "sees".
+  while (seen_.size() > 1 && seen_[1].first <= now - def_.reaction_delay_s) seen_.pop_front();
+
+  const robot::HeadRequest head;
+  robot::MotionRequest request;
+  if (def_.script == KeeperScript::dive && !dive_target_ && in_play_since_ &&
+      now - *in_play_since_ >= dive_delay_s_) {
+    // Straight-line prediction from the ball's velocity when the keeper reacts.
+    const double vx = ball_v.x();
+    const double y_cross =
+        vx > 0.1 ? ball_p.y() + ball_v.y() / vx * (goal_x_ - ball_p.x()) : ball_p.y();
+    dive_target_ = std::clamp(y_cross, -half_goal_, half_goal_);
+    dive_y_ = gait_->pose().y;
+    dive_toward_plus_y_ = *dive_target_ >= dive_y_;
+    // Facing -x, the keeper's own right is the field's +y.
+    request.kind = robot::MotionRequest::Kind::dive;
+    request.dive.side = dive_toward_plus_y_ ? robot::Foot::right : robot::Foot::left;
+    gait_->step(dt, request, head);
+  } else if (dive_target_) {
+    if (gait_->diving()) gait_->step(dt, request, head);  // after the file ends it lies still
+  } else {
+    const double error = script_target(now, seen_.front().second) - gait_->pose().y;
+    request.kind = robot::MotionRequest::Kind::walk;
+    // The keeper's own left is the field's -y.
+    request.walk.vy_mps = -std::clamp(error / kResponseS, -speed_limit_, speed_limit_);
+    gait_->step(dt, request, head);
+  }
+  if (dive_target_) {
+    dive_y_ = approach(dive_y_, *dive_target_, def_.dive_speed_mps * dt);
+    const double side = dive_toward_plus_y_ ? 1.0 : -1.0;
+    // A positive roll about the keeper's own x axis (facing -x) tips it toward field +y.
+    tilt_ = approach(tilt_, side * kDiveTiltRad, kDiveTiltRateRadps * dt);
+  }
+  update_links();
+}
+
+void KeeperAgent::update_links() {
+  Eigen::Isometry3d world_from_root;
+  if (!dive_target_) {
+    pose_ = gait_->pose().to_isometry();
+    world_from_root = gait_->world_from_root();
+  } else {
+    pose_ = robot::Pose2{line_x_, dive_y_, M_PI}.to_isometry() *
+            Eigen::AngleAxisd(tilt_, Eigen::Vector3d::UnitX());
+    // The support foot (away from the dive) keeps its sole on the ground as the file bends
+    // that leg; the body tips about the ground line under the feet.
+    const char support = dive_toward_plus_y_ ? 'l' : 'r';
+    const std::vector<Eigen::Isometry3d> in_root = robot::forward_kinematics(
+        model_, gait_->joint_angles(), Eigen::Isometry3d::Identity());
+    const int foot = model_.link_index(std::string(1, support) + "_foot");
+    const double sole_z = (in_root[foot] * Eigen::Vector3d(0, 0, -ankle_height_)).z();
+    world_from_root = pose_ * Eigen::Translation3d(0, 0, -sole_z);
+    // Tipped far, the outstretched leg and arm would go through the carpet: the body comes
+    // to rest on its lowest point instead.
+    links_ = robot::forward_kinematics(model_, gait_->joint_angles(), world_from_root);
+    const double lowest = robot::visual_bounds(model_, links_).min().z();
+    if (lowest < 0) world_from_root.translation().z() -= lowest;
+  }
+  links_ = robot::forward_kinematics(model_, gait_->joint_angles(), world_from_root);
 }
 
 }  // namespace spotkick::sim

@@ -46,10 +46,10 @@ vision::Percepts oracle_percepts(const Scenario& s, const OracleTruth& truth,
     out.ball.confidence = 1.0;
   }
   if (truth.keeper_present && !miss_keeper &&
-      in_image(cam, truth.keeper + Eigen::Vector3d(0, 0, 0.5 * s.keeper.height_m))) {
+      in_image(cam, truth.keeper + Eigen::Vector3d(0, 0, 0.5 * truth.keeper_height_m))) {
     out.keeper.status = vision::SeenStatus::seen;
     out.keeper.position_m = noisy_robot_xy(robot_from_world, truth.keeper, params, rng);
-    out.keeper.half_width_m = 0.5 * s.keeper.width_m;
+    out.keeper.half_width_m = truth.keeper_half_width_m;
   }
   const double px = s.goal_line_x() + 0.5 * s.goal.post_diameter_m;
   const double py = 0.5 * (s.goal.width_m + s.goal.post_diameter_m);

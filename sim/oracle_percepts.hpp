@@ -23,6 +23,8 @@ struct OracleTruth {
   Eigen::Vector3d ball = Eigen::Vector3d::Zero();
   Eigen::Vector3d keeper = Eigen::Vector3d::Zero();  ///< foot point
   bool keeper_present = true;
+  double keeper_half_width_m = 0.11;  ///< the figure's (KeeperAgent::half_width_m)
+  double keeper_height_m = 0.5;
 };
 
 /// Percepts in the robot frame. CAMERA_IN_WORLD decides what is visible; WORLD_FROM_ROBOT

@@ -93,9 +93,11 @@ void read_keeper(YamlMap& m, KeeperDef& k) {
   k.noise_m = m.get_double("noise_m", k.noise_m, 0.0, 5.0);
   k.dive_speed_mps = m.get_double("dive_speed_mps", k.dive_speed_mps, 0.0, 10.0);
   k.reaction_jitter_s = m.get_double("reaction_jitter_s", k.reaction_jitter_s, 0.0, 5.0);
-  k.width_m = m.get_double("width_m", k.width_m, 0.05, 2.0);
-  k.height_m = m.get_double("height_m", k.height_m, 0.1, 2.0);
-  k.depth_m = m.get_double("depth_m", k.depth_m, 0.05, 1.0);
+  // The box figure's size keys went when the keeper became the humanoid model.
+  for (const char* key : {"width_m", "height_m", "depth_m"})
+    if (std::optional<YamlValue> v = m.maybe(key))
+      v->fail("not a keeper key: the keeper is the kicker's model (kicker.urdf), its size "
+              "comes from the model");
 }
 
 void read_camera(YamlMap& m, CameraDef& c) {

@@ -59,9 +59,6 @@ struct KeeperDef {
   double noise_m = 0.05;       ///< track_ball: std-dev of the seen ball y
   double dive_speed_mps = 1.5; ///< dive
   double reaction_jitter_s = 0.0;  ///< dive: std-dev of the seeded per-episode reaction delay
-  double width_m = 0.30;       ///< box figure: lateral extent
-  double height_m = 0.50;
-  double depth_m = 0.15;
 };
 
 struct CameraDef {

@@ -39,6 +39,26 @@ DrawItem cylinder(double radius, double length, const Eigen::Isometry3d& pose,
   return d;
 }
 
+// Every visual of MODEL at WORLD_FROM_LINK except link SKIP, in its own colour or in RGB.
+void append_robot(const robot::RobotModel& model,
+                  const std::vector<Eigen::Isometry3d>& world_from_link, int skip,
+                  const Eigen::Vector3f* rgb, DrawList& list) {
+  const auto& links = model.links();
+  for (size_t i = 0; i < links.size(); ++i) {
+    if (static_cast<int>(i) == skip) continue;
+    for (const robot::Shape& v : links[i].visuals) {
+      DrawItem item;
+      item.kind = v.type == robot::ShapeType::box      ? ShapeKind::box
+                  : v.type == robot::ShapeType::sphere ? ShapeKind::sphere
+                                                       : ShapeKind::cylinder;
+      item.size = v.size;
+      item.world_from_shape = world_from_link[i] * v.link_from_shape;
+      item.rgb = rgb ? *rgb : v.rgb;
+      list.items.push_back(item);
+    }
+  }
+}
+
 }  // namespace
 
 Lighting make_lighting(const Scenario& s) {
@@ -129,34 +149,9 @@ DrawList build_draw_list(const Scenario& s, const std::vector<DrawItem>& static_
   ball.world_from_shape.translation() = d.ball_position;
   ball.rgb = c.ball;
   list.items.push_back(ball);
-  if (d.kicker && d.kicker_links) {
-    const auto& links = d.kicker->links();
-    for (size_t i = 0; i < links.size(); ++i) {
-      if (static_cast<int>(i) == d.skip_link) continue;
-      for (const robot::Shape& v : links[i].visuals) {
-        DrawItem item;
-        item.kind = v.type == robot::ShapeType::box      ? ShapeKind::box
-                    : v.type == robot::ShapeType::sphere ? ShapeKind::sphere
-                                                         : ShapeKind::cylinder;
-        item.size = v.size;
-        item.world_from_shape = (*d.kicker_links)[i] * v.link_from_shape;
-        item.rgb = v.rgb;
-        list.items.push_back(item);
-      }
-    }
-  }
-  if (d.keeper_present) {
-    // Box figure: legs, body and head in the keeper colour.
-    const KeeperDef& k = s.keeper;
-    const auto part = [&](const Eigen::Vector3d& size, const Eigen::Vector3d& centre) {
-      DrawItem item = box(size, Eigen::Vector3d::Zero(), c.keeper);
-      item.world_from_shape = d.keeper_pose * Eigen::Translation3d(centre);
-      list.items.push_back(item);
-    };
-    part({k.depth_m, k.width_m, 0.45 * k.height_m}, {0, 0, 0.225 * k.height_m});
-    part({k.depth_m, k.width_m, 0.40 * k.height_m}, {0, 0, 0.65 * k.height_m});
-    part({0.8 * k.depth_m, 0.45 * k.width_m, 0.15 * k.height_m}, {0, 0, 0.925 * k.height_m});
-  }
+  if (d.model && d.kicker_links) append_robot(*d.model, *d.kicker_links, d.skip_link, nullptr, list);
+  if (d.model && d.keeper_links && !d.keeper_links->empty())
+    append_robot(*d.model, *d.keeper_links, -1, &c.keeper, list);
   return list;
 }
 

@@ -1,5 +1,6 @@
 // Builds the GL-free draw list of the world: the static field (carpet, lines, goal) once
-// per episode, and each frame the ball, the kicker's link visuals and the keeper figure.
+// per episode, and each frame the ball, the kicker's link visuals and the keeper's (the same
+// model, every visual in the keeper colour).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -29,11 +30,10 @@ std::vector<DrawItem> static_scene(const Scenario& scenario, const SceneColors& 
 /// What moves, appended to a copy of the static items.
 struct DynamicScene {
   Eigen::Vector3d ball_position = Eigen::Vector3d::Zero();
-  const robot::RobotModel* kicker = nullptr;
+  const robot::RobotModel* model = nullptr;  ///< the humanoid both robots are
   const std::vector<Eigen::Isometry3d>* kicker_links = nullptr;
   int skip_link = -1;  ///< a kicker link not to draw (its own head, for the head camera)
-  bool keeper_present = true;
-  Eigen::Isometry3d keeper_pose = Eigen::Isometry3d::Identity();
+  const std::vector<Eigen::Isometry3d>* keeper_links = nullptr;  ///< null or empty: no keeper
 };
 
 /// The full draw list for one frame.

@@ -36,7 +36,7 @@ struct World::Bullet {
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   btRigidBody* ball = nullptr;
   std::vector<btRigidBody*> kicker_links;  // indexed like the model's links; null: no shape
-  btRigidBody* keeper = nullptr;
+  std::vector<btRigidBody*> keeper_links;
 
   ~Bullet() {
     for (auto& b : bodies) world.removeRigidBody(b.get());
@@ -66,6 +66,45 @@ struct World::Bullet {
     return body;
   }
 
+  // One kinematic compound body per link of MODEL that has collision shapes, at
+  // WORLD_FROM_LINK; the result is indexed like the model's links (null: no shape).
+  std::vector<btRigidBody*> add_robot(const robot::RobotModel& model,
+                                      const std::vector<Eigen::Isometry3d>& world_from_link,
+                                      int tag, int group, double friction, double restitution) {
+    std::vector<btRigidBody*> links(model.links().size(), nullptr);
+    for (size_t i = 0; i < model.links().size(); ++i) {
+      const robot::Link& link = model.links()[i];
+      if (link.collisions.empty()) continue;
+      auto* compound = static_cast<btCompoundShape*>(keep(new btCompoundShape()));
+      for (const robot::Shape& c : link.collisions) {
+        btCollisionShape* child = nullptr;
+        switch (c.type) {
+          case robot::ShapeType::box:
+            child = new btBoxShape(btVector3(c.size.x() / 2, c.size.y() / 2, c.size.z() / 2));
+            break;
+          case robot::ShapeType::cylinder:
+            child = new btCylinderShapeZ(btVector3(c.size.x(), c.size.x(), c.size.z() / 2));
+            break;
+          case robot::ShapeType::sphere:
+            child = new btSphereShape(c.size.x());
+            break;
+        }
+        compound->addChildShape(to_bt(c.link_from_shape), keep(child));
+      }
+      btRigidBody* b = add(compound, to_bt(world_from_link[i]), 0.0, tag, group, kBall, true);
+      b->setFriction(friction);
+      b->setRestitution(restitution);
+      links[i] = b;
+    }
+    return links;
+  }
+
+  static void move(const std::vector<btRigidBody*>& bodies,
+                   const std::vector<Eigen::Isometry3d>& world_from_link) {
+    for (size_t i = 0; i < bodies.size(); ++i)
+      if (btRigidBody* b = bodies[i]) b->getMotionState()->setWorldTransform(to_bt(world_from_link[i]));
+  }
+
   void add_static_box(const Eigen::Vector3d& size, const Eigen::Vector3d& centre, double friction,
                       double restitution) {
     btCollisionShape* s = keep(new btBoxShape(btVector3(size.x() / 2, size.y() / 2, size.z() / 2)));
@@ -77,9 +116,9 @@ struct World::Bullet {
   }
 };
 
-World::World(const Scenario& s, const robot::RobotModel& kicker,
-             const std::vector<Eigen::Isometry3d>& world_from_link,
-             const Eigen::Isometry3d& world_from_keeper)
+World::World(const Scenario& s, const robot::RobotModel& model,
+             const std::vector<Eigen::Isometry3d>& kicker_links,
+             const std::vector<Eigen::Isometry3d>& keeper_links)
     : bt_(std::make_unique<Bullet>()) {
   btDiscreteDynamicsWorld& w = bt_->world;
   w.setGravity(btVector3(0, 0, -9.81));
@@ -131,57 +170,20 @@ World::World(const Scenario& s, const robot::RobotModel& kicker,
   bt_->ball->setCcdSweptSphereRadius(0.9 * bd.radius_m);
   bt_->ball->setActivationState(DISABLE_DEACTIVATION);
 
-  // Kicker: one kinematic compound body per link that has collision shapes.
-  bt_->kicker_links.assign(kicker.links().size(), nullptr);
-  for (size_t i = 0; i < kicker.links().size(); ++i) {
-    const robot::Link& link = kicker.links()[i];
-    if (link.collisions.empty()) continue;
-    auto* compound = static_cast<btCompoundShape*>(bt_->keep(new btCompoundShape()));
-    for (const robot::Shape& c : link.collisions) {
-      btCollisionShape* child = nullptr;
-      switch (c.type) {
-        case robot::ShapeType::box:
-          child = new btBoxShape(btVector3(c.size.x() / 2, c.size.y() / 2, c.size.z() / 2));
-          break;
-        case robot::ShapeType::cylinder:
-          child = new btCylinderShapeZ(btVector3(c.size.x(), c.size.x(), c.size.z() / 2));
-          break;
-        case robot::ShapeType::sphere:
-          child = new btSphereShape(c.size.x());
-          break;
-      }
-      compound->addChildShape(to_bt(c.link_from_shape), bt_->keep(child));
-    }
-    btRigidBody* b = bt_->add(compound, to_bt(world_from_link[i]), 0.0, kTagKicker, kKicker,
-                              kBall, true);
-    b->setFriction(0.8);
-    b->setRestitution(0.6);
-    bt_->kicker_links[i] = b;
-  }
-
-  // Keeper: a kinematic box figure standing on the ground.
-  if (s.keeper.script != KeeperScript::none) {
-    auto* compound = static_cast<btCompoundShape*>(bt_->keep(new btCompoundShape()));
-    btCollisionShape* box = bt_->keep(new btBoxShape(
-        btVector3(s.keeper.depth_m / 2, s.keeper.width_m / 2, s.keeper.height_m / 2)));
-    compound->addChildShape(
-        btTransform(btQuaternion::getIdentity(), btVector3(0, 0, s.keeper.height_m / 2)), box);
-    bt_->keeper = bt_->add(compound, to_bt(world_from_keeper), 0.0, kTagKeeper, kKeeper, kBall,
-                           true);
-    bt_->keeper->setRestitution(0.3);
-  }
+  // The kicker's feet grip and spring like its boots; the keeper's body gives more.
+  bt_->kicker_links = bt_->add_robot(model, kicker_links, kTagKicker, kKicker, 0.8, 0.6);
+  if (!keeper_links.empty())
+    bt_->keeper_links = bt_->add_robot(model, keeper_links, kTagKeeper, kKeeper, 0.5, 0.3);
 }
 
 World::~World() = default;
 
 void World::set_kicker_links(const std::vector<Eigen::Isometry3d>& world_from_link) {
-  for (size_t i = 0; i < bt_->kicker_links.size(); ++i)
-    if (btRigidBody* b = bt_->kicker_links[i])
-      b->getMotionState()->setWorldTransform(to_bt(world_from_link[i]));
+  Bullet::move(bt_->kicker_links, world_from_link);
 }
 
-void World::set_keeper(const Eigen::Isometry3d& world_from_keeper) {
-  if (bt_->keeper) bt_->keeper->getMotionState()->setWorldTransform(to_bt(world_from_keeper));
+void World::set_keeper_links(const std::vector<Eigen::Isometry3d>& world_from_link) {
+  Bullet::move(bt_->keeper_links, world_from_link);
 }
 
 void World::step(double dt) {

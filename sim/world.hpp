@@ -1,6 +1,6 @@
 // The Bullet world of one episode: field plane, goal (posts, crossbar, net), the dynamic
-// ball, and kinematic bodies for every kicker link with collision shapes and for the
-// keeper figure. The only file that includes Bullet's headers is world.cpp. Build one per
+// ball, and kinematic bodies for every link with collision shapes of the two humanoids: the
+// kicker and the keeper (the same model). The only file that includes Bullet's headers is world.cpp. Build one per
 // episode (Debian's Bullet has no thread support; episodes run on separate threads).
 #pragma once
 
@@ -22,11 +22,12 @@ struct BallState {
 
 class World {
  public:
-  /// Builds the world with the ball resting on its spot and the kicker's links at
-  /// WORLD_FROM_LINK (from forward kinematics).
-  World(const Scenario& scenario, const robot::RobotModel& kicker,
-        const std::vector<Eigen::Isometry3d>& world_from_link,
-        const Eigen::Isometry3d& world_from_keeper);
+  /// Builds the world with the ball resting on its spot, the kicker's links at KICKER_LINKS
+  /// and the keeper's at KEEPER_LINKS (both from forward kinematics of MODEL; no keeper when
+  /// KEEPER_LINKS is empty).
+  World(const Scenario& scenario, const robot::RobotModel& model,
+        const std::vector<Eigen::Isometry3d>& kicker_links,
+        const std::vector<Eigen::Isometry3d>& keeper_links);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -34,7 +35,7 @@ class World {
   /// Where the kinematic bodies must be at the end of the next step; Bullet derives their
   /// velocities from the change, once per step() call.
   void set_kicker_links(const std::vector<Eigen::Isometry3d>& world_from_link);
-  void set_keeper(const Eigen::Isometry3d& world_from_keeper);
+  void set_keeper_links(const std::vector<Eigen::Isometry3d>& world_from_link);
   /// One Bullet substep: stepSimulation(dt, 1, dt).
   void step(double dt);
 

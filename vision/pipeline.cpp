@@ -12,12 +12,15 @@
 //   thin); runs of them that are at least twice as tall as wide are posts. Foot = bottom
 //   centre of the post, met with z = 0 (the near face of the post, not its axis). Posts
 //   whose bottom touches the image's last row are dropped (foot not visible).
-// - Keeper: the largest kept "keeper" region; foot = bottom centre on z = 0; half width =
-//   half the ground distance between the bottom corners of its bbox.
+// - Keeper: the bounding box of the largest kept "keeper" region together with every kept
+//   keeper region within one largest-region height of it (a humanoid's limbs can show as
+//   separate regions where the background shows between them); foot = bottom centre on
+//   z = 0; half width = half the ground distance between the bottom corners of that box.
 #include "vision/pipeline.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include "common/error.hpp"
@@ -157,6 +160,25 @@ GoalPercept goal_percept(const std::vector<Region>& regions, const LooseAt& loos
   return goal;
 }
 
+// The largest kept region of class C grown by the kept regions of C near it (file comment).
+std::optional<Region> keeper_box(const std::vector<Region>& regions, int c) {
+  const Region* largest = largest_kept(regions, c);
+  if (!largest) return std::nullopt;
+  Region box = *largest;
+  const int reach = largest->y1 - largest->y0 + 1;
+  for (const Region& r : regions) {
+    if (r.class_index != c || !r.kept || &r == largest) continue;
+    const bool near = r.x1 >= largest->x0 - reach && r.x0 <= largest->x1 + reach &&
+                      r.y1 >= largest->y0 - reach && r.y0 <= largest->y1 + reach;
+    if (!near) continue;
+    box.x0 = std::min(box.x0, r.x0);
+    box.y0 = std::min(box.y0, r.y0);
+    box.x1 = std::max(box.x1, r.x1);
+    box.y1 = std::max(box.y1, r.y1);
+  }
+  return box;
+}
+
 // See the file comment, keeper.
 KeeperPercept keeper_percept(const Region& r, const CameraModel& cam) {
   KeeperPercept keeper;
@@ -201,8 +223,8 @@ Percepts Pipeline::percepts(const std::vector<Region>& regions, const LooseAt& l
       p.ball = ball_percept(*r, camera, image, geometry_.ball_radius_m);
   if (goal_class_ >= 0) p.goal = goal_percept(regions, loose_at, goal_class_, image, camera);
   if (keeper_class_ >= 0)
-    if (const Region* r = largest_kept(regions, keeper_class_))
-      p.keeper = keeper_percept(*r, camera);
+    if (const std::optional<Region> box = keeper_box(regions, keeper_class_))
+      p.keeper = keeper_percept(*box, camera);
   return p;
 }
 

@@ -73,10 +73,12 @@
   </link>
   <link name="l_upper_arm">
     <visual><origin xyz="0 0 -0.04"/><geometry><cylinder radius="0.02" length="0.08"/></geometry><material name="body"/></visual>
+    <collision><origin xyz="0 0 -0.04"/><geometry><cylinder radius="0.02" length="0.08"/></geometry></collision>
     <inertial><origin xyz="0 0 -0.04"/><mass value="0.1"/><inertia ixx="6.667e-05" ixy="0" ixz="0" iyy="6.667e-05" iyz="0" izz="2.667e-05"/></inertial>
   </link>
   <link name="l_lower_arm">
     <visual><origin xyz="0 0 -0.04"/><geometry><cylinder radius="0.018" length="0.08"/></geometry><material name="body"/></visual>
+    <collision><origin xyz="0 0 -0.04"/><geometry><cylinder radius="0.018" length="0.08"/></geometry></collision>
     <inertial><origin xyz="0 0 -0.04"/><mass value="0.08"/><inertia ixx="5.131e-05" ixy="0" ixz="0" iyy="5.131e-05" iyz="0" izz="1.728e-05"/></inertial>
   </link>
   <joint name="l_shoulder_pitch" type="revolute"><parent link="torso"/><child link="l_shoulder_link"/><origin xyz="0.0 0.09 0.16"/><axis xyz="0 1 0"/><limit lower="-3.141593" upper="3.141593" effort="4" velocity="8"/></joint>
@@ -87,10 +89,12 @@
   </link>
   <link name="r_upper_arm">
     <visual><origin xyz="0 0 -0.04"/><geometry><cylinder radius="0.02" length="0.08"/></geometry><material name="body"/></visual>
+    <collision><origin xyz="0 0 -0.04"/><geometry><cylinder radius="0.02" length="0.08"/></geometry></collision>
     <inertial><origin xyz="0 0 -0.04"/><mass value="0.1"/><inertia ixx="6.667e-05" ixy="0" ixz="0" iyy="6.667e-05" iyz="0" izz="2.667e-05"/></inertial>
   </link>
   <link name="r_lower_arm">
     <visual><origin xyz="0 0 -0.04"/><geometry><cylinder radius="0.018" length="0.08"/></geometry><material name="body"/></visual>
+    <collision><origin xyz="0 0 -0.04"/><geometry><cylinder radius="0.018" length="0.08"/></geometry></collision>
     <inertial><origin xyz="0 0 -0.04"/><mass value="0.08"/><inertia ixx="5.131e-05" ixy="0" ixz="0" iyy="5.131e-05" iyz="0" izz="1.728e-05"/></inertial>
   </link>
   <joint name="r_shoulder_pitch" type="revolute"><parent link="torso"/><child link="r_shoulder_link"/><origin xyz="0.0 -0.09 0.16"/><axis xyz="0 1 0"/><limit lower="-3.141593" upper="3.141593" effort="4" velocity="8"/></joint>

@@ -88,8 +88,8 @@ for side, s in (("l", 1), ("r", -1)):
 
 for side, s in (("l", 1), ("r", -1)):
     empty_link(f"{side}_shoulder_link")
-    cyl_link(f"{side}_upper_arm", 0.02, UPPER_ARM, f"0 0 {-UPPER_ARM/2}", 0.1, "body", collide=False)
-    cyl_link(f"{side}_lower_arm", 0.018, LOWER_ARM, f"0 0 {-LOWER_ARM/2}", 0.08, "body", collide=False)
+    cyl_link(f"{side}_upper_arm", 0.02, UPPER_ARM, f"0 0 {-UPPER_ARM/2}", 0.1, "body")
+    cyl_link(f"{side}_lower_arm", 0.018, LOWER_ARM, f"0 0 {-LOWER_ARM/2}", 0.08, "body")
     joint(f"{side}_shoulder_pitch", "torso", f"{side}_shoulder_link", f"{SHOULDER[0]} {s*SHOULDER[1]} {SHOULDER[2]}", "0 1 0", -180, 180)
     roll_lo, roll_hi = (0, 100) if s > 0 else (-100, 0)
     joint(f"{side}_shoulder_roll", f"{side}_shoulder_link", f"{side}_upper_arm", "0 0 0", "1 0 0", roll_lo, roll_hi)

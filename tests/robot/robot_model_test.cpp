@@ -51,5 +51,18 @@ TEST(RobotModel, BadFilesAreInputErrorsNamingTheFile) {
   }
 }
 
+// Regression (fuzz_urdf, 2026-12-13): urdfdom accepts a joint whose child already has a
+// parent; walking that graph used to recurse until the stack overflowed.
+TEST(RobotModel, ALinkWithTwoParentsIsAnInputErrorNotAnEndlessWalk) {
+  const std::string path =
+      std::string(SPOTKICK_SOURCE_DIR) + "/tests/bad_inputs/urdf/two_parents.urdf";
+  try {
+    RobotModel::load(path);
+    FAIL() << "loaded a graph with a loop";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than one parent"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace spotkick::robot

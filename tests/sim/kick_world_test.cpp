@@ -55,7 +55,7 @@ KickResult kick(const Rig& rig, robot::Foot foot, const Eigen::Vector2d& ball_xy
                          &rig.motions);
   std::vector<Eigen::Isometry3d> links =
       robot::forward_kinematics(rig.model, gait.joint_angles(), gait.world_from_root());
-  World world(s, rig.model, links, Eigen::Isometry3d::Identity());
+  World world(s, rig.model, links, {});
   const double dt = 1.0 / rate_hz;
   for (int i = 0; i < static_cast<int>(0.2 * rate_hz); ++i) world.step(dt);  // ball settles
   robot::MotionRequest request;

@@ -17,6 +17,10 @@ struct Fixture {
   Scenario scenario;
   robot::RobotModel kicker =
       robot::RobotModel::load(std::string(SPOTKICK_SOURCE_DIR) + "/assets/robot/kicker.urdf");
+  robot::MotionLibrary motions = robot::MotionLibrary::generated(kicker);
+  std::vector<Eigen::Isometry3d> keeper_links() const {
+    return KeeperAgent(scenario, kicker, motions, Rng(1)).links();
+  }
   std::vector<Eigen::Isometry3d> far_away() const {
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translation() = Eigen::Vector3d(-3.0, 0.0, 0.25);
@@ -26,7 +30,7 @@ struct Fixture {
 
 TEST(World, BallRestsOnItsSpot) {
   Fixture f;
-  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
+  World w(f.scenario, f.kicker, f.far_away(), f.keeper_links());
   for (int i = 0; i < 500; ++i) w.step(0.002);
   const BallState b = w.ball();
   EXPECT_NEAR(b.position.x(), 3.0, 1e-3);
@@ -36,7 +40,7 @@ TEST(World, BallRestsOnItsSpot) {
 
 TEST(World, RollingBallSlowsDownAndStops) {
   Fixture f;
-  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
+  World w(f.scenario, f.kicker, f.far_away(), f.keeper_links());
   const double r = f.scenario.ball.radius_m;
   w.set_ball({0.0, 0.0, r}, {1.0, 0.0, 0.0}, {0.0, 1.0 / r, 0.0});  // rolling without slip
   double x_prev = 0.0;
@@ -51,7 +55,7 @@ TEST(World, RollingBallSlowsDownAndStops) {
 
 TEST(World, BallShotAtTheKeeperBouncesBackAndReportsTheTouch) {
   Fixture f;
-  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
+  World w(f.scenario, f.kicker, f.far_away(), f.keeper_links());
   w.set_ball({3.8, 0.0, 0.2}, {4.0, 0.0, 0.0});
   bool touched = false;
   for (int i = 0; i < 300; ++i) {
@@ -69,7 +73,7 @@ TEST(World, MovingKinematicFootPushesTheBall) {
   base.translation() = Eigen::Vector3d(2.75, 0.045, 0.23);
   const robot::JointAngles q(f.kicker.joints().size(), 0.0);
   std::vector<Eigen::Isometry3d> links = robot::forward_kinematics(f.kicker, q, base);
-  World w(f.scenario, f.kicker, links, KeeperAgent(f.scenario, Rng(1)).pose());
+  World w(f.scenario, f.kicker, links, f.keeper_links());
   // Slide the whole robot forward at 2 m/s through the ball on the spot.
   for (int i = 0; i < 100; ++i) {
     base.translation().x() += 2.0 * 0.002;
@@ -120,7 +124,7 @@ double closed_form_roll_distance(const Scenario& s, double v0) {
 // under 1 mm/s); the distance. (Once its spin is gone Bullet leaves a creep of ~0.3 mm/s that
 // neither friction row removes; it is far below the referee's 3 cm/s "stopped".)
 double measured_roll_distance(const Fixture& f, double v0, double* seconds = nullptr) {
-  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
+  World w(f.scenario, f.kicker, f.far_away(), f.keeper_links());
   const double r = f.scenario.ball.radius_m, x0 = -2.0, dt = 0.002;
   w.set_ball({x0, 2.0, r}, {v0, 0.0, 0.0}, {0.0, v0 / r, 0.0});
   int i = 0;
@@ -163,7 +167,7 @@ constexpr double kPostRestitution = 0.6;
 
 TEST(World, BallShotAtAPostBouncesBackOffIt) {
   Fixture f("keeper: {script: none}\n");
-  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
+  World w(f.scenario, f.kicker, f.far_away(), f.keeper_links());
   const double gx = f.scenario.goal_line_x();
   const double post_y = 0.5 * f.scenario.goal.width_m + 0.5 * f.scenario.goal.post_diameter_m;
   const double v_in = 5.0;
@@ -189,7 +193,7 @@ struct NetShot {
 };
 NetShot shoot_into_the_net(double speed, double height) {
   Fixture f("keeper: {script: none}\n");
-  World w(f.scenario, f.kicker, f.far_away(), KeeperAgent(f.scenario, Rng(1)).pose());
+  World w(f.scenario, f.kicker, f.far_away(), f.keeper_links());
   w.set_ball({f.scenario.goal_line_x() - 1.0, 0.5, height}, {speed, 0.0, 0.0});
   NetShot shot;
   for (int i = 0; i < 2000; ++i) {

@@ -151,6 +151,32 @@ TEST(Pipeline, GoalPostsAndKeeperInTheRobotFrame) {
   EXPECT_TRUE(out.percepts.verify());
 }
 
+TEST(Pipeline, AKeeperSeenInPiecesIsOneKeeperAndAFarBlueThingIsNotPartOfIt) {
+  const Pipeline pipeline = default_pipeline();
+  const CameraModel cam = camera(0.45, 5.0 * M_PI / 180.0);
+  // A humanoid from the front at x = 3.1..3.2, centred on y = 0.2: two legs with a gap,
+  // a torso on them and two arms hanging clear of the torso (separate regions in the image).
+  Scene scene;
+  const double x0 = 3.1, x1 = 3.2, yc = 0.2;
+  scene.boxes.push_back({{x0, yc + 0.02, 0}, {x1, yc + 0.07, 0.23}, kKeeper});   // left leg
+  scene.boxes.push_back({{x0, yc - 0.07, 0}, {x1, yc - 0.02, 0.23}, kKeeper});   // right leg
+  scene.boxes.push_back({{x0, yc - 0.07, 0.23}, {x1, yc + 0.07, 0.45}, kKeeper});  // torso
+  scene.boxes.push_back({{x0, yc + 0.09, 0.25}, {x1, yc + 0.12, 0.42}, kKeeper});  // left arm
+  scene.boxes.push_back({{x0, yc - 0.12, 0.25}, {x1, yc - 0.09, 0.42}, kKeeper});  // right arm
+  // A blue thing far to the right (more than a keeper height away in the image).
+  scene.boxes.push_back({{x0, -1.1, 0}, {x1, -1.0, 0.1}, kKeeper});
+  const VisionResult out = pipeline.process(render(scene, cam), cam, 0);
+  int keeper_regions = 0;
+  const int keeper_class = pipeline.spec().index_of("keeper");
+  for (const Region& r : out.regions) keeper_regions += r.class_index == keeper_class && r.kept;
+  ASSERT_GE(keeper_regions, 4);  // the arms and the far box are regions of their own
+  const KeeperPercept& keeper = out.percepts.keeper;
+  ASSERT_EQ(keeper.status, SeenStatus::seen);
+  EXPECT_NEAR(keeper.position_m.x(), x0, 0.1);
+  EXPECT_NEAR(keeper.position_m.y(), yc, 0.02);
+  EXPECT_NEAR(keeper.half_width_m, 0.12, 0.02);  // arm to arm, not the torso alone
+}
+
 TEST(Pipeline, ALonePostTakesItsSideFromTheCrossbar) {
   const Pipeline pipeline = default_pipeline();
   // Turned 25 degrees left: only the left post (and the bar running right from it) in view.
