@@ -25,6 +25,11 @@ endif()
 if(SPOTKICK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  if(SPOTKICK_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # Coverage hooks in every object, so the same libraries serve the unit tests (the
+    # sanitizer runtime has no-op hooks) and guide the libFuzzer targets in fuzz/.
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
 endif()
 
 find_package(PkgConfig REQUIRED)

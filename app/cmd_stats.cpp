@@ -1,3 +1,5 @@
+#include <sys/stat.h>
+
 #include <fstream>
 #include <iostream>
 
@@ -16,14 +18,20 @@ constexpr double kKidSizeGoalHeightM = 1.2;
 int cmd_stats(const StatsArgs& args) {
   std::vector<sim::EpisodeRecord> records;
   for (const std::string& path : args.results) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot open: no such file");
+    if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not an episodes.jsonl");
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open");
     std::string line;
     int n = 0;
+    const size_t before = records.size();
     while (std::getline(in, line)) {
       ++n;
       if (!line.empty()) records.push_back(sim::parse_record(line, path, n));
     }
+    // An empty shard is a lost result (a batch that never ran), not zero episodes.
+    if (records.size() == before) throw InputError(path + ": no episodes in the file");
   }
   sim::check_complete(records, args.allow_gaps);
   const std::vector<sim::ScenarioStats> stats = sim::summarize(records);

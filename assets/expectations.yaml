@@ -2,10 +2,11 @@
 # `spotkick stats --expect`. A rate bound fails only when the whole Wilson 95% interval lies
 # on the wrong side of it, so sampling noise does not flap CI; the other metrics are checked
 # on their value. Numbers from 100-episode runs per scenario (seed 2026) on 2026-12-13:
-# goal rate 99-100% everywhere except keeper_dive; median time to shot 9.4-11.7 s; mean shot
-# speed 3.45 m/s. keeper_dive: 52% [39%, 64%] over 60 episodes with its jittered reaction
-# delay (the gate caught the kick slowing from 3.72 to 3.45 m/s when penetration recovery
-# became split-impulse only: the dive keeper then saved 100 of 100). The issue's targets are no keeper >= 95%, static centred keeper >= 90%,
+# goal rate 100% everywhere except keeper_dive; median time to shot 9.4-10.6 s; mean shot
+# speed 3.45 m/s. keeper_dive (the humanoid keeper, 0.20 s +- 0.05 s reaction): 62% [52%, 71%]
+# (the gate caught the kick slowing from 3.72 to 3.45 m/s when penetration recovery became
+# split-impulse only, and the box keeper's dive turning into a humanoid's: 45% -> 82% goals
+# at the old 0.41 s delay, which is why the scenario's delay changed). The issue's targets are no keeper >= 95%, static centred keeper >= 90%,
 # swaying keeper >= 70%, median time to shot <= 25 s.
 scenarios:
   no_keeper:
@@ -37,7 +38,8 @@ scenarios:
     median_time_to_shot_s: {max: 25}
   keeper_dive:
     # A two-sided band: the dive is meant to be a contest, neither hopeless nor harmless.
-    goal_rate: {min: 0.25, max: 0.60}
+    goal_rate: {min: 0.35, max: 0.85}
+    save_rate: {min: 0.10}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
   ball_offset:

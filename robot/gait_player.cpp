@@ -157,6 +157,7 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
   }
   if (request.kind == MotionRequest::Kind::dive) {
     stepping_ = false;
+    velocity_.setZero();  // a fall ends the walk
     play(motions_->get(request.dive.side == Foot::left ? "dive_left" : "dive_right"),
          MotionRequest::Kind::dive, 1.0);
     solve_legs();

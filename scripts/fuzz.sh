@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (fuzz/) with clang in build/fuzz and runs one for a while.
+# Builds the libFuzzer targets (fuzz/) in the clang `asan` preset's tree (build/asan: every
+# object has ASan, UBSan and coverage hooks) and runs them for a while.
 #
 #   scripts/fuzz.sh TARGET SECONDS [libFuzzer flags...]   one target, e.g. scenario 600
 #   scripts/fuzz.sh all SECONDS                           each target in turn (CI: all 30)
@@ -8,17 +9,16 @@
 # Targets: scenario color_spec motion automaton urdf vision (binaries fuzz_<name>).
 # Seeds come from fuzz/corpus/<name>/ (read only); inputs that add coverage collect in
 # build/fuzz/corpus/<name>/, crashes in build/fuzz/crashes/<name>/. Reproduce a crash with
-#   build/fuzz/fuzz/fuzz_<name> build/fuzz/crashes/<name>/crash-...
+#   build/asan/fuzz/fuzz_<name> build/fuzz/crashes/<name>/crash-...
 # Exit status: 0 when every target ran its time without a crash, 1 otherwise.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${SPOTKICK_FUZZ_BUILD_DIR:-$root/build/fuzz}
-# The CMake source to configure (normally the project itself).
-source_dir=${SPOTKICK_FUZZ_SOURCE_DIR:-$root}
+build=$root/build/asan
+work=$root/build/fuzz  # corpora and crashes, kept between runs
 targets=(scenario color_spec motion automaton urdf vision)
 
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 [[ $# -ge 1 ]] || usage
 what=$1
 if [[ $what == list ]]; then printf '%s\n' "${targets[@]}"; exit 0; fi
@@ -35,26 +35,17 @@ command -v clang++ >/dev/null || {
   exit 2
 }
 
-# Coverage instrumentation and sanitizers for every object, not only the fuzz drivers;
-# -O1 without NDEBUG so SPOTKICK_ASSERT stays armed.
-san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-if [[ ! -f $build/build.ninja ]]; then
-  CC=clang CXX=clang++ cmake -S "$source_dir" -B "$build" -G Ninja \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-    -DCMAKE_CXX_FLAGS="$san" \
-    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-    -DSPOTKICK_FUZZ=ON -DSPOTKICK_BUILD_BENCH=OFF -DSPOTKICK_BUILD_TESTS=OFF >/dev/null
-fi
+[[ -f $build/build.ninja ]] || (cd "$root" && cmake --preset asan >/dev/null)
 if [[ $what == all ]]; then run=("${targets[@]}"); else run=("$what"); fi
-cmake --build "$build" --target "${run[@]/#/fuzz_}"
+cmake --build "$build" --target "${run[@]/#/fuzz_}" >&2
 
-bin_dir=$build/fuzz  # add_subdirectory(fuzz): the targets land in build/fuzz/fuzz/
+bin_dir=$build/fuzz  # add_subdirectory(fuzz): the targets land in build/asan/fuzz/
 # Known leaks of third-party code (each explained in the file).
 export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 for t in "${run[@]}"; do
-  corpus=$build/corpus/$t
-  crashes=$build/crashes/$t
+  corpus=$work/corpus/$t
+  crashes=$work/crashes/$t
   mkdir -p "$corpus" "$crashes"
   dict=()
   [[ -f $root/fuzz/$t.dict ]] && dict=(-dict="$root/fuzz/$t.dict")

@@ -11,6 +11,7 @@ SPOTKICK_PACKAGES=(
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
   libopencv-dev libeigen3-dev liburdfdom-dev libyaml-cpp-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev  # the asan preset and the libFuzzer targets
 )
 
 missing=()

@@ -46,6 +46,10 @@ nlohmann::ordered_json trace_to_json(const behavior::TraceEntry& e) {
       req["foot"] = e.motion.kick.foot == robot::Foot::left ? "left" : "right";
       req["strength"] = e.motion.kick.strength;
       break;
+    case robot::MotionRequest::Kind::dive:
+      req["kind"] = "dive";
+      req["side"] = e.motion.dive.side == robot::Foot::left ? "left" : "right";
+      break;
   }
   j["request"] = req;
   j["head"] = {e.head.pan_rad, e.head.tilt_rad};

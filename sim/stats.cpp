@@ -25,21 +25,34 @@ EpisodeRecord parse_record(const std::string& text, const std::string& source, i
     fail(std::string("not a JSON object: ") + e.what());
   }
   if (!r.line.is_object()) fail("not a JSON object");
+  // Each field read under its key's name, so an error names the key and the bad value.
+  std::string key;
+  const auto field = [&](const char* name) -> const nlohmann::ordered_json& {
+    key = name;
+    if (!r.line.contains(name)) fail(std::string("missing key '") + name + "'");
+    return r.line[name];
+  };
   try {
-    r.scenario = r.line.at("scenario").get<std::string>();
-    r.index = r.line.at("index").get<long long>();
-    r.outcome = r.line.at("outcome").get<std::string>();
-    const auto& t = r.line.at("time_to_shot_s");
+    r.scenario = field("scenario").get<std::string>();
+    r.index = field("index").get<long long>();
+    r.outcome = field("outcome").get<std::string>();
+    const auto& t = field("time_to_shot_s");
     if (!t.is_null()) r.time_to_shot_s = t.get<double>();
+    key = "shot_speed_mps";
     r.shot_speed_mps = r.line.value("shot_speed_mps", 0.0);
+    key = "crossing";
     if (r.line.contains("crossing") && r.line["crossing"].is_array()) {
-      r.crossing_y = r.line["crossing"][0].get<double>();
-      r.crossing_z = r.line["crossing"][1].get<double>();
+      r.crossing_y = r.line["crossing"].at(0).get<double>();
+      r.crossing_z = r.line["crossing"].at(1).get<double>();
     }
+    key = "keeper_at_shot";
     if (r.line.contains("keeper_at_shot") && r.line["keeper_at_shot"].is_array())
-      r.keeper_y = r.line["keeper_at_shot"][1].get<double>();
+      r.keeper_y = r.line["keeper_at_shot"].at(1).get<double>();
   } catch (const nlohmann::json::exception& e) {
-    fail(std::string("bad episode line: ") + e.what());
+    const nlohmann::ordered_json* value = r.line.contains(key) ? &r.line[key] : nullptr;
+    throw_input_error(source, line_no, key,
+                      std::string("bad value") + (value ? " '" + value->dump() + "'" : "") +
+                          ": " + e.what());
   }
   const auto& names = outcome_names();
   if (std::find(names.begin(), names.end(), r.outcome) == names.end())
@@ -126,11 +139,14 @@ std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& st
                                     [&](const ScenarioStats& s) { return s.scenario == name; });
     for (const std::string& metric : metrics.keys()) {
       YamlMap bound = metrics.at(metric).as_map();
+      // A rate is a fraction: a bound outside 0..1 is a typo, not a bound that never holds.
+      const bool is_rate = metric.size() > 5 && metric.substr(metric.size() - 5) == "_rate";
+      const double b_lo = is_rate ? 0.0 : -1e300, b_hi = is_rate ? 1.0 : 1e300;
       const std::optional<double> lo = bound.maybe("min") ? std::optional<double>(
-                                                                bound.get_double("min", 0))
+                                                                bound.get_double("min", 0, b_lo, b_hi))
                                                           : std::nullopt;
       const std::optional<double> hi = bound.maybe("max") ? std::optional<double>(
-                                                                bound.get_double("max", 0))
+                                                                bound.get_double("max", 0, b_lo, b_hi))
                                                           : std::nullopt;
       bound.finish();
       const std::string where = name + " " + metric;
@@ -139,7 +155,7 @@ std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& st
         continue;
       }
       char buf[256];
-      if (metric.size() > 5 && metric.substr(metric.size() - 5) == "_rate") {
+      if (is_rate) {
         const std::string outcome = metric.substr(0, metric.size() - 5);
         if (!found->intervals.count(outcome))
           bound.fail("unknown metric '" + metric + "'");

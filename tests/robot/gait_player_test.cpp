@@ -33,7 +33,7 @@ TEST(GaitPlayer, StanceFootDriftsLessThan1mmPerStep) {
   walk.walk = {0.15, 0.02, 0.2};
   const double dt = 0.002;
   // Track each foot while it is on the ground (sole height ~0) and not the swing foot.
-  Eigen::Vector3d last[2];
+  Eigen::Vector3d last[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   bool was_down[2] = {false, false};
   double worst = 0.0;
   for (int i = 0; i < 3000; ++i) {
@@ -135,6 +135,52 @@ TEST(GaitPlayer, RejectsMotionsSolvedForAnotherPelvisHeight) {
   GaitParams p;
   p.hip_height_m = 0.21;
   EXPECT_THROW(GaitPlayer(m, p, Pose2{}, Rng(1)), InputError);
+}
+
+}  // namespace
+}  // namespace spotkick::robot
+
+namespace spotkick::robot {
+namespace {
+
+TEST(GaitPlayer, ADiveStartsMidStepPlaysItsFileAndEndsStandingWithTheFeetHome) {
+  const RobotModel m = RobotModel::load(kKicker);
+  const MotionLibrary lib =
+      MotionLibrary::load(std::string(SPOTKICK_SOURCE_DIR) + "/assets/motions", m);
+  GaitPlayer g(m, GaitParams{}, Pose2{}, Rng(1), &lib);
+  MotionRequest walk;
+  walk.kind = MotionRequest::Kind::walk;
+  walk.walk.vy_mps = 0.08;
+  for (int i = 0; i < 100; ++i) g.step(0.002, walk, HeadRequest{});
+  ASSERT_TRUE(g.stepping());  // mid-step: a kick would wait, a dive does not
+  MotionRequest dive;
+  dive.kind = MotionRequest::Kind::dive;
+  dive.dive.side = Foot::right;
+  const Pose2 before = g.pose();
+  g.step(0.002, dive, HeadRequest{});
+  EXPECT_TRUE(g.diving());
+  EXPECT_FALSE(g.kicking());
+  EXPECT_FALSE(g.stepping());
+  const Motion& mo = lib.get("dive_right");
+  double t = 0.0, worst = 0.0;
+  while (g.diving()) {
+    g.step(0.002, MotionRequest{}, HeadRequest{});
+    t += 0.002;
+    if (!g.diving()) break;
+    JointAngles q = g.joint_angles();
+    mo.sample(t, 1.0, q);
+    for (int j : mo.joints) worst = std::max(worst, std::abs(q[j] - g.joint_angles()[j]));
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(t, mo.duration_s(1.0), 0.003);
+  EXPECT_EQ(g.dives_done(), 1);
+  EXPECT_EQ(g.kicks_done(), 0);
+  EXPECT_EQ(g.pose().y, before.y);  // the base motion of a fall is the caller's
+  // Standing again with both soles on the ground under the robot: no step left to finish.
+  g.step(0.002, MotionRequest{}, HeadRequest{});
+  EXPECT_FALSE(g.stepping());
+  EXPECT_NEAR(sole(m, g, "l_foot").z(), 0.0, 1e-9);
+  EXPECT_NEAR(sole(m, g, "r_foot").z(), 0.0, 1e-9);
 }
 
 }  // namespace

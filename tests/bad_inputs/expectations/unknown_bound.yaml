@@ -1,0 +1,3 @@
+scenarios:
+  no_keeper:
+    goal_rate: {minimum: 0.9}

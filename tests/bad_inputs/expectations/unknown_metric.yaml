@@ -1,0 +1,3 @@
+scenarios:
+  no_keeper:
+    goal_ratio: {min: 0.9}

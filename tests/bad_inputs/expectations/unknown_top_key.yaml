@@ -1,0 +1,2 @@
+scenario:
+  no_keeper: {}
