@@ -163,6 +163,7 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
       dyn.keeper_links = &keeper.links();
       if (render) {
         renderer.render(build_draw_list(s, field_items, dyn), view, image);
+        ++result.profile.frames_rendered;
         if (s.camera.noise_sigma > 0) add_noise(image, s.camera.noise_sigma, noise_rng);
       }
       result.profile.render_s += seconds_since(t0);
@@ -187,6 +188,7 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
                                         oracle, oracle_rng, t);
       } else {
         seen = model.pipeline.process(image, camera_in_robot, t);
+        ++result.profile.frames_classified;
       }
       result.profile.vision_s += seconds_since(t0);
 

@@ -42,6 +42,8 @@ struct EpisodeModel {
 /// Wall time spent per phase, s (not deterministic; never part of a golden result).
 struct PhaseProfile {
   double render_s = 0, vision_s = 0, behavior_s = 0, physics_s = 0;
+  int frames_rendered = 0;    ///< head-camera frames drawn
+  int frames_classified = 0;  ///< of those, run through vision
 };
 
 /// What a control tick saw and decided (for recording and tests).

@@ -31,7 +31,17 @@ TEST(Episode, OracleEpisodeScoresOnAnEmptyGoalWithoutRendering) {
   auto context = EglContext::create();
   const EpisodeResult r = run_episode(model, 3, *context);
   EXPECT_EQ(r.outcome, Outcome::goal);
-  EXPECT_EQ(r.profile.vision_s < 0.05, true);  // no image was classified
+  EXPECT_EQ(r.profile.frames_rendered, 0);
+  EXPECT_EQ(r.profile.frames_classified, 0);
+  EXPECT_GT(r.trace_len, 100u);  // while behaviour ran every tick
+  // The same with vision: every tick renders and classifies one frame.
+  const EpisodeModel seeing = EpisodeModel::load(scenario_file("seeing", "keeper: {script: none}\n"));
+  EpisodeOptions options;
+  options.max_ticks = 20;
+  const EpisodeResult v = run_episode(seeing, 3, *context, options);
+  EXPECT_EQ(v.trace_len, 20u);
+  EXPECT_EQ(v.profile.frames_rendered, 20);
+  EXPECT_EQ(v.profile.frames_classified, 20);
   EXPECT_EQ(r.final_state, "q5/wait");
 }
 
