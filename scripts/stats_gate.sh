@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The CI statistics gate (ctest label `stats`): seeded episodes of every shipped scenario,
-# their outcome table, and the bounds of assets/expectations.yaml. Resumable: the results
-# stay in $OUT, so a re-run only plays what is missing.
+# their outcome table, and the bounds of assets/expectations.yaml. Each run starts from an
+# empty $OUT (results of an older build must not pass for this one's); SPOTKICK_GATE_RESUME=1
+# keeps it, so a re-run after an interruption only plays what is missing.
 #   scripts/stats_gate.sh SPOTKICK_BINARY [EPISODES] [OUT]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -10,5 +11,6 @@ episodes="${2:-${SPOTKICK_STATS_EPISODES:-100}}"
 out="${3:-build/stats-gate}"
 jobs="${SPOTKICK_JOBS:-$(nproc)}"
 scenarios=(assets/scenarios/*.yaml)
+[ "${SPOTKICK_GATE_RESUME:-0}" = 1 ] || rm -rf "$out"
 "$bin" batch "${scenarios[@]}" --episodes "$episodes" --jobs "$jobs" --seed 2026 --out "$out" >/dev/null
 "$bin" stats "$out/episodes.jsonl" --expect assets/expectations.yaml --plot "$out/shotmap.png"

@@ -105,6 +105,27 @@ TEST(GaitPlayer, KickRunsOnlyFromStandingAndCompletes) {
 namespace spotkick::robot {
 namespace {
 
+struct Playback {
+  double seconds = 0.0;    ///< how long the motion played
+  double worst_rad = 0.0;  ///< largest joint difference from the file's sample
+};
+
+// Steps G standing until its playing motion MO (keys stretched by STRETCH) ends, comparing
+// every driven joint with the file's sample each step.
+Playback play_out(GaitPlayer& g, const Motion& mo, double stretch) {
+  const auto playing = [&] { return g.kicking() || g.diving(); };
+  Playback p;
+  while (playing()) {
+    g.step(0.002, MotionRequest{}, HeadRequest{});
+    p.seconds += 0.002;
+    if (!playing()) break;
+    JointAngles q = g.joint_angles();
+    mo.sample(p.seconds, stretch, q);
+    for (int j : mo.joints) p.worst_rad = std::max(p.worst_rad, std::abs(q[j] - g.joint_angles()[j]));
+  }
+  return p;
+}
+
 TEST(GaitPlayer, KicksPlayTheKickMotionFileStretchedByStrength) {
   const RobotModel m = RobotModel::load(kKicker);
   const MotionLibrary lib =
@@ -116,17 +137,9 @@ TEST(GaitPlayer, KicksPlayTheKickMotionFileStretchedByStrength) {
     kick.kick = {Foot::left, strength};
     g.step(0.002, kick, HeadRequest{});
     const Motion& mo = lib.kick(Foot::left);
-    double t = 0.0, worst = 0.0;
-    while (g.kicking()) {
-      g.step(0.002, MotionRequest{}, HeadRequest{});
-      t += 0.002;
-      if (!g.kicking()) break;
-      JointAngles q = g.joint_angles();
-      mo.sample(t, 1.0 / strength, q);
-      for (int j : mo.joints) worst = std::max(worst, std::abs(q[j] - g.joint_angles()[j]));
-    }
-    EXPECT_LT(worst, 1e-9);
-    EXPECT_NEAR(t, mo.duration_s(1.0 / strength), 0.003);
+    const Playback p = play_out(g, mo, 1.0 / strength);
+    EXPECT_LT(p.worst_rad, 1e-9);
+    EXPECT_NEAR(p.seconds, mo.duration_s(1.0 / strength), 0.003);
   }
 }
 
@@ -136,12 +149,6 @@ TEST(GaitPlayer, RejectsMotionsSolvedForAnotherPelvisHeight) {
   p.hip_height_m = 0.21;
   EXPECT_THROW(GaitPlayer(m, p, Pose2{}, Rng(1)), InputError);
 }
-
-}  // namespace
-}  // namespace spotkick::robot
-
-namespace spotkick::robot {
-namespace {
 
 TEST(GaitPlayer, ADiveStartsMidStepPlaysItsFileAndEndsStandingWithTheFeetHome) {
   const RobotModel m = RobotModel::load(kKicker);
@@ -162,17 +169,9 @@ TEST(GaitPlayer, ADiveStartsMidStepPlaysItsFileAndEndsStandingWithTheFeetHome) {
   EXPECT_FALSE(g.kicking());
   EXPECT_FALSE(g.stepping());
   const Motion& mo = lib.get("dive_right");
-  double t = 0.0, worst = 0.0;
-  while (g.diving()) {
-    g.step(0.002, MotionRequest{}, HeadRequest{});
-    t += 0.002;
-    if (!g.diving()) break;
-    JointAngles q = g.joint_angles();
-    mo.sample(t, 1.0, q);
-    for (int j : mo.joints) worst = std::max(worst, std::abs(q[j] - g.joint_angles()[j]));
-  }
-  EXPECT_LT(worst, 1e-9);
-  EXPECT_NEAR(t, mo.duration_s(1.0), 0.003);
+  const Playback p = play_out(g, mo, 1.0);
+  EXPECT_LT(p.worst_rad, 1e-9);
+  EXPECT_NEAR(p.seconds, mo.duration_s(1.0), 0.003);
   EXPECT_EQ(g.dives_done(), 1);
   EXPECT_EQ(g.kicks_done(), 0);
   EXPECT_EQ(g.pose().y, before.y);  // the base motion of a fall is the caller's
