@@ -5,3 +5,7 @@ target_link_libraries(bad_inputs_test PRIVATE GTest::gtest_main)
 target_compile_definitions(bad_inputs_test PRIVATE SPOTKICK_BIN="$<TARGET_FILE:spotkick>")
 add_dependencies(bad_inputs_test spotkick)
 gtest_discover_tests(bad_inputs_test PROPERTIES LABELS bad_inputs DISCOVERY_TIMEOUT 30)
+# The test list comes from cases.txt at discovery time: rebuild (and so rediscover) when it
+# changes, or an edited corpus would run the old list.
+set_property(SOURCE bad_inputs_test.cpp APPEND PROPERTY OBJECT_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/cases.txt)
