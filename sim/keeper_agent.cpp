@@ -123,6 +123,12 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
     const double side = dive_toward_plus_y_ ? 1.0 : -1.0;
     // A positive roll about the keeper's own x axis (facing -x) tips it toward field +y.
     tilt_ = approach(tilt_, side * kDiveTiltRad, kDiveTiltRateRadps * dt);
+  } else {
+    // Standing still (no step, no speed) the joint angles and pose repeat: skip the FK.
+    const bool still = !gait_->stepping() && gait_->velocity().isZero(0.0);
+    const bool unchanged = still && was_still_;
+    was_still_ = still;
+    if (unchanged) return;
   }
   update_links();
 }

@@ -79,6 +79,7 @@ class KeeperAgent {
   bool dive_toward_plus_y_ = false;
   double dive_y_ = 0.0;  // the diving body's lateral position
   double tilt_ = 0.0;    // rad about the keeper's forward axis (dive)
+  bool was_still_ = false;  // standing still last step too: links_ is current
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Isometry3d> links_;
 };
