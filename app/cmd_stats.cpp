@@ -1,5 +1,7 @@
 #include <sys/stat.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 
@@ -19,10 +21,12 @@ int cmd_stats(const StatsArgs& args) {
   std::vector<sim::EpisodeRecord> records;
   for (const std::string& path : args.results) {
     struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot open: no such file");
+    if (::stat(path.c_str(), &st) != 0)
+      throw InputError(path + ": cannot open: " +
+                       (errno == ENOENT ? std::string("no such file") : std::strerror(errno)));
     if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not an episodes.jsonl");
     std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open");
+    if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
     std::string line;
     int n = 0;
     const size_t before = records.size();
@@ -30,8 +34,10 @@ int cmd_stats(const StatsArgs& args) {
       ++n;
       if (!line.empty()) records.push_back(sim::parse_record(line, path, n));
     }
-    // An empty shard is a lost result (a batch that never ran), not zero episodes.
-    if (records.size() == before) throw InputError(path + ": no episodes in the file");
+    // An empty file is a lost result (a batch that never ran), not zero episodes; only one
+    // shard summarised on its own may hold none (more shards than episodes).
+    if (records.size() == before && !args.allow_gaps)
+      throw InputError(path + ": no episodes in the file");
   }
   sim::check_complete(records, args.allow_gaps);
   const std::vector<sim::ScenarioStats> stats = sim::summarize(records);

@@ -8,14 +8,15 @@
 #
 # Targets: scenario color_spec motion automaton urdf vision (binaries fuzz_<name>).
 # Seeds come from fuzz/corpus/<name>/ (read only); inputs that add coverage collect in
-# build/fuzz/corpus/<name>/, crashes in build/fuzz/crashes/<name>/. Reproduce a crash with
+# build/fuzz/corpus/<name>/, crashes in build/fuzz/crashes/<name>/ (SPOTKICK_FUZZ_WORK
+# moves both). Reproduce a crash with
 #   build/asan/fuzz/fuzz_<name> build/fuzz/crashes/<name>/crash-...
 # Exit status: 0 when every target ran its time without a crash, 1 otherwise.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$root/build/asan
-work=$root/build/fuzz  # corpora and crashes, kept between runs
+work=${SPOTKICK_FUZZ_WORK:-$root/build/fuzz}  # corpora and crashes, kept between runs
 targets=(scenario color_spec motion automaton urdf vision)
 
 usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
@@ -35,7 +36,7 @@ command -v clang++ >/dev/null || {
   exit 2
 }
 
-[[ -f $build/build.ninja ]] || (cd "$root" && cmake --preset asan >/dev/null)
+(cd "$root" && cmake --preset asan >/dev/null)
 if [[ $what == all ]]; then run=("${targets[@]}"); else run=("$what"); fi
 cmake --build "$build" --target "${run[@]/#/fuzz_}" >&2
 

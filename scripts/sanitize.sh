@@ -2,15 +2,15 @@
 # The hardening step of the test command (issue 8): builds the clang `asan` preset
 # (AddressSanitizer + UndefinedBehaviorSanitizer, -fno-sanitize-recover=all, so the first
 # finding fails the run), then under it runs the unit tests, the bad-input corpus (every
-# malformed file must exit 2 without a sanitizer report) and a few short episodes, one per
-# keeper kind, each checked for a decided outcome.
+# malformed file must exit 2 without a sanitizer report) and four short episodes (sway,
+# dive, track and no keeper), each checked for a decided outcome.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 jobs="${SPOTKICK_JOBS:-$(nproc)}"
 SPOTKICK_PRESET=asan ./scripts/setup.sh
 # Known leaks of third-party code, each explained in the file (urdfdom on a looped URDF).
 export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-# The unit binaries run directly, two at a time: under ctest, LeakSanitizer's tracer dies
+# The unit binaries run directly, SPOTKICK_JOBS (default: the core count) at a time: under ctest, LeakSanitizer's tracer dies
 # with signal 11 at exit in some tests that render through Mesa (clang 14; not seen when
 # the same binary runs outside ctest).
 unit=(vision sim robot behavior common)
@@ -34,9 +34,9 @@ done
 ctest --preset asan -j "$jobs" -L bad_inputs
 for scenario in default keeper_dive keeper_track no_keeper; do
   out=$(build/asan/app/spotkick run "assets/scenarios/$scenario.yaml" --seed 1 --json)
-  echo "$out" | grep -Eq '"outcome": ?"(goal|save|miss|out|timeout)"' || {
+  grep -Eq '"outcome": ?"(goal|save|miss|out|timeout)"' <<<"$out" || {
     echo "sanitize.sh: $scenario under asan gave no outcome: $out" >&2
     exit 1
   }
-  echo "asan episode $scenario: $(echo "$out" | grep -Eo '"outcome": ?"[a-z]+"')"
+  echo "asan episode $scenario: $(grep -Eo '"outcome": ?"[a-z]+"' <<<"$out")"
 done

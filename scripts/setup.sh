@@ -27,5 +27,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 preset="${SPOTKICK_PRESET:-release}"
-[ -f "build/$preset/build.ninja" ] || cmake --preset "$preset" >&2
+# Always configure (quick when nothing changed): a tree left by an older preset (another
+# compiler, other options) is brought up to date instead of being built as it was.
+cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset" -j "${SPOTKICK_JOBS:-$(nproc)}" >&2

@@ -11,6 +11,8 @@ episodes="${2:-${SPOTKICK_STATS_EPISODES:-100}}"
 out="${3:-build/stats-gate}"
 jobs="${SPOTKICK_JOBS:-$(nproc)}"
 scenarios=(assets/scenarios/*.yaml)
-[ "${SPOTKICK_GATE_RESUME:-0}" = 1 ] || rm -rf "$out"
+# Only the files the gate writes go (OUT may be a folder of the caller's).
+[ "${SPOTKICK_GATE_RESUME:-0}" = 1 ] ||
+  rm -f "$out/episodes.jsonl" "$out/shotmap.png" "$out/summary.csv" "$out/summary.json"
 "$bin" batch "${scenarios[@]}" --episodes "$episodes" --jobs "$jobs" --seed 2026 --out "$out" >/dev/null
 "$bin" stats "$out/episodes.jsonl" --expect assets/expectations.yaml --plot "$out/shotmap.png"

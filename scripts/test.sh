@@ -13,7 +13,10 @@ jobs="${SPOTKICK_JOBS:-$(nproc)}"
 ctest --preset release -j "$jobs" -LE stats "$@"
 if [ "${SPOTKICK_QUICK:-0}" != 1 ]; then
   ./scripts/sanitize.sh
-  ./scripts/fuzz.sh all "${SPOTKICK_FUZZ_SECONDS:-30}" -seed=1  # a fixed seed: the same inputs each run
+  # A fixed seed and an empty corpus each time, so a run does not depend on earlier runs
+  # (how many inputs fit in the time still depends on the machine's speed).
+  rm -rf build/fuzz-ci
+  SPOTKICK_FUZZ_WORK=build/fuzz-ci ./scripts/fuzz.sh all "${SPOTKICK_FUZZ_SECONDS:-30}" -seed=1
 fi
 ctest --preset release -L stats --verbose "$@" | grep -vE '^(UpdateCTestConfiguration|Test project|Constructing|Checking|Parse|Updating|Test timeout)' || {
   echo "test.sh: the statistics gate failed (see the table and FAILED lines above)" >&2

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/error.hpp"
 #include "robot/figure_bounds.hpp"
 #include "robot/kinematics.hpp"
 
@@ -34,7 +35,7 @@ robot::GaitParams keeper_gait_params(const robot::GaitParams& kicker) {
 
 KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
                          const robot::MotionLibrary& motions, Rng rng)
-    : def_(s.keeper), model_(model), goal_x_(s.goal_line_x()), spot_(s.ball.spot), rng_(rng) {
+    : def_(s.keeper), model_(model), motions_(motions), goal_x_(s.goal_line_x()), spot_(s.ball.spot), rng_(rng) {
   if (!present()) return;
   const robot::GaitParams gait = keeper_gait_params(s.kicker.gait);
   {
@@ -43,12 +44,18 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
     const Eigen::AlignedBox3d box = robot::visual_bounds(
         model, robot::forward_kinematics(model, standing.joint_angles(),
                                          standing.world_from_root()));
+    if (box.isEmpty()) throw InputError(model.name() + ": the keeper model has no visual shapes");
     half_width_ = std::max(-box.min().y(), box.max().y());
     height_ = box.max().z();
     // Facing -x, its back (own -x) is toward the goal: heels on the goal line.
     line_x_ = goal_x_ + box.min().x();
   }
   ankle_height_ = robot::LegGeometry::from_model(model, 'l').ankle_height_m;
+  for (const char* foot : {"l_foot", "r_foot"})
+    if (model.link_index(foot) < 0)
+      throw InputError(model.name() + ": the keeper needs a link named '" + foot + "'");
+  left_foot_ = model.link_index("l_foot");
+  right_foot_ = model.link_index("r_foot");
   half_goal_ = std::max(0.0, 0.5 * s.goal.width_m - half_width_);
   double y = def_.y_m;
   if (def_.script == KeeperScript::sway) y += def_.amplitude_m * std::sin(def_.phase_rad);
@@ -110,7 +117,12 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
     request.dive.side = dive_toward_plus_y_ ? robot::Foot::right : robot::Foot::left;
     gait_->step(dt, request, head);
   } else if (dive_target_) {
-    if (gait_->diving()) gait_->step(dt, request, head);  // after the file ends it lies still
+    // The file's last key stands the robot up again; a fallen keeper stays in the held pose.
+    const robot::Motion& dive = motions_.get(dive_toward_plus_y_ ? "dive_right" : "dive_left");
+    if (gait_->motion_time() + dt <= dive.duration_s() - dive.keys.back().duration_s)
+      gait_->step(dt, request, head);
+    else if (dive_y_ == *dive_target_ && std::abs(tilt_) == kDiveTiltRad)
+      return;  // at rest on the ground: nothing moves any more
   } else {
     const double error = script_target(now, seen_.front().second) - gait_->pose().y;
     request.kind = robot::MotionRequest::Kind::walk;
@@ -141,19 +153,21 @@ void KeeperAgent::update_links() {
   } else {
     pose_ = robot::Pose2{line_x_, dive_y_, M_PI}.to_isometry() *
             Eigen::AngleAxisd(tilt_, Eigen::Vector3d::UnitX());
-    // The support foot (away from the dive) keeps its sole on the ground as the file bends
-    // that leg; the body tips about the ground line under the feet.
-    const char support = dive_toward_plus_y_ ? 'l' : 'r';
+    // The pelvis stands as high above the ground as the file's bent support leg (the one
+    // away from the dive) holds it; the body tips about the ground line under the feet, and
+    // where the outstretched leg and arm would go through the carpet it rests on its lowest
+    // point instead.
     const std::vector<Eigen::Isometry3d> in_root = robot::forward_kinematics(
         model_, gait_->joint_angles(), Eigen::Isometry3d::Identity());
-    const int foot = model_.link_index(std::string(1, support) + "_foot");
-    const double sole_z = (in_root[foot] * Eigen::Vector3d(0, 0, -ankle_height_)).z();
+    const int support = dive_toward_plus_y_ ? left_foot_ : right_foot_;
+    const double sole_z = (in_root[support] * Eigen::Vector3d(0, 0, -ankle_height_)).z();
     world_from_root = pose_ * Eigen::Translation3d(0, 0, -sole_z);
-    // Tipped far, the outstretched leg and arm would go through the carpet: the body comes
-    // to rest on its lowest point instead.
-    links_ = robot::forward_kinematics(model_, gait_->joint_angles(), world_from_root);
+    links_.resize(in_root.size());
+    for (size_t i = 0; i < in_root.size(); ++i) links_[i] = world_from_root * in_root[i];
     const double lowest = robot::visual_bounds(model_, links_).min().z();
-    if (lowest < 0) world_from_root.translation().z() -= lowest;
+    if (lowest < 0)
+      for (Eigen::Isometry3d& link : links_) link.translation().z() -= lowest;
+    return;
   }
   links_ = robot::forward_kinematics(model_, gait_->joint_angles(), world_from_root);
 }

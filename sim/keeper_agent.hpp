@@ -13,7 +13,8 @@
 //                episode with std-dev reaction_jitter_s) plays dive_left / dive_right toward
 //                the predicted crossing point; the body slides there at dive_speed_mps and
 //                tips over sideways about its feet (the base motion of a fall is not in the
-//                motion file, so this agent supplies it).
+//                motion file, so this agent supplies it), then lies in the file's held pose
+//                (the file's last key, standing up again, is not played).
 // The figure's width, height and depth come from the model's visuals (figure_bounds.hpp);
 // it stands with its heels on the goal line.
 #pragma once
@@ -55,8 +56,11 @@ class KeeperAgent {
   double half_width_m() const { return half_width_; }
   double height_m() const { return height_; }
   bool diving() const { return dive_target_.has_value(); }
-  /// The keeper's joint angles now (for tests).
-  const robot::JointAngles& joint_angles() const { return gait_->joint_angles(); }
+  /// The keeper's joint angles now (for tests); empty without a keeper.
+  const robot::JointAngles& joint_angles() const {
+    static const robot::JointAngles none;
+    return gait_ ? gait_->joint_angles() : none;
+  }
 
  private:
   double script_target(double now, const Eigen::Vector3d& seen_ball);
@@ -64,6 +68,8 @@ class KeeperAgent {
 
   KeeperDef def_;
   const robot::RobotModel& model_;
+  const robot::MotionLibrary& motions_;
+  int left_foot_ = -1, right_foot_ = -1;  // link indices
   double line_x_ = 0, goal_x_ = 0, half_goal_ = 0, half_width_ = 0, height_ = 0;
   double ankle_height_ = 0;  // ankle axis above the sole
   Eigen::Vector2d spot_;

@@ -60,6 +60,19 @@ TEST(Batch, JobsAndShardsGiveByteIdenticalEpisodes) {
   EXPECT_NE(stats.err.find("missing index 1"), std::string::npos) << stats.err;
 }
 
+// Review regression: the summary of an empty shard (more shards than episodes) was refused
+// as a lost result; alone, an empty results file still is.
+TEST(Batch, AShardWithNoEpisodesSucceedsButAnEmptyResultsFileIsAnError) {
+  const std::string dir = fresh_dir("empty_shard");
+  const CliResult r = run_cli("batch " + asset("scenarios/no_keeper.yaml") +
+                              " --episodes 1 --seed 3 --shard 1/2 --out " + dir);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("ran 0"), std::string::npos) << r.err;
+  const CliResult stats = run_cli("stats " + dir + "/episodes.jsonl");
+  EXPECT_EQ(stats.status, 2);
+  EXPECT_NE(stats.err.find("no episodes in the file"), std::string::npos) << stats.err;
+}
+
 TEST(Batch, ResumesAfterSigkillWithEveryEpisodeExactlyOnce) {
   const std::string dir = fresh_dir("kill");
   const std::string cmd = std::string(SPOTKICK_BIN) + " batch " + kScenario +

@@ -131,35 +131,47 @@ TEST(KeeperAgent, TrackBallFollowsTheBallLateAndSpeedLimited) {
   EXPECT_LE(max_speed(r.y), 0.3 + 1e-9);
 }
 
-TEST(KeeperAgent, DiveWaitsForTheKickThenPlaysTheDiveTowardTheCrossingPoint) {
+// Kicks at t = 0.4 s so the ball crosses x = 4.5 at CROSS_Y, runs the dive keeper until
+// END_S, and checks what every dive must show: it waits for the kick, then plays DIVE_FILE
+// toward the crossing point, tips toward it and lies in the file's held pose.
+void expect_dive(double cross_y, const char* dive_file, double end_s) {
   const Scenario s = with_keeper("{script: dive, reaction_delay_s: 0.2, dive_speed_mps: 1.5}");
   KeeperAgent k = make(s);
   const robot::JointAngles standing = k.joint_angles();
   Eigen::Vector3d p(3.0, 0.0, 0.07);
-  const Eigen::Vector3d v(3.0, 0.9, 0.0);  // crosses x = 4.5 at y = 0.45
+  const Eigen::Vector3d v(3.0, 2.0 * cross_y, 0.0);  // 1.5 m to the line in 0.5 s
   for (int i = 0; i < 200; ++i) k.step(i * 0.002, 0.002, p, Eigen::Vector3d::Zero());
   EXPECT_DOUBLE_EQ(k.pose().translation().y(), 0.0);  // no kick yet: stays
   EXPECT_EQ(k.joint_angles(), standing);
   EXPECT_FALSE(k.diving());
   int dive_steps = 0;
-  for (int i = 200; i < 700; ++i) {
+  for (int i = 200; i < end_s * 500; ++i) {
     p += v * 0.002;
     k.step(i * 0.002, 0.002, p, v);
     dive_steps += k.diving();
   }
   EXPECT_TRUE(k.diving());
-  const double target = std::min(0.45, 0.5 * s.goal.width_m - k.half_width_m());
-  EXPECT_NEAR(k.pose().translation().y(), target, 1e-9);
-  // Tipped toward +y (its own right): its up axis leans to +y.
-  EXPECT_GT((k.pose().linear() * Eigen::Vector3d::UnitZ()).y(), 0.5);
-  // The legs and arms are dive_right's at this time into it.
+  const double reach = 0.5 * s.goal.width_m - k.half_width_m();
+  EXPECT_NEAR(k.pose().translation().y(), std::clamp(cross_y, -reach, reach), 1e-9);
+  // Tipped toward the ball: its up axis leans to the crossing side.
+  EXPECT_GT((k.pose().linear() * Eigen::Vector3d::UnitZ()).y() * (cross_y > 0 ? 1 : -1), 0.5);
+  // The legs and arms are the dive file's at this time into it, held after the hold key.
+  const robot::Motion& dive = motions().get(dive_file);
+  const double hold_end = dive.duration_s() - dive.keys.back().duration_s;
   robot::JointAngles want = standing;
-  motions().get("dive_right").sample(dive_steps * 0.002 - 0.002, 1.0, want);
+  dive.sample(std::min(dive_steps * 0.002 - 0.002, hold_end), 1.0, want);
   for (size_t j = 0; j < want.size(); ++j) EXPECT_NEAR(k.joint_angles()[j], want[j], 1e-9) << j;
   // The raised arm reaches past the target: the body covers the ball's path.
   const Eigen::AlignedBox3d box = robot::visual_bounds(model(), k.links());
-  EXPECT_GT(box.max().y(), 0.45 + 0.2);
-  EXPECT_GT(box.min().z(), -0.05);  // lying on the ground, not through it
+  if (cross_y > 0) EXPECT_GT(box.max().y(), cross_y + 0.2);
+  else EXPECT_LT(box.min().y(), cross_y - 0.2);
+  EXPECT_NEAR(box.min().z(), 0.0, 1e-6);  // lying on the ground, not through it
+}
+
+TEST(KeeperAgent, DiveTowardPlusYPlaysDiveRightItsOwnRight) { expect_dive(0.45, "dive_right", 1.4); }
+
+TEST(KeeperAgent, DiveTowardMinusYPlaysDiveLeftAndLiesInTheHeldPose) {
+  expect_dive(-0.6, "dive_left", 3.0);  // long after the file's end: still lying, arm out
 }
 
 // Time at which the dive keeper first moves after a kick at t = 0.4 s, for SEED.
