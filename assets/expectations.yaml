@@ -3,7 +3,7 @@
 # on the wrong side of it, so sampling noise does not flap CI; the other metrics are checked
 # on their value. Numbers from 100-episode runs per scenario (seed 2026) on 2026-12-13:
 # goal rate 100% everywhere except keeper_dive; median time to shot 9.4-10.6 s; mean shot
-# speed 3.45 m/s. keeper_dive (the humanoid keeper, 0.20 s +- 0.05 s reaction): 62% [52%, 71%]
+# speed 3.45 m/s. keeper_dive (the humanoid keeper, 0.20 s +- 0.05 s reaction): 61% [51%, 70%]
 # (the gate caught the kick slowing from 3.72 to 3.45 m/s when penetration recovery became
 # split-impulse only, and the box keeper's dive turning into a humanoid's: 45% -> 82% goals
 # at the old 0.41 s delay, which is why the scenario's delay changed). The issue's targets are no keeper >= 95%, static centred keeper >= 90%,
