@@ -40,14 +40,20 @@ EpisodeRecord parse_record(const std::string& text, const std::string& source, i
     if (!t.is_null()) r.time_to_shot_s = t.get<double>();
     key = "shot_speed_mps";
     r.shot_speed_mps = r.line.value("shot_speed_mps", 0.0);
-    key = "crossing";
-    if (r.line.contains("crossing") && r.line["crossing"].is_array()) {
-      r.crossing_y = r.line["crossing"].at(0).get<double>();
-      r.crossing_z = r.line["crossing"].at(1).get<double>();
+    // Optional pairs: absent or null when there was no shot, else two numbers.
+    const auto pair = [&](const char* name) -> const nlohmann::ordered_json* {
+      key = name;
+      if (!r.line.contains(name) || r.line[name].is_null()) return nullptr;
+      const nlohmann::ordered_json& v = r.line[name];
+      if (!v.is_array() || v.size() != 2)
+        throw_input_error(source, line_no, name, "expected two numbers, got '" + v.dump() + "'");
+      return &v;
+    };
+    if (const auto* c = pair("crossing")) {
+      r.crossing_y = c->at(0).get<double>();
+      r.crossing_z = c->at(1).get<double>();
     }
-    key = "keeper_at_shot";
-    if (r.line.contains("keeper_at_shot") && r.line["keeper_at_shot"].is_array())
-      r.keeper_y = r.line["keeper_at_shot"].at(1).get<double>();
+    if (const auto* k = pair("keeper_at_shot")) r.keeper_y = k->at(1).get<double>();
   } catch (const nlohmann::json::exception& e) {
     const nlohmann::ordered_json* value = r.line.contains(key) ? &r.line[key] : nullptr;
     throw_input_error(source, line_no, key,
@@ -142,12 +148,9 @@ std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& st
       // A rate is a fraction: a bound outside 0..1 is a typo, not a bound that never holds.
       const bool is_rate = metric.size() > 5 && metric.substr(metric.size() - 5) == "_rate";
       const double b_lo = is_rate ? 0.0 : -1e300, b_hi = is_rate ? 1.0 : 1e300;
-      const std::optional<double> lo = bound.maybe("min") ? std::optional<double>(
-                                                                bound.get_double("min", 0, b_lo, b_hi))
-                                                          : std::nullopt;
-      const std::optional<double> hi = bound.maybe("max") ? std::optional<double>(
-                                                                bound.get_double("max", 0, b_lo, b_hi))
-                                                          : std::nullopt;
+      // An absent bound is an infinite one.
+      const double lo = bound.maybe("min") ? bound.get_double("min", 0, b_lo, b_hi) : -INFINITY;
+      const double hi = bound.maybe("max") ? bound.get_double("max", 0, b_lo, b_hi) : INFINITY;
       bound.finish();
       const std::string where = name + " " + metric;
       if (found == stats.end()) {
@@ -161,14 +164,14 @@ std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& st
           bound.fail("unknown metric '" + metric + "'");
         const Interval ci = found->intervals.at(outcome);
         const double rate = static_cast<double>(found->counts.at(outcome)) / found->episodes;
-        if (lo && ci.hi < *lo) {
+        if (ci.hi < lo) {
           std::snprintf(buf, sizeof buf, "%s = %.3f, 95%% interval [%.3f, %.3f] wholly below min %.3f",
-                        where.c_str(), rate, ci.lo, ci.hi, *lo);
+                        where.c_str(), rate, ci.lo, ci.hi, lo);
           failures.push_back(buf);
         }
-        if (hi && ci.lo > *hi) {
+        if (ci.lo > hi) {
           std::snprintf(buf, sizeof buf, "%s = %.3f, 95%% interval [%.3f, %.3f] wholly above max %.3f",
-                        where.c_str(), rate, ci.lo, ci.hi, *hi);
+                        where.c_str(), rate, ci.lo, ci.hi, hi);
           failures.push_back(buf);
         }
         continue;
@@ -182,9 +185,8 @@ std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& st
         failures.push_back(where + ": no value (no shots)");
         continue;
       }
-      if ((lo && *value < *lo) || (hi && *value > *hi)) {
-        std::snprintf(buf, sizeof buf, "%s = %g outside [%g, %g]", where.c_str(), *value,
-                      lo.value_or(-INFINITY), hi.value_or(INFINITY));
+      if (*value < lo || *value > hi) {
+        std::snprintf(buf, sizeof buf, "%s = %g outside [%g, %g]", where.c_str(), *value, lo, hi);
         failures.push_back(buf);
       }
     }
