@@ -68,6 +68,8 @@ class GaitPlayer {
 
   bool kicking() const { return playing_ && playing_kind_ == MotionRequest::Kind::kick; }
   bool diving() const { return playing_ && playing_kind_ == MotionRequest::Kind::dive; }
+  /// The playing kick or dive motion, null when walking or standing.
+  const Motion* motion() const { return playing_; }
   /// Seconds into the playing motion (0 when none plays).
   double motion_time() const { return motion_time_; }
   bool stepping() const { return stepping_; }

@@ -35,7 +35,7 @@ robot::GaitParams keeper_gait_params(const robot::GaitParams& kicker) {
 
 KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
                          const robot::MotionLibrary& motions, Rng rng)
-    : def_(s.keeper), model_(model), motions_(motions), goal_x_(s.goal_line_x()), spot_(s.ball.spot), rng_(rng) {
+    : def_(s.keeper), model_(model), goal_x_(s.goal_line_x()), spot_(s.ball.spot), rng_(rng) {
   if (!present()) return;
   const robot::GaitParams gait = keeper_gait_params(s.kicker.gait);
   {
@@ -116,10 +116,11 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
     request.kind = robot::MotionRequest::Kind::dive;
     request.dive.side = dive_toward_plus_y_ ? robot::Foot::right : robot::Foot::left;
     gait_->step(dt, request, head);
-  } else if (dive_target_) {
     // The file's last key stands the robot up again; a fallen keeper stays in the held pose.
-    const robot::Motion& dive = motions_.get(dive_toward_plus_y_ ? "dive_right" : "dive_left");
-    if (gait_->motion_time() + dt <= dive.duration_s() - dive.keys.back().duration_s)
+    const robot::Motion& dive = *gait_->motion();
+    dive_hold_end_s_ = dive.duration_s() - dive.keys.back().duration_s;
+  } else if (dive_target_) {
+    if (gait_->motion_time() + dt <= dive_hold_end_s_)
       gait_->step(dt, request, head);
     else if (dive_y_ == *dive_target_ && std::abs(tilt_) == kDiveTiltRad)
       return;  // at rest on the ground: nothing moves any more

@@ -68,7 +68,6 @@ class KeeperAgent {
 
   KeeperDef def_;
   const robot::RobotModel& model_;
-  const robot::MotionLibrary& motions_;
   int left_foot_ = -1, right_foot_ = -1;  // link indices
   double line_x_ = 0, goal_x_ = 0, half_goal_ = 0, half_width_ = 0, height_ = 0;
   double ankle_height_ = 0;  // ankle axis above the sole
@@ -83,6 +82,7 @@ class KeeperAgent {
   std::optional<double> in_play_since_;
   std::optional<double> dive_target_;  // world y the dive aims at
   bool dive_toward_plus_y_ = false;
+  double dive_hold_end_s_ = 0.0;  // the dive file's time when its held pose ends
   double dive_y_ = 0.0;  // the diving body's lateral position
   double tilt_ = 0.0;    // rad about the keeper's forward axis (dive)
   bool was_still_ = false;  // standing still last step too: links_ is current
