@@ -1,5 +1,6 @@
 # app: the `spotkick` command-line program (thin: parse, call, print).
 add_executable(spotkick
+  cli_values.cpp
   cmd_batch.cpp
   cmd_fsm.cpp
   cmd_gaitgen.cpp
@@ -7,6 +8,7 @@ add_executable(spotkick
   cmd_run.cpp
   cmd_stats.cpp
   cmd_vision.cpp
+  image_files.cpp
   overlay.cpp
   recorder.cpp
   main.cpp

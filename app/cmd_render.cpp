@@ -5,12 +5,14 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/image_files.hpp"
 #include "common/error.hpp"
 #include "sim/episode.hpp"
 
 namespace spotkick::app {
 
 int cmd_render(const RenderArgs& args) {
+  if (!args.out_png.empty()) check_png_output("--out", args.out_png);
   const sim::EpisodeModel model = sim::EpisodeModel::load(args.scenario);
   std::unique_ptr<sim::EglContext> context = sim::EglContext::create();
   sim::EpisodeOptions options;
@@ -40,7 +42,7 @@ int cmd_render(const RenderArgs& args) {
   if (!args.out_png.empty()) {
     cv::Mat bgr;
     cv::cvtColor(first, bgr, cv::COLOR_RGB2BGR);
-    if (!cv::imwrite(args.out_png, bgr)) throw InputError(args.out_png + ": cannot write PNG");
+    write_png("--out", args.out_png, bgr);
   }
   if (args.json) std::cout << truth.dump() << std::endl;
   else std::cerr << "rendered " << first.cols << "x" << first.rows << " on " << context->renderer()

@@ -1,3 +1,4 @@
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -38,6 +39,16 @@ int cmd_run(const RunArgs& args) {
     if (result.shot.crossing)
       std::cout << ", crossing y=" << result.shot.crossing->x() << " z=" << result.shot.crossing->y();
     std::cout << ", shot " << result.shot.shot_speed_mps << " m/s\n";
+    if (args.profile) {
+      const sim::PhaseProfile& p = result.profile;
+      const double total = p.render_s + p.vision_s + p.behavior_s + p.physics_s;
+      std::printf("wall time per phase (%s):\n", context->renderer().c_str());
+      for (const auto& [name, s] : {std::pair<const char*, double>{"render", p.render_s},
+                                    {"vision", p.vision_s},
+                                    {"behavior", p.behavior_s},
+                                    {"physics", p.physics_s}})
+        std::printf("  %-9s %8.3f s  %5.1f%%\n", name, s, total > 0 ? 100 * s / total : 0.0);
+    }
   }
   return 0;
 }

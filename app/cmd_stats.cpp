@@ -6,7 +6,10 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/image_files.hpp"
 #include "common/error.hpp"
+#include "sim/baseline_gate.hpp"
+#include "sim/provenance.hpp"
 #include "sim/shot_map.hpp"
 #include "sim/stats.hpp"
 
@@ -18,6 +21,7 @@ constexpr double kKidSizeGoalHeightM = 1.2;
 }  // namespace
 
 int cmd_stats(const StatsArgs& args) {
+  if (!args.plot_png.empty()) check_png_output("--plot", args.plot_png);
   std::vector<sim::EpisodeRecord> records;
   for (const std::string& path : args.results) {
     struct stat st {};
@@ -40,6 +44,7 @@ int cmd_stats(const StatsArgs& args) {
       throw InputError(path + ": no episodes in the file");
   }
   sim::check_complete(records, args.allow_gaps);
+  if (!args.allow_mixed) sim::check_one_experiment(records);
   const std::vector<sim::ScenarioStats> stats = sim::summarize(records);
   if (args.json) std::cout << sim::stats_to_json(stats).dump() << std::endl;
   else std::cout << sim::stats_to_table(stats);
@@ -47,11 +52,31 @@ int cmd_stats(const StatsArgs& args) {
     // episodes.jsonl does not carry the goal size: draw the KidSize goal (DESIGN.md §8).
     sim::write_shot_map(records, kKidSizeGoalWidthM, kKidSizeGoalHeightM, args.plot_png,
                         "spotkick shot map: " + std::to_string(records.size()) + " episodes");
-  if (args.expect_file.empty()) return 0;
-  const std::vector<std::string> failures = sim::check_expectations(stats, args.expect_file);
-  for (const std::string& f : failures) std::cerr << "stats: FAILED " << f << "\n";
-  if (failures.empty()) std::cerr << "stats: all bounds in " << args.expect_file << " hold\n";
-  return failures.empty() ? 0 : 1;
+  int status = 0;
+  if (!args.write_baseline_file.empty()) {
+    sim::Baseline baseline;
+    baseline.scenarios = sim::gate_samples(records);
+    std::ofstream out(args.write_baseline_file);
+    out << sim::baseline_to_json(baseline).dump(2) << "\n";
+    if (!out) throw InputError(args.write_baseline_file + ": cannot write: " + std::strerror(errno));
+    std::cerr << "stats: wrote the baseline " << args.write_baseline_file << "\n";
+  }
+  if (!args.expect_file.empty()) {
+    const std::vector<std::string> failures = sim::check_expectations(stats, args.expect_file);
+    for (const std::string& f : failures) std::cerr << "stats: FAILED " << f << "\n";
+    if (failures.empty()) std::cerr << "stats: all bounds in " << args.expect_file << " hold\n";
+    if (!failures.empty()) status = 1;
+  }
+  if (!args.baseline_file.empty()) {
+    const sim::Baseline baseline = sim::load_baseline(args.baseline_file);
+    const sim::GateReport report = sim::compare_with_baseline(sim::gate_samples(records), baseline);
+    std::cerr << "stats: against the baseline " << args.baseline_file << "\n"
+              << sim::gate_report_table(report);
+    for (const std::string& f : report.failures) std::cerr << "stats: FAILED " << f << "\n";
+    if (report.failures.empty()) std::cerr << "stats: no significant change from the baseline\n";
+    else status = 1;
+  }
+  return status;
 }
 
 }  // namespace spotkick::app

@@ -23,8 +23,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 
 #include "app/commands.hpp"
+#include "app/image_files.hpp"
 #include "app/overlay.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
@@ -135,9 +137,52 @@ ordered_json percepts_json(const vision::Percepts& p) {
   return {{"ball", ball}, {"goal", goal}, {"keeper", keeper}};
 }
 
+// The same content as --json, for people: one row per region, then the percepts.
+std::string readable_table(const std::string& image, const cv::Mat& rgb,
+                           const vision::VisionResult& result, const vision::ColorSpec& spec,
+                           bool with_percepts) {
+  std::ostringstream out;
+  int kept = 0;
+  for (const vision::Region& r : result.regions) kept += r.kept;
+  out << image << ": " << rgb.cols << "x" << rgb.rows << ", " << result.regions.size()
+      << " regions, " << kept << " kept\n";
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%-10s %-4s %8s %8s %7s  %-21s %s\n", "class", "kept", "n_loose",
+                "n_strict", "lambda", "bbox x0,y0-x1,y1", "centroid");
+  out << buf;
+  for (const vision::Region& r : result.regions) {
+    std::snprintf(buf, sizeof buf, "%-10s %-4s %8d %8d %7.3f  %4d,%-4d - %4d,%-4d  %.1f,%.1f\n",
+                  spec.classes[r.class_index].name.c_str(), r.kept ? "yes" : "no", r.n_loose,
+                  r.n_strict, r.lambda, r.x0, r.y0, r.x1, r.y1, r.cx, r.cy);
+    out << buf;
+  }
+  if (!with_percepts) {
+    out << "(no --camera or --scenario: no percepts)\n";
+    return out.str();
+  }
+  const vision::Percepts& p = result.percepts;
+  const auto seen = [](vision::SeenStatus st) { return st == vision::SeenStatus::seen; };
+  const auto at = [&](const Eigen::Vector2d& v) {
+    std::snprintf(buf, sizeof buf, "(%.3f, %.3f) m", v.x(), v.y());
+    return std::string(buf);
+  };
+  out << "ball:   " << (seen(p.ball.status) ? "seen at " + at(p.ball.position_m) : "not seen") << "\n";
+  out << "keeper: " << (seen(p.keeper.status) ? "seen at " + at(p.keeper.position_m) : "not seen") << "\n";
+  out << "posts: ";
+  if (seen(p.goal.left_post)) out << " left " << at(p.goal.left_post_m);
+  if (seen(p.goal.right_post)) out << " right " << at(p.goal.right_post_m);
+  if (seen(p.goal.unknown_post)) out << " unknown side " << at(p.goal.unknown_post_m);
+  if (!seen(p.goal.left_post) && !seen(p.goal.right_post) && !seen(p.goal.unknown_post)) out << " none seen";
+  out << "\n";
+  return out.str();
+}
+
 }  // namespace
 
 int cmd_vision(const VisionArgs& args) {
+  if (!args.camera.empty() && !args.scenario.empty())
+    throw InputError("vision: give --camera or --scenario, not both (both name a camera)");
+  if (!args.overlay_png.empty()) check_png_output("--overlay", args.overlay_png);
   std::optional<sim::Scenario> scenario;
   if (!args.scenario.empty()) scenario = sim::load_scenario(args.scenario);
   const std::string colors = !args.colors.empty() ? args.colors
@@ -147,10 +192,7 @@ int cmd_vision(const VisionArgs& args) {
   if (scenario) geometry.ball_radius_m = scenario->ball.radius_m;
   const vision::Pipeline pipeline(vision::load_color_spec(colors), geometry);
 
-  if (!std::filesystem::is_regular_file(args.image))
-    throw InputError(args.image + ": no such image file");
-  cv::Mat bgr = cv::imread(args.image, cv::IMREAD_COLOR);
-  if (bgr.empty()) throw InputError(args.image + ": cannot read image");
+  cv::Mat bgr = read_image(args.image);
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
 
@@ -169,7 +211,7 @@ int cmd_vision(const VisionArgs& args) {
 
   if (!args.overlay_png.empty()) {
     draw_regions(bgr, result.regions, spec);
-    if (!cv::imwrite(args.overlay_png, bgr)) throw InputError(args.overlay_png + ": cannot write PNG");
+    write_png("--overlay", args.overlay_png, bgr);
   }
 
   if (args.json) {
@@ -186,10 +228,7 @@ int cmd_vision(const VisionArgs& args) {
     if (camera) out["percepts"] = percepts_json(result.percepts);
     std::cout << out.dump() << std::endl;
   } else {
-    int kept = 0;
-    for (const vision::Region& r : result.regions) kept += r.kept;
-    std::cerr << args.image << ": " << rgb.cols << "x" << rgb.rows << ", "
-              << result.regions.size() << " regions, " << kept << " kept\n";
+    std::cout << readable_table(args.image, rgb, result, spec, camera.has_value());
   }
   return 0;
 }

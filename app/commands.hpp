@@ -49,7 +49,7 @@ struct BatchArgs {
   std::uint64_t seed = 1;
   std::string out_dir = "results";
   std::string shard;   ///< "K/N"; empty: from the environment
-  int shards = 0;      ///< N for Kubernetes' JOB_COMPLETION_INDEX
+  int shards = -1;     ///< N for Kubernetes' JOB_COMPLETION_INDEX (-1: not given)
   std::string behavior;  ///< behaviour table replacing the scenarios' own
   bool json = false;
 };
@@ -59,8 +59,11 @@ struct StatsArgs {
   std::vector<std::string> results;
   std::string expect_file;
   std::string plot_png;
+  std::string baseline_file;        ///< compare with this regression baseline (exit 1 on a change)
+  std::string write_baseline_file;  ///< write these results as the new baseline
   bool json = false;
   bool allow_gaps = false;  ///< one shard's file summarised on its own
+  bool allow_mixed = false; ///< merge episodes of different provenance
 };
 int cmd_stats(const StatsArgs& args);
 

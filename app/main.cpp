@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "app/cli_values.hpp"
 #include "app/commands.hpp"
 #include "common/error.hpp"
 #include "sim/render_egl.hpp"
@@ -11,20 +12,27 @@ int main(int argc, char** argv) {
   using namespace spotkick::app;
   CLI::App app{"spotkick: penalty-kick bench for a kid-size humanoid robot"};
   app.require_subcommand(1);
+  // --help shows every default.
+  app.option_defaults()->always_capture_default();
+  // Seeds are read as text and parsed strictly (CLI11 would wrap "-1").
+  std::string run_seed = "1", render_seed = "1", batch_seed = "1";
 
   RunArgs run;
   CLI::App* run_cmd = app.add_subcommand("run", "Run one headless episode");
   run_cmd->add_option("scenario", run.scenario, "Scenario YAML file")->required();
-  run_cmd->add_option("--seed", run.seed, "Episode seed");
+  run_cmd->add_option("--seed", run_seed, "Episode seed (0 .. 2^64-1)");
   run_cmd->add_flag("--json", run.json, "Print one JSON object on stdout");
   run_cmd->add_flag("--profile", run.profile, "Add wall time per phase to the output");
-  run_cmd->add_option("--record", run.record_dir, "Write trace.jsonl into this directory");
+  run_cmd->add_option("--record", run.record_dir,
+                      "Write into this directory: camera.mp4 (head camera with the vision overlay "
+                      "and FSM state), overview.mp4, trace.jsonl (one line per control tick), "
+                      "camera_kick.png and overview_kick.png (the tick the kick starts)");
 
   RenderArgs render;
   CLI::App* render_cmd =
       app.add_subcommand("render", "Render the head camera's first frame and its ground truth");
   render_cmd->add_option("scenario", render.scenario, "Scenario YAML file")->required();
-  render_cmd->add_option("--seed", render.seed, "Episode seed");
+  render_cmd->add_option("--seed", render_seed, "Episode seed (0 .. 2^64-1)");
   render_cmd->add_option("--out", render.out_png, "Write the frame to this PNG");
   render_cmd->add_flag("--json", render.json, "Print the ground truth as JSON");
 
@@ -33,12 +41,12 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("scenarios", batch.scenarios, "Scenario YAML files")->required();
   batch_cmd->add_option("--episodes", batch.episodes, "Episodes per scenario");
   batch_cmd->add_option("--jobs", batch.jobs, "Worker threads");
-  batch_cmd->add_option("--seed", batch.seed, "Batch seed");
+  batch_cmd->add_option("--seed", batch_seed, "Batch seed (0 .. 2^64-1)");
   batch_cmd->add_option("--out", batch.out_dir, "Output directory (resumable)");
   batch_cmd->add_option("--shard", batch.shard,
                         "K/N: run indices i with i % N == K (default: from SLURM_ARRAY_TASK_ID/"
                         "SLURM_ARRAY_TASK_COUNT or JOB_COMPLETION_INDEX with --shards)");
-  batch_cmd->add_option("--shards", batch.shards, "N for Kubernetes' JOB_COMPLETION_INDEX");
+  batch_cmd->add_option("--shards", batch.shards, "N for Kubernetes' JOB_COMPLETION_INDEX (-1: not given)");
   batch_cmd->add_option("--behavior", batch.behavior,
                         "Behaviour table replacing each scenario's (compare variants)");
   batch_cmd->add_flag("--json", batch.json, "Print the summary as JSON");
@@ -49,6 +57,13 @@ int main(int argc, char** argv) {
       ->required();
   stats_cmd->add_option("--expect", stats.expect_file, "Bounds per scenario: exit 1 when one fails");
   stats_cmd->add_option("--plot", stats.plot_png, "Write a shot map PNG");
+  stats_cmd->add_option("--baseline", stats.baseline_file,
+                        "Regression baseline (gate_baseline.json): exit 1 when a scenario's goal "
+                        "rate, shot speed or time to shot differs significantly");
+  stats_cmd->add_option("--write-baseline", stats.write_baseline_file,
+                        "Write these results as the regression baseline");
+  stats_cmd->add_flag("--allow-mixed", stats.allow_mixed,
+                      "Merge episodes of different provenance (seed, inputs, code)");
   stats_cmd->add_flag("--json", stats.json, "Print JSON");
 
   VisionArgs vision;
@@ -85,6 +100,9 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
+    run.seed = parse_seed("--seed", run_seed);
+    render.seed = parse_seed("--seed", render_seed);
+    batch.seed = parse_seed("--seed", batch_seed);
     if (*run_cmd) return cmd_run(run);
     if (*render_cmd) return cmd_render(render);
     if (*batch_cmd) return cmd_batch(batch);

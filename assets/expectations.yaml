@@ -8,6 +8,13 @@
 # split-impulse only, and the box keeper's dive turning into a humanoid's: 45% -> 82% goals
 # at the old 0.41 s delay, which is why the scenario's delay changed). The issue's targets are no keeper >= 95%, static centred keeper >= 90%,
 # swaying keeper >= 70%, median time to shot <= 25 s.
+#
+# These are sanity bands, wide on purpose. The sensitive check is the regression baseline
+# (assets/gate_baseline.json, the same 100 episodes per scenario measured before): Fisher's
+# exact test on each goal rate and Welch's test on the mean shot speed and time to shot;
+# stats_gate.sh prints the drop it detects. The shot-speed band is B-Human's range of NAO
+# kick speeds, 0.5 to 5.4 m/s (published kick figures): a mean outside it is no kick a
+# kid-size robot makes.
 scenarios:
   no_keeper:
     episodes: {min: 100}
@@ -15,42 +22,52 @@ scenarios:
     timeout_rate: {max: 0.05}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
   keeper_static_centre:
     goal_rate: {min: 0.90}
     timeout_rate: {max: 0.05}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
   keeper_static_left:
     goal_rate: {min: 0.90}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
   keeper_sway:
     goal_rate: {min: 0.70}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
   default:
     goal_rate: {min: 0.70}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
   keeper_track:
     goal_rate: {min: 0.85}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
   keeper_dive:
     # A two-sided band: the dive is meant to be a contest, neither hopeless nor harmless.
     goal_rate: {min: 0.35, max: 0.85}
     save_rate: {min: 0.10}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
   ball_offset:
     goal_rate: {min: 0.90}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
   dim_light:
     goal_rate: {min: 0.90}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
   spot_light:
     goal_rate: {min: 0.90}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}

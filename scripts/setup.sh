@@ -11,6 +11,8 @@ SPOTKICK_PACKAGES=(
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
   libopencv-dev libeigen3-dev liburdfdom-dev libyaml-cpp-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
+  libssl-dev  # SHA-256 (libcrypto) for the provenance of results
+  git python3  # git describe in the provenance; scripts/mutants.py
   clang libclang-rt-14-dev  # the asan preset and the libFuzzer targets
 )
 

@@ -1,9 +1,11 @@
 # sim: Bullet world, EGL renderer, keeper, referee, scenarios, episode loop.
 add_library(spotkick_sim
+  baseline_gate.cpp
   batch.cpp
   episode.cpp
   keeper_agent.cpp
   oracle_percepts.cpp
+  provenance.cpp
   referee.cpp
   result_json.cpp
   render_egl.cpp

@@ -4,7 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -19,6 +23,7 @@
 #include "common/error.hpp"
 #include "common/rng.hpp"
 #include "sim/episode.hpp"
+#include "sim/provenance.hpp"
 #include "sim/result_json.hpp"
 #include "sim/shot_map.hpp"
 #include "sim/stats.hpp"
@@ -96,52 +101,219 @@ std::uint64_t episode_seed(std::uint64_t seed, const std::string& name, long lon
   return mix64(mix64(seed) ^ fnv1a64(name) ^ mix64(0x5eed0000ULL + static_cast<std::uint64_t>(index)));
 }
 
+namespace {
+
+// A whole decimal number from the environment variable NAME, or an error naming it.
+long long env_int(const char* name, const char* text) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text, &end, 10);
+  if (*text == '\0' || *end != '\0' || errno == ERANGE || v < 0 || v > 1000000000)
+    throw InputError(std::string(name) + "='" + text + "': expected a whole number 0 .. 10^9");
+  return v;
+}
+
+}  // namespace
+
 std::pair<int, int> shard_from_environment(int shards_for_kubernetes) {
   const char* slurm_id = std::getenv("SLURM_ARRAY_TASK_ID");
   const char* slurm_n = std::getenv("SLURM_ARRAY_TASK_COUNT");
-  if (slurm_id && slurm_n) return {std::atoi(slurm_id), std::atoi(slurm_n)};
   const char* k8s = std::getenv("JOB_COMPLETION_INDEX");
-  if (k8s && shards_for_kubernetes > 0) return {std::atoi(k8s), shards_for_kubernetes};
+  if (shards_for_kubernetes == 0 || shards_for_kubernetes < -1)
+    throw InputError("--shards " + std::to_string(shards_for_kubernetes) + ": need at least 1");
+  if (slurm_id) {
+    if (!slurm_n)
+      throw InputError(std::string("SLURM_ARRAY_TASK_ID=") + slurm_id +
+                       " without SLURM_ARRAY_TASK_COUNT: cannot tell the shard count");
+    // Arrays need not start at 0 (--array=1-10) nor step by 1 (--array=0-20:2).
+    const char* min_text = std::getenv("SLURM_ARRAY_TASK_MIN");
+    const char* step_text = std::getenv("SLURM_ARRAY_TASK_STEP");
+    const long long id = env_int("SLURM_ARRAY_TASK_ID", slurm_id);
+    const long long n = env_int("SLURM_ARRAY_TASK_COUNT", slurm_n);
+    const long long min = min_text ? env_int("SLURM_ARRAY_TASK_MIN", min_text) : 0;
+    const long long step = step_text ? env_int("SLURM_ARRAY_TASK_STEP", step_text) : 1;
+    if (n < 1 || step < 1 || id < min || (id - min) % step != 0 || (id - min) / step >= n)
+      throw InputError("SLURM_ARRAY_TASK_ID=" + std::to_string(id) + " is not one of the " +
+                       std::to_string(n) + " tasks from SLURM_ARRAY_TASK_MIN=" + std::to_string(min) +
+                       " in steps of " + std::to_string(step));
+    return {static_cast<int>((id - min) / step), static_cast<int>(n)};
+  }
+  if (k8s) {
+    if (shards_for_kubernetes < 0)
+      throw InputError(std::string("JOB_COMPLETION_INDEX=") + k8s +
+                       " is set (a Kubernetes indexed Job): give --shards N, the Job's completions");
+    const long long k = env_int("JOB_COMPLETION_INDEX", k8s);
+    if (k >= shards_for_kubernetes)
+      throw InputError("JOB_COMPLETION_INDEX=" + std::to_string(k) + " is not below --shards " +
+                       std::to_string(shards_for_kubernetes));
+    return {static_cast<int>(k), shards_for_kubernetes};
+  }
+  if (shards_for_kubernetes > 0)
+    throw InputError("--shards " + std::to_string(shards_for_kubernetes) +
+                     " needs JOB_COMPLETION_INDEX (a Kubernetes indexed Job); elsewhere use --shard K/N");
   return {0, 1};
 }
+
+namespace {
+
+// The scenarios of a batch, each with the provenance its lines carry.
+struct BatchModel {
+  std::unique_ptr<EpisodeModel> model;
+  Provenance provenance;
+};
+
+std::vector<BatchModel> load_models(const BatchOptions& opt) {
+  std::vector<BatchModel> models;
+  std::set<std::string> names;
+  for (const std::string& file : opt.scenario_files) {
+    BatchModel m;
+    m.model = std::make_unique<EpisodeModel>(EpisodeModel::load(file, opt.behavior_table));
+    if (!names.insert(m.model->scenario.name).second)
+      throw InputError(file + ": scenario name '" + m.model->scenario.name +
+                       "' is used twice in this batch");
+    m.provenance = provenance_of(*m.model, opt.seed);
+    models.push_back(std::move(m));
+  }
+  return models;
+}
+
+void make_output_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create the output directory: " + ec.message());
+  if (!std::filesystem::is_directory(dir))
+    throw InputError(dir + ": cannot create the output directory: a file of that name is in the way");
+}
+
+// What a resume keeps of JSONL: the (scenario, index) pairs already done. Lines whose
+// provenance differs from this batch's are refused (another experiment); `error` lines are
+// dropped from the file so that their episodes run again.
+std::set<std::pair<std::string, long long>> resume(const std::string& jsonl,
+                                                   const std::vector<BatchModel>& models) {
+  const std::vector<EpisodeRecord> existing = read_existing(jsonl);
+  std::set<std::pair<std::string, long long>> done;
+  std::string kept;
+  bool dropped = false;
+  int line_no = 0;
+  for (const EpisodeRecord& r : existing) {
+    ++line_no;
+    const Provenance recorded = provenance_from_line(r.line, jsonl, line_no);
+    const auto same = std::find_if(models.begin(), models.end(), [&](const BatchModel& m) {
+      return m.model->scenario.name == r.scenario;
+    });
+    const Provenance& now = same != models.end() ? same->provenance : models.front().provenance;
+    const std::vector<std::string> diff = provenance_differences(recorded, now, same != models.end());
+    if (!diff.empty())
+      throw_input_error(jsonl, line_no, "provenance",
+                        "episode " + std::to_string(r.index) + " of scenario '" + r.scenario +
+                            "' belongs to another experiment: " + join(diff) +
+                            ". Use another --out, or rerun with the same inputs");
+    if (r.outcome == "error") {
+      dropped = true;
+      continue;
+    }
+    done.insert({r.scenario, r.index});
+    kept += r.line.dump() + "\n";
+  }
+  if (dropped) {
+    // Rewritten whole and renamed over the old file, so a kill leaves one or the other.
+    const std::string tmp = jsonl + ".tmp";
+    std::ofstream(tmp, std::ios::binary | std::ios::trunc) << kept;
+    if (std::rename(tmp.c_str(), jsonl.c_str()) != 0)
+      throw InputError(jsonl + ": cannot rewrite without its error episodes: " + std::strerror(errno));
+  }
+  return done;
+}
+
+// The tasks of this shard, enumerated lazily (a huge --episodes must not fill memory first).
+struct TaskSpace {
+  long long per_scenario = 0;  ///< indices of this shard per scenario
+  long long total = 0;
+  int shard_index = 0, shard_count = 1;
+  Task at(long long t) const {
+    return {static_cast<size_t>(t / per_scenario), shard_index + (t % per_scenario) * shard_count};
+  }
+};
+
+nlohmann::ordered_json run_one(const BatchModel& m, const BatchOptions& opt, long long index,
+                               EglContext& context, std::atomic<long long>& errors) {
+  const EpisodeModel& model = *m.model;
+  const std::uint64_t seed = episode_seed(opt.seed, model.scenario.name, index);
+  const auto t0 = std::chrono::steady_clock::now();
+  nlohmann::ordered_json line;
+  line["scenario"] = model.scenario.name;
+  line["index"] = index;
+  try {
+    const EpisodeResult result = run_episode(model, seed, context);
+    const nlohmann::ordered_json fields = result_to_json(result);
+    for (const auto& [key, value] : fields.items())
+      if (key != "scenario") line[key] = value;
+    if (result.outcome == Outcome::error) ++errors;
+  } catch (const std::exception& e) {
+    // One bad episode never aborts the batch: it is recorded with its reason.
+    line["seed"] = seed;
+    line["outcome"] = "error";
+    line["time_to_shot_s"] = nullptr;
+    line["error"] = e.what();
+    ++errors;
+  }
+  line["provenance"] = provenance_to_json(m.provenance);
+  line["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return line;
+}
+
+void write_summary(const BatchOptions& opt, const std::vector<BatchModel>& models,
+                   const std::string& jsonl) {
+  // Over everything in the file (this shard's lines and any earlier ones).
+  const std::vector<EpisodeRecord> records = read_existing(jsonl);
+  const std::vector<ScenarioStats> stats = summarize(records);
+  nlohmann::ordered_json summary = stats_to_json(stats);
+  summary["provenance"] = nlohmann::ordered_json::object();
+  for (const BatchModel& m : models)
+    summary["provenance"][m.model->scenario.name] = provenance_to_json(m.provenance);
+  std::ofstream(opt.out_dir + "/summary.json") << summary.dump(2) << "\n";
+  std::ofstream(opt.out_dir + "/summary.csv") << stats_to_csv(stats);
+  const Scenario& first = models.front().model->scenario;
+  write_shot_map(records, first.goal.width_m, first.goal.height_m, opt.out_dir + "/shotmap.png",
+                 "spotkick shot map: " + std::to_string(records.size()) + " episodes");
+}
+
+}  // namespace
 
 BatchReport run_batch(const BatchOptions& opt) {
   if (opt.shard_count < 1 || opt.shard_index < 0 || opt.shard_index >= opt.shard_count)
     throw InputError("--shard: need 0 <= K < N, got " + std::to_string(opt.shard_index) + "/" +
                      std::to_string(opt.shard_count));
   if (opt.episodes < 0) throw InputError("--episodes must not be negative");
+  if (opt.episodes > kMaxEpisodes)
+    throw InputError("--episodes " + std::to_string(opt.episodes) + ": at most " +
+                     std::to_string(kMaxEpisodes) + " per scenario in one batch (split it into shards)");
   if (opt.jobs < 1) throw InputError("--jobs must be at least 1");
-  std::vector<std::unique_ptr<EpisodeModel>> models;
-  std::set<std::string> names;
-  for (const std::string& file : opt.scenario_files) {
-    models.push_back(std::make_unique<EpisodeModel>(EpisodeModel::load(file, opt.behavior_table)));
-    if (!names.insert(models.back()->scenario.name).second)
-      throw InputError(file + ": scenario name '" + models.back()->scenario.name +
-                       "' is used twice in this batch");
-  }
-  ::mkdir(opt.out_dir.c_str(), 0755);
-  struct stat st {};
-  if (::stat(opt.out_dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-    throw InputError(opt.out_dir + ": cannot create the output directory");
+  if (opt.scenario_files.empty()) throw InputError("batch: no scenario files given");
+  const std::vector<BatchModel> models = load_models(opt);
+  make_output_dir(opt.out_dir);
   const std::string jsonl = opt.out_dir + "/episodes.jsonl";
+  const std::set<std::pair<std::string, long long>> done = resume(jsonl, models);
 
-  std::set<std::pair<std::string, long long>> done;
-  for (const EpisodeRecord& r : read_existing(jsonl)) done.insert({r.scenario, r.index});
+  TaskSpace space;
+  space.shard_index = opt.shard_index;
+  space.shard_count = opt.shard_count;
+  space.per_scenario = opt.episodes > opt.shard_index
+                           ? (opt.episodes - opt.shard_index + opt.shard_count - 1) / opt.shard_count
+                           : 0;
+  space.total = space.per_scenario * static_cast<long long>(models.size());
   BatchReport report;
-  std::vector<Task> tasks;
-  for (size_t s = 0; s < models.size(); ++s)
-    for (long long i = opt.shard_index; i < opt.episodes; i += opt.shard_count) {
-      if (done.count({models[s]->scenario.name, i})) ++report.skipped;
-      else tasks.push_back({s, i});
-    }
+  for (const auto& [name, index] : done)
+    for (const BatchModel& m : models)
+      if (m.model->scenario.name == name && index < opt.episodes && index % opt.shard_count == opt.shard_index)
+        ++report.skipped;
 
   const int fd = ::open(jsonl.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  if (fd < 0) throw InputError(jsonl + ": cannot open for writing");
+  if (fd < 0) throw InputError(jsonl + ": cannot open for writing: " + std::strerror(errno));
   std::mutex write_mutex;
-  std::atomic<size_t> next{0};
-  std::atomic<long long> errors{0};
-  Progress progress(static_cast<long long>(tasks.size()), opt.progress_bar);
-  std::string context_error;
+  std::atomic<long long> next{0}, errors{0}, ran{0};
+  Progress progress(space.total - report.skipped, opt.progress_bar);
+  std::string context_error, write_error;
 
   const auto worker = [&]() {
     std::unique_ptr<EglContext> context;
@@ -152,56 +324,33 @@ BatchReport run_batch(const BatchOptions& opt) {
       context_error = e.what();
       return;
     }
-    for (size_t t = next++; t < tasks.size(); t = next++) {
-      const Task& task = tasks[t];
-      const EpisodeModel& model = *models[task.scenario];
-      const std::uint64_t seed = episode_seed(opt.seed, model.scenario.name, task.index);
-      const auto t0 = std::chrono::steady_clock::now();
-      nlohmann::ordered_json line;
-      line["scenario"] = model.scenario.name;
-      line["index"] = task.index;
-      try {
-        const EpisodeResult result = run_episode(model, seed, *context);
-        const nlohmann::ordered_json fields = result_to_json(result);
-        for (const auto& [key, value] : fields.items())
-          if (key != "scenario") line[key] = value;
-        if (result.outcome == Outcome::error) ++errors;
-      } catch (const std::exception& e) {
-        // One bad episode never aborts the batch: it is recorded with its reason.
-        line["seed"] = seed;
-        line["outcome"] = "error";
-        line["time_to_shot_s"] = nullptr;
-        line["error"] = e.what();
-        ++errors;
-      }
-      line["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (long long t = next++; t < space.total; t = next++) {
+      const Task task = space.at(t);
+      const BatchModel& m = models[task.scenario];
+      if (done.count({m.model->scenario.name, task.index})) continue;
+      const nlohmann::ordered_json line = run_one(m, opt, task.index, *context, errors);
       const std::string text = line.dump() + "\n";
+      ++ran;
       {
         std::lock_guard<std::mutex> lock(write_mutex);
         // One write() per line with O_APPEND: a kill leaves at most one torn line.
         if (::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
-          context_error = jsonl + ": write failed";
+          write_error = jsonl + ": write failed: " + std::strerror(errno);
       }
       progress.done(line["outcome"].get<std::string>());
     }
   };
   std::vector<std::thread> threads;
-  const int n_threads = std::max(1, std::min<int>(opt.jobs, static_cast<int>(tasks.size())));
-  for (int j = 0; j < n_threads && !tasks.empty(); ++j) threads.emplace_back(worker);
+  const long long to_run = space.total - report.skipped;
+  const int n_threads = static_cast<int>(std::max(1LL, std::min<long long>(opt.jobs, to_run)));
+  for (int j = 0; j < n_threads && to_run > 0; ++j) threads.emplace_back(worker);
   for (std::thread& th : threads) th.join();
   ::close(fd);
+  if (!write_error.empty()) throw InputError(write_error);
   if (!context_error.empty()) throw RenderError(context_error);
-  report.ran = static_cast<long long>(tasks.size());
+  report.ran = ran;
   report.errors = errors;
-
-  // Summary over everything in the file (this shard's lines and any earlier ones).
-  const std::vector<EpisodeRecord> records = read_existing(jsonl);
-  const std::vector<ScenarioStats> stats = summarize(records);
-  std::ofstream(opt.out_dir + "/summary.json") << stats_to_json(stats).dump(2) << "\n";
-  std::ofstream(opt.out_dir + "/summary.csv") << stats_to_csv(stats);
-  const Scenario& first = models.front()->scenario;
-  write_shot_map(records, first.goal.width_m, first.goal.height_m, opt.out_dir + "/shotmap.png",
-                 "spotkick shot map: " + std::to_string(records.size()) + " episodes");
+  write_summary(opt, models, jsonl);
   return report;
 }
 

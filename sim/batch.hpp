@@ -2,7 +2,8 @@
 // with its own EGL context and each episode with its own Bullet world. Results go to
 // DIR/episodes.jsonl, one line per episode, written and flushed as each ends; a second run
 // with the same DIR skips what is there (resumable, also after SIGKILL: a torn last line
-// is cut off). Each episode's seed depends only on (seed, scenario name, index), so job
+// is cut off), re-runs episodes that ended in `error`, and refuses lines of another
+// experiment (each line carries its provenance: batch seed, input digests, code version). Each episode's seed depends only on (seed, scenario name, index), so job
 // counts and shards give the same episodes.
 #pragma once
 
@@ -24,6 +25,10 @@ struct BatchOptions {
   bool progress_bar = false;    ///< redraw one line (terminal) instead of periodic lines
 };
 
+/// The most episodes per scenario one batch accepts: at a few episodes per second and core
+/// more would not end (and a typo of a few digits must not look like a hang).
+constexpr long long kMaxEpisodes = 100'000'000;
+
 /// Seed of episode INDEX of scenario NAME in a batch seeded with SEED.
 std::uint64_t episode_seed(std::uint64_t seed, const std::string& name, long long index);
 
@@ -37,8 +42,10 @@ struct BatchReport {
 /// Throws InputError for bad scenarios or an unwritable DIR.
 BatchReport run_batch(const BatchOptions& options);
 
-/// Shard (K, N) from the environment: SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT, or
-/// JOB_COMPLETION_INDEX with SHARDS (Kubernetes indexed jobs); (0, 1) when neither is set.
+/// Shard (K, N) from the environment: SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT (minus
+/// SLURM_ARRAY_TASK_MIN, divided by SLURM_ARRAY_TASK_STEP), or JOB_COMPLETION_INDEX with
+/// SHARDS (Kubernetes indexed jobs; -1: --shards not given); (0, 1) when neither is set.
+/// Throws InputError naming the variable for a malformed or inconsistent value.
 std::pair<int, int> shard_from_environment(int shards_for_kubernetes);
 
 }  // namespace spotkick::sim

@@ -90,10 +90,16 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
       throw InputError(scenario.kicker.urdf + ": the kicker needs a link named '" + link + "'");
   robot::MotionLibrary motions = robot::MotionLibrary::load(scenario.kicker.motions_dir, kicker);
   behavior::Automaton automaton = behavior::Automaton::load(scenario.behavior_file);
+  // Every state needs its option: found now, not as an error outcome of every episode.
+  try {
+    behavior::PenaltyBehavior check(automaton, field_info(scenario));
+  } catch (const InputError& e) {
+    throw InputError(scenario.behavior_file + ": " + e.what());
+  }
   vision::SceneGeometry geometry;
   geometry.ball_radius_m = scenario.ball.radius_m;
   vision::Pipeline pipeline(vision::load_color_spec(scenario.colors_file), geometry);
-  return EpisodeModel{std::move(scenario), std::move(kicker), std::move(motions),
+  return EpisodeModel{scenario_path, std::move(scenario), std::move(kicker), std::move(motions),
                       std::move(automaton), std::move(pipeline)};
 }
 

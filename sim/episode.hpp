@@ -27,6 +27,7 @@ namespace spotkick::sim {
 
 /// Immutable inputs of an episode.
 struct EpisodeModel {
+  std::string scenario_file;  ///< the file the scenario was loaded from
   Scenario scenario;
   robot::RobotModel kicker;
   robot::MotionLibrary motions;  ///< the kicker's keyframe motions, checked against its URDF

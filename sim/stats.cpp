@@ -18,6 +18,8 @@ const std::vector<std::string>& outcome_names() {
 
 EpisodeRecord parse_record(const std::string& text, const std::string& source, int line_no) {
   EpisodeRecord r;
+  r.source = source;
+  r.line_no = line_no;
   const auto fail = [&](const std::string& msg) { throw_input_error(source, line_no, "", msg); };
   try {
     r.line = nlohmann::ordered_json::parse(text);

@@ -25,6 +25,8 @@ struct EpisodeRecord {
   std::optional<double> crossing_y, crossing_z;
   std::optional<double> keeper_y;
   nlohmann::ordered_json line;  ///< the whole line as read
+  std::string source;           ///< the file it was read from
+  int line_no = 0;              ///< its line there
 };
 
 /// Parses one line; throws InputError naming SOURCE and LINE_NO on a malformed line.

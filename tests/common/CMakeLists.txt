@@ -1,5 +1,6 @@
 add_executable(common_tests
   rng_test.cpp
+  sha256_test.cpp
   yaml_reader_test.cpp
 )
 target_link_libraries(common_tests PRIVATE spotkick::common GTest::gtest_main)

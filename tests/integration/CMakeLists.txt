@@ -3,6 +3,8 @@ add_executable(integration_tests
   cli_test.cpp
   batch_test.cpp
   episode_test.cpp
+  hostile_input_test.cpp
+  provenance_test.cpp
 )
 target_link_libraries(integration_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
                       opencv_core opencv_imgcodecs Eigen3::Eigen)

@@ -1,4 +1,5 @@
 add_executable(sim_tests
+  baseline_gate_test.cpp
   episode_test.cpp
   keeper_agent_test.cpp
   kick_world_test.cpp

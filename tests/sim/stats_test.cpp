@@ -86,5 +86,54 @@ TEST(Stats, GateFailsOnlyWhenTheIntervalIsWhollyOnTheWrongSide) {
   EXPECT_THROW(check_expectations(s, path), InputError);
 }
 
+// Each side of each kind of bound, just inside and just outside, computed from the interval
+// itself: 14/20 goals has the Wilson interval [lo, hi].
+TEST(Stats, GateBoundsFailExactlyWhenTheIntervalClearsThem) {
+  std::vector<EpisodeRecord> r;
+  for (int i = 0; i < 20; ++i) r.push_back(rec("a", i, i < 14 ? "goal" : "save", 10.0 + i, 3.0));
+  const std::vector<ScenarioStats> s = summarize(r);
+  const Interval ci = wilson_interval(14, 20);
+  ASSERT_GT(ci.lo, 0.45);
+  ASSERT_LT(ci.hi, 0.9);
+  const std::string path = ::testing::TempDir() + "/expect_sides.yaml";
+  const auto failures = [&](const std::string& bound) {
+    std::ofstream(path) << "scenarios:\n  a:\n    " << bound << "\n";
+    return check_expectations(s, path);
+  };
+  const auto num = [](double x) { return std::to_string(x); };
+  // min: fails only when the whole interval is below it.
+  EXPECT_EQ(failures("goal_rate: {min: " + num(ci.hi - 1e-4) + "}").size(), 0u);
+  const auto below = failures("goal_rate: {min: " + num(ci.hi + 1e-4) + "}");
+  ASSERT_EQ(below.size(), 1u);
+  EXPECT_NE(below[0].find("wholly below min"), std::string::npos) << below[0];
+  // max: an interval that overlaps the bound passes; one wholly above it fails.
+  EXPECT_EQ(failures("goal_rate: {max: " + num(ci.lo + 1e-4) + "}").size(), 0u);
+  const auto above = failures("goal_rate: {max: " + num(ci.lo - 1e-4) + "}");
+  ASSERT_EQ(above.size(), 1u);
+  EXPECT_NE(above[0].find("wholly above max"), std::string::npos) << above[0];
+  // Values: the median of 10..29 is 19.5 (even count), the mean speed 3.0.
+  EXPECT_EQ(failures("median_time_to_shot_s: {min: 19.5, max: 19.5}").size(), 0u);
+  EXPECT_EQ(failures("median_time_to_shot_s: {max: 19.49}").size(), 1u);
+  EXPECT_EQ(failures("median_time_to_shot_s: {min: 19.51}").size(), 1u);
+  EXPECT_EQ(failures("mean_shot_speed_mps: {min: 2.99, max: 3.01}").size(), 0u);
+  EXPECT_EQ(failures("mean_shot_speed_mps: {min: 3.01}").size(), 1u);
+  EXPECT_EQ(failures("episodes: {min: 21}").size(), 1u);
+  EXPECT_EQ(failures("episodes: {min: 20}").size(), 0u);
+}
+
+TEST(Stats, MedianOfAnEvenCountIsTheMeanOfTheMiddleTwo) {
+  const std::vector<ScenarioStats> even =
+      summarize({rec("a", 0, "goal", 4.0, 1.0), rec("a", 1, "goal", 9.0, 1.0),
+                 rec("a", 2, "goal", 1.0, 1.0), rec("a", 3, "goal", 6.0, 1.0)});
+  EXPECT_DOUBLE_EQ(*even[0].median_time_to_shot_s, 5.0);  // sorted 1 4 6 9
+  const std::vector<ScenarioStats> two = summarize({rec("a", 0, "goal", 2.0), rec("a", 1, "goal", 3.0)});
+  EXPECT_DOUBLE_EQ(*two[0].median_time_to_shot_s, 2.5);
+  // Episodes without a shot do not count toward the median or the mean speed.
+  const std::vector<ScenarioStats> some =
+      summarize({rec("a", 0, "goal", 2.0, 4.0), rec("a", 1, "timeout"), rec("a", 2, "goal", 3.0, 2.0)});
+  EXPECT_DOUBLE_EQ(*some[0].median_time_to_shot_s, 2.5);
+  EXPECT_DOUBLE_EQ(*some[0].mean_shot_speed_mps, 3.0);
+}
+
 }  // namespace
 }  // namespace spotkick::sim

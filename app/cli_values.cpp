@@ -1,0 +1,24 @@
+#include "app/cli_values.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+
+#include "common/error.hpp"
+
+namespace spotkick::app {
+
+std::uint64_t parse_seed(const std::string& flag, const std::string& text) {
+  const auto bad = [&]() {
+    throw InputError(flag + " '" + text +
+                     "': a seed is a whole number 0 .. 18446744073709551615, written in decimal");
+  };
+  if (text.empty() || text.size() > 20) bad();
+  for (char c : text)
+    if (c < '0' || c > '9') bad();
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE) bad();
+  return v;
+}
+
+}  // namespace spotkick::app
