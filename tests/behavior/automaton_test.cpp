@@ -1,13 +1,22 @@
 #include "behavior/automaton.hpp"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <map>
+#include <set>
+#include <utility>
 
 #include "common/error.hpp"
+#include "common/rng.hpp"
 
 namespace spotkick::behavior {
 namespace {
 
 const std::string kPaper = std::string(SPOTKICK_SOURCE_DIR) + "/assets/behavior/paper.yaml";
+const std::string kExtended =
+    std::string(SPOTKICK_SOURCE_DIR) + "/assets/behavior/extended.yaml";
 
 std::vector<int> word(const Automaton& a, const std::vector<std::string>& ids) {
   std::vector<int> w;
@@ -54,6 +63,103 @@ TEST(Automaton, PaperSentenceIsAccepted) {
   EXPECT_FALSE(a.is_final(a.run(word(a, {"w1", "w2"})).back()));
 }
 
+// A shipped table read with yaml-cpp directly, not through the project's loader: what the
+// engine must reproduce.
+struct Table {
+  std::vector<std::string> states, letters;
+  std::string initial;
+  std::set<std::string> final;
+  std::map<std::pair<std::string, std::string>, std::string> delta;
+};
+
+Table read_table(const std::string& path) {
+  const YAML::Node doc = YAML::LoadFile(path);
+  Table t;
+  for (const auto& s : doc["states"]) t.states.push_back(s["id"].as<std::string>());
+  for (const auto& l : doc["letters"]) t.letters.push_back(l["id"].as<std::string>());
+  t.initial = doc["initial"].as<std::string>();
+  for (const auto& f : doc["final"]) t.final.insert(f.as<std::string>());
+  for (const auto& tr : doc["transitions"])
+    t.delta[{tr[0].as<std::string>(), tr[1].as<std::string>()}] = tr[2].as<std::string>();
+  return t;
+}
+
+class ShippedTable : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedTable, EngineMatchesTheFileReadIndependently) {
+  const Table t = read_table(GetParam());
+  const Automaton a = Automaton::load(GetParam());
+  ASSERT_EQ(a.states().size(), t.states.size());
+  ASSERT_EQ(a.letters().size(), t.letters.size());
+  for (size_t s = 0; s < t.states.size(); ++s) {
+    EXPECT_EQ(a.states()[s].id, t.states[s]);
+    EXPECT_EQ(a.state_index(t.states[s]), static_cast<int>(s));
+    // Every state, not only q0 and q5: final exactly when the file lists it.
+    EXPECT_EQ(a.is_final(static_cast<int>(s)), t.final.count(t.states[s]) == 1) << t.states[s];
+  }
+  for (size_t l = 0; l < t.letters.size(); ++l)
+    EXPECT_EQ(a.letter_index(t.letters[l]), static_cast<int>(l));
+  EXPECT_EQ(a.states()[a.initial()].id, t.initial);
+  EXPECT_EQ(a.transition_count(), t.delta.size());
+  // Every (state, letter): the declared next state, or the state itself when none is declared.
+  for (const std::string& from : t.states)
+    for (const std::string& letter : t.letters) {
+      const int s = a.state_index(from), l = a.letter_index(letter);
+      const auto it = t.delta.find({from, letter});
+      EXPECT_EQ(a.has_transition(s, l), it != t.delta.end()) << from << " " << letter;
+      EXPECT_EQ(a.states()[a.next(s, l)].id, it == t.delta.end() ? from : it->second)
+          << from << " " << letter;
+    }
+  // run() along seeded random words follows the same table from the initial state.
+  Rng rng(17);
+  for (int w = 0; w < 200; ++w) {
+    std::vector<int> word;
+    std::vector<std::string> want{t.initial};
+    for (int i = 0; i < 12; ++i) {
+      const size_t l = static_cast<size_t>(rng.uniform() * t.letters.size());
+      word.push_back(a.letter_index(t.letters[l]));
+      const auto it = t.delta.find({want.back(), t.letters[l]});
+      want.push_back(it == t.delta.end() ? want.back() : it->second);
+    }
+    ASSERT_EQ(ids(a, a.run(word)), want) << "word " << w;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Assets, ShippedTable, ::testing::Values(kPaper, kExtended));
+
+TEST(Automaton, ExtendedTableIsThePaperPlusItsThreeRecoveries) {
+  // Written out from the comment at the top of extended.yaml.
+  const Automaton paper = Automaton::load(kPaper);
+  const Automaton ext = Automaton::load(kExtended);
+  EXPECT_EQ(ext.transition_count(), paper.transition_count() + 3);
+  const std::vector<std::array<const char*, 3>> added = {
+      {"q2", "w2", "q0"}, {"q2", "w1", "q1"}, {"q3", "w1", "q1"}};
+  for (int s = 0; s < 6; ++s)
+    for (int l = 0; l < 7; ++l) {
+      std::string want = paper.states()[paper.next(s, l)].id;
+      for (const auto& t : added)
+        if (paper.states()[s].id == t[0] && paper.letters()[l].id == t[1]) want = t[2];
+      EXPECT_EQ(ext.states()[ext.next(s, l)].id, want) << s << " " << l;
+    }
+}
+
+TEST(Automaton, InitialAndFinalStatesNeedNotBeFirstOrLast) {
+  // The shipped tables start in their first state and end in their last; an engine that
+  // assumed either would pass them.
+  const Automaton a = Automaton::parse(
+      "states: [{id: a}, {id: b}, {id: c}]\nletters: [{id: x}, {id: y}]\ninitial: b\n"
+      "final: [a, b]\ntransitions:\n  - [b, x, c]\n  - [c, y, a]\n",
+      "t.yaml");
+  EXPECT_EQ(a.initial(), 1);
+  EXPECT_EQ(ids(a, a.run({})), (std::vector<std::string>{"b"}));
+  EXPECT_EQ(ids(a, a.run({1, 0, 1, 0})), (std::vector<std::string>{"b", "b", "c", "a", "a"}));
+  EXPECT_TRUE(a.is_final(0));
+  EXPECT_TRUE(a.is_final(1));
+  EXPECT_FALSE(a.is_final(2));
+  EXPECT_EQ(a.state_index("d"), -1);
+  EXPECT_EQ(a.letter_index("q0"), -1);
+}
+
 std::string error_of(const std::string& yaml) {
   try {
     Automaton::parse(yaml, "t.yaml");
@@ -78,6 +184,22 @@ TEST(Automaton, LoaderRejectsNonDeterminismAndUnknownNames) {
             std::string::npos);
   EXPECT_NE(error_of("states: [{id: a}]\nletters: [{id: x}]\ninitial: q\nfinal: []\n"
                      "transitions: []\n").find("unknown state 'q'"), std::string::npos);
+  EXPECT_NE(error_of("states: [{id: a}]\nletters: [{id: x}]\ninitial: a\nfinal: [z]\n"
+                     "transitions: []\n").find("unknown state 'z'"), std::string::npos);
+  EXPECT_NE(error_of(std::string(kHead) + "transitions:\n  - [a, x]\n")
+                .find("a transition is [state, letter, next state]"), std::string::npos);
+  EXPECT_EQ(error_of(std::string(kHead) + "transitions:\n  - [a, x, q]\n"),
+            "t.yaml:6: key 'transitions[0][2]': unknown state 'q'");
+}
+
+TEST(Automaton, LoaderRejectsDuplicateIds) {
+  // The first entry duplicated too (an index test written "> 0" would miss it).
+  for (const char* states : {"[{id: a}, {id: a}]", "[{id: a}, {id: b}, {id: b}]"})
+    EXPECT_NE(error_of(std::string("states: ") + states +
+                       "\nletters: [{id: x}]\ninitial: a\nfinal: []\ntransitions: []\n")
+                  .find("duplicate id"), std::string::npos) << states;
+  EXPECT_NE(error_of("states: [{id: a}]\nletters: [{id: x}, {id: x}]\ninitial: a\nfinal: []\n"
+                     "transitions: []\n").find("duplicate id 'x'"), std::string::npos);
 }
 
 }  // namespace

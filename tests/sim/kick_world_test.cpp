@@ -136,10 +136,20 @@ TEST(KickWorld, DefaultKickSpeedAndDirectionOver20Seeds) {
               << " m/s, sd " << v.sd << " (min " << v.min << ", max " << v.max
               << "); direction error mean " << d.mean << " deg, sd " << d.sd << " (min " << d.min
               << ", max " << d.max << ")\n";
-    EXPECT_GT(v.min, 2.0);
-    EXPECT_LT(v.max, 6.0);
-    EXPECT_LT(v.sd / v.mean, 0.15);
-    EXPECT_LT(std::max(std::abs(d.min), std::abs(d.max)), 12.0);
+    // Measured (Release build, both feet alike: the ball leaves along the flat toe face's
+    // normal, so a lateral offset does not change it): speed mean 3.360 m/s, sd 0.051 (min
+    // 3.295, max 3.454); direction error mean +0.078 deg, sd 0.77 (min -1.57, max +1.57).
+    // Bounds: every seed within the measured mean +- 4 sd, the 20-seed mean within +- 4 sd /
+    // sqrt(20) (a 5 % weaker kick, -0.17 m/s, fails both), the spread under twice measured.
+    constexpr double kSpeedMean = 3.360, kSpeedSd = 0.051, kDirMean = 0.078, kDirSd = 0.77;
+    EXPECT_GT(v.min, kSpeedMean - 4 * kSpeedSd);
+    EXPECT_LT(v.max, kSpeedMean + 4 * kSpeedSd);
+    EXPECT_NEAR(v.mean, kSpeedMean, 4 * kSpeedSd / std::sqrt(kSeeds));
+    EXPECT_LT(v.sd, 2 * kSpeedSd);
+    EXPECT_GT(d.min, kDirMean - 4 * kDirSd);
+    EXPECT_LT(d.max, kDirMean + 4 * kDirSd);
+    EXPECT_NEAR(d.mean, kDirMean, 4 * kDirSd / std::sqrt(kSeeds));
+    EXPECT_LT(d.sd, 2 * kDirSd);
   }
 }
 
