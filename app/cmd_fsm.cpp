@@ -5,12 +5,16 @@
 
 #include "app/commands.hpp"
 #include "behavior/automaton.hpp"
+#include "behavior/penalty_behavior.hpp"
 #include "common/error.hpp"
 
 namespace spotkick::app {
 
 int cmd_fsm_check(const std::string& table) {
   const behavior::Automaton a = behavior::Automaton::load(table);
+  // The table as the penalty behaviour uses it: an option for every state, only letters the
+  // symboliser emits.
+  const behavior::PenaltyBehavior check(a, behavior::FieldInfo{});
   std::cout << table << ": ok, " << a.states().size() << " states, " << a.letters().size()
             << " letters, " << a.transition_count() << " transitions\n";
   return 0;

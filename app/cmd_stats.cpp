@@ -29,6 +29,7 @@ int cmd_stats(const StatsArgs& args) {
       throw InputError(path + ": cannot open: " +
                        (errno == ENOENT ? std::string("no such file") : std::strerror(errno)));
     if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not an episodes.jsonl");
+    if (!S_ISREG(st.st_mode)) throw InputError(path + ": not a regular file (a device, FIFO or socket)");
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
     std::string line;

@@ -29,6 +29,7 @@
 #include "app/image_files.hpp"
 #include "app/overlay.hpp"
 #include "common/error.hpp"
+#include "common/input_file.hpp"
 #include "common/rng.hpp"
 #include "robot/gait_player.hpp"
 #include "robot/kinematics.hpp"
@@ -57,9 +58,7 @@ std::string default_colors() {
 
 // A camera file (see the file comment); errors name the file and the key.
 vision::CameraModel read_camera(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot open: no such file");
-  if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a file");
+  check_input_file(path);
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read camera file");
   nlohmann::json j;

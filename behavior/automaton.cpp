@@ -1,5 +1,7 @@
 #include "behavior/automaton.hpp"
 
+#include <algorithm>
+
 #include "common/error.hpp"
 #include "common/yaml_reader.hpp"
 
@@ -21,6 +23,7 @@ std::vector<T> read_symbols(YamlMap& top, const std::string& key, const std::str
   for (const YamlValue& item : top.at(key).as_list()) {
     YamlMap m = item.as_map();
     T symbol;
+    symbol.line = item.line();
     symbol.id = m.get_string("id");
     if constexpr (std::is_same_v<T, AutomatonState>)
       symbol.name = m.get_string(text_key, "");
@@ -56,11 +59,14 @@ Automaton Automaton::from_document(const YamlDocument& doc) {
   if (a.initial_ < 0) initial.fail("unknown state '" + initial.as_string() + "'");
 
   a.final_.assign(a.states_.size(), false);
-  for (const YamlValue& f : top.at("final").as_list()) {
+  const YamlValue final_list = top.at("final");
+  for (const YamlValue& f : final_list.as_list()) {
     const int s = a.state_index(f.as_string());
     if (s < 0) f.fail("unknown state '" + f.as_string() + "'");
     a.final_[s] = true;
   }
+  if (std::find(a.final_.begin(), a.final_.end(), true) == a.final_.end())
+    final_list.fail("no final state: an episode could never end in the table's sense");
 
   for (const YamlValue& t : top.at("transitions").as_list()) {
     const std::vector<YamlValue> parts = t.as_list();
@@ -77,8 +83,29 @@ Automaton Automaton::from_document(const YamlDocument& doc) {
              parts[1].as_string() + ") -> " + parts[2].as_string() + ", already -> " +
              a.states_[it->second].id);
   }
-  top.finish();
+  top.finish();  // unknown keys first: a misspelt key may be why the rest looks wrong
+  const YamlValue transitions = top.at("transitions");
+  if (a.delta_.empty()) transitions.fail("no transitions: the robot would never leave " + initial.as_string());
+  if (!a.final_reachable()) final_list.fail("no final state is reachable from " + initial.as_string());
+  a.source_ = doc.file();
   return a;
+}
+
+bool Automaton::final_reachable() const {
+  std::vector<bool> seen(states_.size(), false);
+  std::vector<int> todo{initial_};
+  seen[initial_] = true;
+  while (!todo.empty()) {
+    const int s = todo.back();
+    todo.pop_back();
+    if (final_[s]) return true;
+    for (const auto& [key, to] : delta_)
+      if (key.first == s && !seen[to]) {
+        seen[to] = true;
+        todo.push_back(to);
+      }
+  }
+  return false;
 }
 
 int Automaton::next(int state, int letter) const {

@@ -17,17 +17,20 @@ namespace spotkick::behavior {
 struct AutomatonState {
   std::string id;    ///< e.g. "q0"
   std::string name;  ///< e.g. "find ball"
+  int line = 0;      ///< where it is declared in the file (0: unknown)
 };
 
 struct AutomatonLetter {
   std::string id;       ///< e.g. "w1"
   std::string meaning;
+  int line = 0;         ///< where it is declared in the file (0: unknown)
 };
 
 class Automaton {
  public:
   /// Loads and validates PATH (unknown state or letter, a second transition for the same
-  /// state and letter, unknown keys: InputError naming file, line and entry).
+  /// state and letter, unknown keys, no final state, no transitions, no final state
+  /// reachable from the initial one: InputError naming file, line and entry).
   static Automaton load(const std::string& path);
   static Automaton parse(const std::string& yaml_text, const std::string& file_name);
 
@@ -45,14 +48,17 @@ class Automaton {
   const std::vector<AutomatonState>& states() const { return states_; }
   const std::vector<AutomatonLetter>& letters() const { return letters_; }
   size_t transition_count() const { return delta_.size(); }
+  const std::string& source() const { return source_; }  ///< the file it was read from
 
  private:
   static Automaton from_document(const YamlDocument& doc);
+  bool final_reachable() const;
   std::vector<AutomatonState> states_;
   std::vector<AutomatonLetter> letters_;
   int initial_ = 0;
   std::vector<bool> final_;
   std::map<std::pair<int, int>, int> delta_;
+  std::string source_;
 };
 
 }  // namespace spotkick::behavior

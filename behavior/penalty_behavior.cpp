@@ -31,10 +31,21 @@ PenaltyBehavior::PenaltyBehavior(const Automaton& automaton, FieldInfo field,
       params_(params),
       symbolizer_(automaton, params),
       state_(automaton.initial()) {
-  for (const AutomatonState& s : automaton.states()) {
-    options_.push_back(make_option(s.id));
+  const std::vector<AutomatonState>& states = automaton.states();
+  for (size_t i = 0; i < states.size(); ++i) {
+    options_.push_back(make_option(states[i].id));
     if (!options_.back())
-      throw InputError("behaviour table: state '" + s.id + "' has no option (known: q0..q5)");
+      throw_input_error(automaton.source(), states[i].line, "states[" + std::to_string(i) + "].id",
+                        "state '" + states[i].id + "' has no option (the options are q0..q5)");
+  }
+  // A letter the symboliser never emits would make its transitions dead code.
+  const std::vector<AutomatonLetter>& letters = automaton.letters();
+  for (size_t i = 0; i < letters.size(); ++i) {
+    bool emitted = false;
+    for (int w = 1; w <= 7; ++w) emitted |= letters[i].id == "w" + std::to_string(w);
+    if (!emitted)
+      throw_input_error(automaton.source(), letters[i].line, "letters[" + std::to_string(i) + "].id",
+                        "letter '" + letters[i].id + "' is never emitted (the symboliser emits w1..w7)");
   }
   belief_.target = {field.goal_line_x_m, 0.0};
   const double post_y = field.goal_half_width_m + field.post_radius_m;

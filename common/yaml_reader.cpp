@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/input_file.hpp"
 
 namespace spotkick {
 
@@ -29,9 +30,7 @@ int node_line(const YAML::Node& node) {
 // ---------------------------------------------------------------- YamlDocument
 
 YamlDocument YamlDocument::load(const std::string& path) {
-  struct stat st {};
-  if (stat(path.c_str(), &st) != 0) throw_input_error(path, 0, "", "cannot open: no such file");
-  if (S_ISDIR(st.st_mode)) throw_input_error(path, 0, "", "is a directory, not a file");
+  check_input_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw_input_error(path, 0, "", "cannot open for reading");
   std::stringstream buffer;
@@ -45,7 +44,12 @@ YamlDocument YamlDocument::parse(const std::string& text, const std::string& fil
   if (text.find('\0') != std::string::npos)
     throw_input_error(file_name, 0, "", "binary data (NUL byte), not YAML");
   try {
-    doc.root_ = YAML::Load(text);
+    // A second document (after `---`) would be ignored by Load: refuse it instead.
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      throw_input_error(file_name, node_line(docs[1]), "",
+                        "a second YAML document (after '---'): a file holds one");
+    if (!docs.empty()) doc.root_ = docs[0];
   } catch (const YAML::Exception& e) {
     throw_input_error(file_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
                       "YAML syntax error: " + e.msg);

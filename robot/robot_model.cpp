@@ -9,9 +9,11 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/input_file.hpp"
 
 namespace spotkick::robot {
 
@@ -68,19 +70,36 @@ class CollectLog : public console_bridge::OutputHandler {
   std::string first;
 };
 
+// console_bridge's output handler is process-wide: one load at a time swaps it, and the swap
+// is undone on every path out (urdfdom may throw), so no dangling handler stays installed.
+class ScopedLogCapture {
+ public:
+  explicit ScopedLogCapture(CollectLog& log) : lock_(mutex()) { console_bridge::useOutputHandler(&log); }
+  ~ScopedLogCapture() { console_bridge::restorePreviousOutputHandler(); }
+  ScopedLogCapture(const ScopedLogCapture&) = delete;
+  ScopedLogCapture& operator=(const ScopedLogCapture&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+};
+
 }  // namespace
 
 RobotModel RobotModel::load(const std::string& path) {
-  struct stat st {};
-  if (stat(path.c_str(), &st) != 0) throw_input_error(path, 0, "", "cannot open: no such file");
-  if (S_ISDIR(st.st_mode)) throw_input_error(path, 0, "", "is a directory, not a file");
+  check_input_file(path);
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
   CollectLog log;
-  console_bridge::useOutputHandler(&log);
-  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(text.str());
-  console_bridge::restorePreviousOutputHandler();
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  {
+    const ScopedLogCapture capture(log);
+    urdf_model = urdf::parseURDF(text.str());
+  }
   if (!urdf_model || !log.first.empty())
     throw_input_error(path, 0, "", "not a valid URDF: " +
                                        (log.first.empty() ? "urdfdom could not parse it" : log.first));

@@ -5,6 +5,7 @@ add_library(spotkick_sim
   episode.cpp
   keeper_agent.cpp
   oracle_percepts.cpp
+  penalty_layout.cpp
   provenance.cpp
   referee.cpp
   result_json.cpp

@@ -10,6 +10,7 @@
 #include "robot/kinematics.hpp"
 #include "sim/keeper_agent.hpp"
 #include "sim/oracle_percepts.hpp"
+#include "sim/penalty_layout.hpp"
 #include "sim/render_gl.hpp"
 #include "sim/scene_draw.hpp"
 #include "sim/world.hpp"
@@ -89,13 +90,10 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
     if (kicker.link_index(link) < 0)
       throw InputError(scenario.kicker.urdf + ": the kicker needs a link named '" + link + "'");
   robot::MotionLibrary motions = robot::MotionLibrary::load(scenario.kicker.motions_dir, kicker);
+  check_penalty_layout(scenario, kicker, motions);
   behavior::Automaton automaton = behavior::Automaton::load(scenario.behavior_file);
   // Every state needs its option: found now, not as an error outcome of every episode.
-  try {
-    behavior::PenaltyBehavior check(automaton, field_info(scenario));
-  } catch (const InputError& e) {
-    throw InputError(scenario.behavior_file + ": " + e.what());
-  }
+  const behavior::PenaltyBehavior check(automaton, field_info(scenario));
   vision::SceneGeometry geometry;
   geometry.ball_radius_m = scenario.ball.radius_m;
   vision::Pipeline pipeline(vision::load_color_spec(scenario.colors_file), geometry);

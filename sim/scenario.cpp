@@ -190,6 +190,7 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   s.behavior_file = resolve(base_dir, top.get_string("behavior", std::string(SPOTKICK_ASSET_DIR) +
                                                                      "/behavior/paper.yaml"));
   top.finish();
+  for (const std::string& key : top.keys()) s.section_lines[key] = top.at(key).line();
   validate(s, top);
   return s;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 
 #include "robot/gait_player.hpp"
@@ -97,6 +98,12 @@ struct Scenario {
   /// Fault injection for testing error handling: the ball's state becomes NaN at this time
   /// (key fault.corrupt_ball_at_s; negative: never).
   double fault_corrupt_ball_at_s = -1.0;
+  /// Line of each top-level section in the file (for errors found after loading).
+  std::map<std::string, int> section_lines;
+  int section_line(const std::string& section) const {
+    const auto it = section_lines.find(section);
+    return it == section_lines.end() ? 0 : it->second;
+  }
   std::string colors_file;    ///< resolved path
   std::string behavior_file;  ///< resolved path
 

@@ -172,6 +172,24 @@ std::string error_of(const std::string& yaml) {
 const char* kHead =
     "states: [{id: a}, {id: b}]\nletters: [{id: x}, {id: y}]\ninitial: a\nfinal: [b]\n";
 
+// A table must be able to end: a final state, at least one transition, and a final state
+// reachable from the initial one (each message names the key's line).
+TEST(Automaton, LoaderRejectsTablesThatCannotEnd) {
+  EXPECT_EQ(error_of("states: [{id: a}, {id: b}]\nletters: [{id: x}]\ninitial: a\nfinal: []\n"
+                     "transitions: [[a, x, b]]\n"),
+            "t.yaml:4: key 'final': no final state: an episode could never end in the table's sense");
+  EXPECT_EQ(error_of(std::string(kHead) + "transitions: []\n"),
+            "t.yaml:5: key 'transitions': no transitions: the robot would never leave a");
+  // b is final but only reachable from c, which nothing reaches.
+  EXPECT_EQ(error_of("states: [{id: a}, {id: b}, {id: c}]\nletters: [{id: x}]\ninitial: a\n"
+                     "final: [b]\ntransitions: [[c, x, b], [b, x, a]]\n"),
+            "t.yaml:4: key 'final': no final state is reachable from a");
+  // Reachable through two steps: accepted.
+  EXPECT_EQ(error_of("states: [{id: a}, {id: b}, {id: c}]\nletters: [{id: x}, {id: y}]\n"
+                     "initial: a\nfinal: [c]\ntransitions: [[a, x, b], [b, y, c]]\n"),
+            "");
+}
+
 TEST(Automaton, LoaderRejectsNonDeterminismAndUnknownNames) {
   EXPECT_EQ(error_of(std::string(kHead) + "transitions:\n  - [a, x, b]\n  - [a, x, a]\n"),
             "t.yaml:7: key 'transitions[1]': not deterministic: a second transition for (a, "
@@ -182,7 +200,7 @@ TEST(Automaton, LoaderRejectsNonDeterminismAndUnknownNames) {
             "t.yaml:6: key 'transitions[0][0]': unknown state 'c'");
   EXPECT_NE(error_of(std::string(kHead) + "transitions: []\nextra: 1\n").find("unknown key"),
             std::string::npos);
-  EXPECT_NE(error_of("states: [{id: a}]\nletters: [{id: x}]\ninitial: q\nfinal: []\n"
+  EXPECT_NE(error_of("states: [{id: a}]\nletters: [{id: x}]\ninitial: q\nfinal: [a]\n"
                      "transitions: []\n").find("unknown state 'q'"), std::string::npos);
   EXPECT_NE(error_of("states: [{id: a}]\nletters: [{id: x}]\ninitial: a\nfinal: [z]\n"
                      "transitions: []\n").find("unknown state 'z'"), std::string::npos);

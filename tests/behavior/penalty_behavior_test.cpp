@@ -72,7 +72,31 @@ TEST(PenaltyBehavior, TableWithAStateWithoutAnOptionIsRejected) {
       "states: [{id: q0}, {id: q9}]\nletters: [{id: w1}]\ninitial: q0\nfinal: [q9]\n"
       "transitions: [[q0, w1, q9]]\n",
       "t.yaml");
-  EXPECT_THROW(PenaltyBehavior(a, FieldInfo{}), InputError);
+  try {
+    PenaltyBehavior b(a, FieldInfo{});
+    FAIL() << "accepted a state without an option";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:1: key 'states[1].id': state 'q9' has no option (the options are q0..q5)");
+  }
+}
+
+TEST(PenaltyBehavior, TableWithALetterTheSymboliserNeverEmitsIsRejected) {
+  const Automaton a = Automaton::parse(
+      "states: [{id: q0}, {id: q5}]\nletters:\n  - {id: w1}\n  - {id: w9}\ninitial: q0\n"
+      "final: [q5]\ntransitions: [[q0, w9, q5]]\n",
+      "t.yaml");
+  try {
+    PenaltyBehavior b(a, FieldInfo{});
+    FAIL() << "accepted letter w9";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:4: key 'letters[1].id': letter 'w9' is never emitted (the "
+                           "symboliser emits w1..w7)");
+  }
+  // Every shipped table passes (they use w1..w7 and the options q0..q5).
+  for (const char* table : {"paper.yaml", "extended.yaml"})
+    EXPECT_NO_THROW(PenaltyBehavior(Automaton::load(std::string(SPOTKICK_SOURCE_DIR) +
+                                                    "/assets/behavior/" + table),
+                                    FieldInfo{}));
 }
 
 }  // namespace

@@ -2,7 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fstream>
+
 #include "common/error.hpp"
+#include "common/input_file.hpp"
 
 namespace spotkick {
 namespace {
@@ -60,6 +66,26 @@ TEST(YamlReader, MissingFileEmptyFileAndDirectoryAreErrors) {
   EXPECT_EQ(error_of([] { YamlDocument::parse("", "e.yaml").root_map(); }), "e.yaml: empty file");
   EXPECT_EQ(error_of([] { YamlDocument::parse("- 1\n- 2\n", "l.yaml").root_map(); }),
             "l.yaml:1: top level must be a mapping of keys");
+}
+
+TEST(YamlReader, DevicesFifosHugeFilesAndSecondDocumentsAreErrors) {
+  EXPECT_EQ(error_of([] { YamlDocument::load("/dev/zero"); }),
+            "/dev/zero: not a regular file (a device, FIFO or socket)");
+  const std::string fifo = ::testing::TempDir() + "/yaml_fifo_" + std::to_string(::getpid());
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(error_of([&] { YamlDocument::load(fifo); }), fifo + ": not a regular file (a device, FIFO or socket)");
+  ::unlink(fifo.c_str());
+  const std::string big = ::testing::TempDir() + "/yaml_big.yaml";
+  std::ofstream(big) << "a: 1\n" << std::string(kMaxConfigBytes, '#');
+  EXPECT_EQ(error_of([&] { YamlDocument::load(big); }),
+            big + ": " + std::to_string(kMaxConfigBytes + 5) + " bytes: larger than the 8 MiB an input file may be");
+  std::ofstream(big) << "a: 1\n" << std::string(1000, '#');  // small again: accepted
+  EXPECT_EQ(error_of([&] { YamlDocument::load(big).root_map(); }), "");
+  EXPECT_EQ(error_of([] { YamlDocument::parse("a: 1\n---\nb: 2\n", "two.yaml"); }),
+            "two.yaml:3: a second YAML document (after '---'): a file holds one");
+  // A leading document marker is one document.
+  EXPECT_EQ(error_of([] { YamlDocument::parse("---\na: 1\n", "one.yaml").root_map(); }), "");
 }
 
 TEST(YamlReader, MissingRequiredKeyNamesIt) {

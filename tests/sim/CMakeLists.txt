@@ -4,6 +4,7 @@ add_executable(sim_tests
   keeper_agent_test.cpp
   kick_world_test.cpp
   oracle_percepts_test.cpp
+  penalty_layout_test.cpp
   referee_test.cpp
   render_egl_test.cpp
   render_gl_test.cpp
