@@ -63,7 +63,10 @@ int cmd_stats(const StatsArgs& args) {
     std::cerr << "stats: wrote the baseline " << args.write_baseline_file << "\n";
   }
   if (!args.expect_file.empty()) {
-    const std::vector<std::string> failures = sim::check_expectations(stats, args.expect_file);
+    std::vector<std::string> not_checked;
+    const std::vector<std::string> failures = sim::check_expectations(stats, args.expect_file, &not_checked);
+    if (!not_checked.empty())
+      std::cerr << "stats: not checked (no episodes in these results): " << sim::join(not_checked, ", ") << "\n";
     for (const std::string& f : failures) std::cerr << "stats: FAILED " << f << "\n";
     if (failures.empty()) std::cerr << "stats: all bounds in " << args.expect_file << " hold\n";
     if (!failures.empty()) status = 1;

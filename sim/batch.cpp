@@ -313,15 +313,20 @@ BatchReport run_batch(const BatchOptions& opt) {
   std::mutex write_mutex;
   std::atomic<long long> next{0}, errors{0}, ran{0};
   Progress progress(space.total - report.skipped, opt.progress_bar);
-  std::string context_error, write_error;
+  std::string write_error;
+  std::vector<std::string> worker_errors;
+  // Test hook: SPOTKICK_FAULT_EGL_WORKER=J makes worker J fail to create its context, so
+  // the tests can show what a batch does when one worker cannot render.
+  const char* fault = std::getenv("SPOTKICK_FAULT_EGL_WORKER");
 
-  const auto worker = [&]() {
+  const auto worker = [&](int id) {
     std::unique_ptr<EglContext> context;
     try {
+      if (fault && std::to_string(id) == fault) throw RenderError("injected by SPOTKICK_FAULT_EGL_WORKER");
       context = EglContext::create();
     } catch (const RenderError& e) {
       std::lock_guard<std::mutex> lock(write_mutex);
-      context_error = e.what();
+      worker_errors.push_back("worker " + std::to_string(id) + " could not create its EGL context: " + e.what());
       return;
     }
     for (long long t = next++; t < space.total; t = next++) {
@@ -343,14 +348,18 @@ BatchReport run_batch(const BatchOptions& opt) {
   std::vector<std::thread> threads;
   const long long to_run = space.total - report.skipped;
   const int n_threads = static_cast<int>(std::max(1LL, std::min<long long>(opt.jobs, to_run)));
-  for (int j = 0; j < n_threads && to_run > 0; ++j) threads.emplace_back(worker);
+  for (int j = 0; j < n_threads && to_run > 0; ++j) threads.emplace_back(worker, j);
   for (std::thread& th : threads) th.join();
   ::close(fd);
   if (!write_error.empty()) throw InputError(write_error);
-  if (!context_error.empty()) throw RenderError(context_error);
   report.ran = ran;
   report.errors = errors;
+  // The summary holds whatever ran, also when a worker failed.
   write_summary(opt, models, jsonl);
+  for (const std::string& e : worker_errors) std::cerr << "batch: " << e << "\n";
+  if (ran < to_run)
+    throw RenderError(join(worker_errors) + "; " + std::to_string(ran) + " of " + std::to_string(to_run) +
+                      " episodes ran (summary written), rerun the same command to finish");
   return report;
 }
 

@@ -235,8 +235,13 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
         options.on_frame(frame);
       }
       if (signalled) break;
-      if (options.max_ticks >= 0 && static_cast<long long>(result.trace_len) >= options.max_ticks)
-        break;
+      if (options.max_ticks >= 0 && static_cast<long long>(result.trace_len) >= options.max_ticks) {
+        // Stopped by the caller: its own outcome at the time it stopped, not a timeout.
+        result.outcome = referee.outcome().value_or(Outcome::stopped);
+        result.sim_time_s = referee.decided_at().value_or(t);
+        result.shot = referee.record();
+        return result;
+      }
     }
     if (referee.outcome()) continue;  // decided: wait for the next tick to signal it
 

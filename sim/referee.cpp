@@ -12,6 +12,7 @@ std::string to_string(Outcome o) {
     case Outcome::out: return "out";
     case Outcome::timeout: return "timeout";
     case Outcome::error: return "error";
+    case Outcome::stopped: return "stopped";
   }
   return "?";
 }

@@ -16,7 +16,9 @@
 namespace spotkick::sim {
 
 /// `error`: the episode stopped on numerical trouble (never decided by the referee).
-enum class Outcome { goal, save, miss, out, timeout, error };
+/// `stopped`: the caller ended it before a decision (EpisodeOptions::max_ticks); never in a
+/// batch's results.
+enum class Outcome { goal, save, miss, out, timeout, error, stopped };
 std::string to_string(Outcome o);
 
 struct RefereeParams {

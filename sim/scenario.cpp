@@ -150,6 +150,7 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   Scenario s;
   s.file = file_name;
   s.name = top.get_string("name", stem_of(file_name));
+  if (s.name.empty()) top.at("name").fail("an empty name (results are keyed by it)");
   section(top, "field", [&](YamlMap& m) { read_field(m, s.field); });
   section(top, "goal", [&](YamlMap& m) { read_goal(m, s.goal); });
   bool spot_given = false;

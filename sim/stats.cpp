@@ -35,13 +35,24 @@ EpisodeRecord parse_record(const std::string& text, const std::string& source, i
     return r.line[name];
   };
   try {
+    const auto bad = [&](const nlohmann::ordered_json& v, const std::string& why) {
+      throw_input_error(source, line_no, key, "bad value '" + v.dump() + "': " + why);
+    };
     r.scenario = field("scenario").get<std::string>();
-    r.index = field("index").get<long long>();
+    if (r.scenario.empty()) bad(r.line["scenario"], "an empty scenario name");
+    // get<long long> would truncate 1.5 and wrap 2^63: read the index strictly.
+    const auto& index = field("index");
+    if (!index.is_number_integer() || (index.is_number_unsigned() && index.get<unsigned long long>() > (1ULL << 62)) ||
+        (!index.is_number_unsigned() && index.get<long long>() < 0))
+      bad(index, "an episode index is a whole number 0 .. 2^62");
+    r.index = index.get<long long>();
     r.outcome = field("outcome").get<std::string>();
     const auto& t = field("time_to_shot_s");
     if (!t.is_null()) r.time_to_shot_s = t.get<double>();
+    if (r.time_to_shot_s && *r.time_to_shot_s < 0) bad(t, "a time must not be negative");
     key = "shot_speed_mps";
     r.shot_speed_mps = r.line.value("shot_speed_mps", 0.0);
+    if (r.shot_speed_mps < 0) bad(r.line["shot_speed_mps"], "a speed must not be negative");
     // Optional pairs: absent or null when there was no shot, else two numbers.
     const auto pair = [&](const char* name) -> const nlohmann::ordered_json* {
       key = name;
@@ -65,6 +76,8 @@ EpisodeRecord parse_record(const std::string& text, const std::string& source, i
   const auto& names = outcome_names();
   if (std::find(names.begin(), names.end(), r.outcome) == names.end())
     fail("unknown outcome '" + r.outcome + "'");
+  if (r.outcome == "goal" && !r.crossing_y)
+    throw_input_error(source, line_no, "crossing", "a goal needs the point where the ball crossed the line");
   return r;
 }
 
@@ -135,8 +148,58 @@ void check_complete(const std::vector<EpisodeRecord>& records, bool allow_gaps) 
   }
 }
 
+namespace {
+
+bool is_rate_metric(const std::string& metric) {
+  return metric.size() > 5 && metric.substr(metric.size() - 5) == "_rate";
+}
+
+bool known_metric(const std::string& metric) {
+  if (is_rate_metric(metric)) {
+    const auto& names = outcome_names();
+    return std::find(names.begin(), names.end(), metric.substr(0, metric.size() - 5)) != names.end();
+  }
+  return metric == "median_time_to_shot_s" || metric == "mean_shot_speed_mps" || metric == "episodes";
+}
+
+// Appends to FAILURES when METRIC of S lies outside [LO, HI]; a rate by its whole interval.
+void check_bound(const ScenarioStats& s, const std::string& metric, double lo, double hi,
+                 std::vector<std::string>& failures) {
+  const std::string where = s.scenario + " " + metric;
+  char buf[256];
+  if (is_rate_metric(metric)) {
+    const std::string outcome = metric.substr(0, metric.size() - 5);
+    const Interval ci = s.intervals.at(outcome);
+    const double rate = static_cast<double>(s.counts.at(outcome)) / s.episodes;
+    if (ci.hi < lo) {
+      std::snprintf(buf, sizeof buf, "%s = %.3f, 95%% interval [%.3f, %.3f] wholly below min %.3f",
+                    where.c_str(), rate, ci.lo, ci.hi, lo);
+      failures.push_back(buf);
+    }
+    if (ci.lo > hi) {
+      std::snprintf(buf, sizeof buf, "%s = %.3f, 95%% interval [%.3f, %.3f] wholly above max %.3f",
+                    where.c_str(), rate, ci.lo, ci.hi, hi);
+      failures.push_back(buf);
+    }
+    return;
+  }
+  std::optional<double> value;
+  if (metric == "median_time_to_shot_s") value = s.median_time_to_shot_s;
+  else if (metric == "mean_shot_speed_mps") value = s.mean_shot_speed_mps;
+  else value = static_cast<double>(s.episodes);
+  if (!value) {
+    failures.push_back(where + ": no value (no shots)");
+  } else if (*value < lo || *value > hi) {
+    std::snprintf(buf, sizeof buf, "%s = %g outside [%g, %g]", where.c_str(), *value, lo, hi);
+    failures.push_back(buf);
+  }
+}
+
+}  // namespace
+
 std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& stats,
-                                            const std::string& expect_file) {
+                                            const std::string& expect_file,
+                                            std::vector<std::string>* not_checked) {
   const YamlDocument doc = YamlDocument::load(expect_file);
   YamlMap top = doc.root_map();
   YamlMap scenarios = top.at("scenarios").as_map();
@@ -147,52 +210,19 @@ std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& st
                                     [&](const ScenarioStats& s) { return s.scenario == name; });
     for (const std::string& metric : metrics.keys()) {
       YamlMap bound = metrics.at(metric).as_map();
+      if (!known_metric(metric)) bound.fail("unknown metric '" + metric + "'");
       // A rate is a fraction: a bound outside 0..1 is a typo, not a bound that never holds.
-      const bool is_rate = metric.size() > 5 && metric.substr(metric.size() - 5) == "_rate";
+      const bool is_rate = is_rate_metric(metric);
       const double b_lo = is_rate ? 0.0 : -1e300, b_hi = is_rate ? 1.0 : 1e300;
       // An absent bound is an infinite one.
       const double lo = bound.maybe("min") ? bound.get_double("min", 0, b_lo, b_hi) : -INFINITY;
       const double hi = bound.maybe("max") ? bound.get_double("max", 0, b_lo, b_hi) : INFINITY;
       bound.finish();
-      const std::string where = name + " " + metric;
-      if (found == stats.end()) {
-        failures.push_back(where + ": no episodes of this scenario in the results");
-        continue;
-      }
-      char buf[256];
-      if (is_rate) {
-        const std::string outcome = metric.substr(0, metric.size() - 5);
-        if (!found->intervals.count(outcome))
-          bound.fail("unknown metric '" + metric + "'");
-        const Interval ci = found->intervals.at(outcome);
-        const double rate = static_cast<double>(found->counts.at(outcome)) / found->episodes;
-        if (ci.hi < lo) {
-          std::snprintf(buf, sizeof buf, "%s = %.3f, 95%% interval [%.3f, %.3f] wholly below min %.3f",
-                        where.c_str(), rate, ci.lo, ci.hi, lo);
-          failures.push_back(buf);
-        }
-        if (ci.lo > hi) {
-          std::snprintf(buf, sizeof buf, "%s = %.3f, 95%% interval [%.3f, %.3f] wholly above max %.3f",
-                        where.c_str(), rate, ci.lo, ci.hi, hi);
-          failures.push_back(buf);
-        }
-        continue;
-      }
-      std::optional<double> value;
-      if (metric == "median_time_to_shot_s") value = found->median_time_to_shot_s;
-      else if (metric == "mean_shot_speed_mps") value = found->mean_shot_speed_mps;
-      else if (metric == "episodes") value = static_cast<double>(found->episodes);
-      else metrics.at(metric).fail("unknown metric '" + metric + "'");
-      if (!value) {
-        failures.push_back(where + ": no value (no shots)");
-        continue;
-      }
-      if (*value < lo || *value > hi) {
-        std::snprintf(buf, sizeof buf, "%s = %g outside [%g, %g]", where.c_str(), *value, lo, hi);
-        failures.push_back(buf);
-      }
+      // A scenario without episodes here is not checked, but its bounds are still read.
+      if (found != stats.end()) check_bound(*found, metric, lo, hi, failures);
     }
     metrics.finish();
+    if (found == stats.end() && not_checked) not_checked->push_back(name);
   }
   scenarios.finish();
   top.finish();
@@ -223,12 +253,19 @@ nlohmann::ordered_json stats_to_json(const std::vector<ScenarioStats>& stats) {
 }
 
 std::string stats_to_csv(const std::vector<ScenarioStats>& stats) {
+  // RFC 4180: a field with a comma, quote or line break goes in quotes, quotes doubled.
+  const auto field = [](const std::string& f) {
+    if (f.find_first_of(",\"\n\r") == std::string::npos) return f;
+    std::string q = "\"";
+    for (char c : f) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  };
   std::ostringstream out;
   out << "scenario,episodes";
   for (const std::string& o : outcome_names()) out << "," << o << "," << o << "_lo," << o << "_hi";
   out << ",median_time_to_shot_s,mean_shot_speed_mps\n";
   for (const ScenarioStats& s : stats) {
-    out << s.scenario << "," << s.episodes;
+    out << field(s.scenario) << "," << s.episodes;
     for (const std::string& o : outcome_names())
       out << "," << s.counts.at(o) << "," << s.intervals.at(o).lo << "," << s.intervals.at(o).hi;
     out << ",";
@@ -255,8 +292,10 @@ std::string stats_to_table(const std::vector<ScenarioStats>& stats) {
                     100 * s.intervals.at(o).lo, 100 * s.intervals.at(o).hi);
       out << buf;
     }
-    std::snprintf(buf, sizeof buf, "%6.1fs %5.2f\n", s.median_time_to_shot_s.value_or(NAN),
-                  s.mean_shot_speed_mps.value_or(NAN));
+    // No shot at all: no median and no mean, shown as '-'.
+    if (s.median_time_to_shot_s) std::snprintf(buf, sizeof buf, "%6.1fs %5.2f\n", *s.median_time_to_shot_s,
+                                               *s.mean_shot_speed_mps);
+    else std::snprintf(buf, sizeof buf, "%7s %5s\n", "-", "-");
     out << buf;
     if (s.counts.at("error"))
       out << "  (" << s.counts.at("error") << " episodes ended in error)\n";

@@ -60,9 +60,12 @@ void check_complete(const std::vector<EpisodeRecord>& records, bool allow_gaps =
 /// Metrics: <outcome>_rate (tested on its interval: min fails only when the whole interval
 /// is below it, max only when the whole interval is above it), median_time_to_shot_s and
 /// mean_shot_speed_mps (tested on the value), episodes (at least).
-/// Returns one message per failed bound (empty: the gate passes).
+/// Returns one message per failed bound (empty: the gate passes). Scenarios of the file
+/// with no episodes in STATS are not checked (their bounds are still validated) and are
+/// listed in NOT_CHECKED.
 std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& stats,
-                                            const std::string& expect_file);
+                                            const std::string& expect_file,
+                                            std::vector<std::string>* not_checked = nullptr);
 
 nlohmann::ordered_json stats_to_json(const std::vector<ScenarioStats>& stats);
 std::string stats_to_csv(const std::vector<ScenarioStats>& stats);

@@ -56,5 +56,33 @@ TEST(HostileShards, EnvironmentAndFlagsAreValidated) {
   EXPECT_NE(last.err.find("(shard 9/10)"), std::string::npos) << last.err;
 }
 
+TEST(HostileWorkers, AWorkerWithoutAContextIsNamedAndTheSummaryStillWritten) {
+  const std::string s = quick_scenario();
+  // Two workers, the second cannot render: the first runs every episode.
+  const std::string a = out_dir("worker_a");
+  const CliResult one = run_cli_env("SPOTKICK_FAULT_EGL_WORKER=1",
+                                    "batch " + s + " --episodes 2 --jobs 2 --out " + a);
+  EXPECT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.err.find("batch: worker 1 could not create its EGL context"), std::string::npos) << one.err;
+  EXPECT_NE(slurp(a + "/summary.json").find("\"episodes\": 2"), std::string::npos);
+  // The only worker cannot render: exit 2 naming it, and a summary of what ran (nothing).
+  const std::string b = out_dir("worker_b");
+  expect_refused(run_cli_env("SPOTKICK_FAULT_EGL_WORKER=0", "batch " + s + " --episodes 2 --jobs 1 --out " + b),
+                 "worker 0 could not create its EGL context");
+  EXPECT_FALSE(slurp(b + "/summary.json").empty());
+  // Rerun without the fault: it finishes.
+  EXPECT_EQ(run_cli("batch " + s + " --episodes 2 --jobs 1 --out " + b).status, 0);
+}
+
+TEST(HostileStats, AbsentScenariosAreNotCheckedAndShownOnce) {
+  const std::string d = out_dir("absent");
+  ASSERT_EQ(run_cli("batch " + quick_scenario() + " --episodes 1 --out " + d).status, 0);
+  const std::string expect = d + "/expect.yaml";
+  std::ofstream(expect) << "scenarios:\n  hostile: {goal_rate: {min: 0.1}}\n  elsewhere: {goal_rate: {min: 0.9}}\n";
+  const CliResult r = run_cli("stats " + d + "/episodes.jsonl --expect " + expect);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("not checked (no episodes in these results): elsewhere"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace spotkick::testing

@@ -138,6 +138,7 @@ EpisodeRecord rec(const std::string& scenario, long long index, const std::strin
   j["index"] = index;
   j["seed"] = seed;
   j["outcome"] = outcome;
+  if (outcome == "goal") j["crossing"] = {0.1, 0.07};  // a goal always has its crossing point
   j["time_to_shot_s"] = t;
   j["shot_speed_mps"] = v;
   return parse_record(j.dump(), "r.jsonl", 1);

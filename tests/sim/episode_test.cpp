@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <fstream>
 
 namespace spotkick::sim {
@@ -42,6 +44,11 @@ TEST(Episode, OracleEpisodeScoresOnAnEmptyGoalWithoutRendering) {
   EXPECT_EQ(v.trace_len, 20u);
   EXPECT_EQ(v.profile.frames_rendered, 20);
   EXPECT_EQ(v.profile.frames_classified, 20);
+  // Stopped by the caller: its own outcome at the time of the last tick, not a timeout at
+  // the limit. Tick 19 (30 Hz) runs at the first 500 Hz physics step at or after 19/30 s.
+  EXPECT_EQ(v.outcome, Outcome::stopped);
+  EXPECT_EQ(to_string(v.outcome), "stopped");
+  EXPECT_NEAR(v.sim_time_s, std::ceil(19.0 / 30.0 * 500.0) / 500.0, 1e-9);
   EXPECT_EQ(r.final_state, "q5/wait");
 }
 

@@ -38,6 +38,7 @@ EpisodeRecord rec(const std::string& scenario, long long index, const std::strin
   j["scenario"] = scenario;
   j["index"] = index;
   j["outcome"] = outcome;
+  if (outcome == "goal") j["crossing"] = {0.1, 0.07};  // a goal always has its crossing point
   j["time_to_shot_s"] = t ? nlohmann::ordered_json(*t) : nlohmann::ordered_json(nullptr);
   j["shot_speed_mps"] = v;
   return parse_record(j.dump(), "r.jsonl", 1);
@@ -67,6 +68,29 @@ TEST(Stats, DuplicatesAndGapsAreRefused) {
   }
   EXPECT_NO_THROW(check_complete({rec("a", 1, "goal"), rec("a", 0, "save"), rec("b", 0, "goal")}));
   EXPECT_THROW(parse_record("{\"scenario\": 1}", "x.jsonl", 3), InputError);
+  // Strict values: each error names the key and the value.
+  const auto error_of = [](const std::string& line) {
+    try {
+      parse_record(line, "x.jsonl", 3);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string tail = R"(, "outcome": "save", "time_to_shot_s": 1.0, "shot_speed_mps": 2.0})";
+  for (const char* index : {"-1", "9223372036854775808", "1.5", "\"3\""})
+    EXPECT_NE(error_of(std::string(R"({"scenario": "a", "index": )") + index + tail)
+                  .find(std::string("x.jsonl:3: key 'index': bad value '") + index),
+              std::string::npos)
+        << index;
+  EXPECT_EQ(error_of(R"({"scenario": "a", "index": 4611686018427387904)" + tail), "accepted");  // 2^62
+  EXPECT_NE(error_of(R"({"scenario": "", "index": 0)" + tail).find("an empty scenario name"), std::string::npos);
+  EXPECT_NE(error_of(R"({"scenario": "a", "index": 0, "outcome": "save", "time_to_shot_s": 1, "shot_speed_mps": -2})")
+                .find("key 'shot_speed_mps': bad value '-2': a speed must not be negative"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"scenario": "a", "index": 0, "outcome": "goal", "time_to_shot_s": 1, "shot_speed_mps": 2})")
+                .find("key 'crossing': a goal needs"),
+            std::string::npos);
   EXPECT_THROW(parse_record("not json", "x.jsonl", 3), InputError);
 }
 
@@ -119,6 +143,30 @@ TEST(Stats, GateBoundsFailExactlyWhenTheIntervalClearsThem) {
   EXPECT_EQ(failures("mean_shot_speed_mps: {min: 3.01}").size(), 1u);
   EXPECT_EQ(failures("episodes: {min: 21}").size(), 1u);
   EXPECT_EQ(failures("episodes: {min: 20}").size(), 0u);
+}
+
+TEST(Stats, CsvQuotesNamesAndTheTableShowsADashWithoutShots) {
+  const std::vector<ScenarioStats> s = summarize({rec("a, \"b\"", 0, "timeout")});
+  const std::string csv = stats_to_csv(s);
+  EXPECT_NE(csv.find("\n\"a, \"\"b\"\"\",1,"), std::string::npos) << csv;
+  const std::string table = stats_to_table(s);
+  EXPECT_EQ(table.find("nan"), std::string::npos) << table;
+  EXPECT_NE(table.find("      -     -\n"), std::string::npos) << table;
+}
+
+TEST(Stats, ScenariosWithoutEpisodesAreListedAsNotCheckedButStillValidated) {
+  const std::vector<ScenarioStats> s = summarize({rec("a", 0, "goal", 1.0, 3.0)});
+  const std::string path = ::testing::TempDir() + "/expect_absent.yaml";
+  std::ofstream(path) << "scenarios:\n  a:\n    goal_rate: {min: 0.01}\n  b:\n    goal_rate: {min: 0.9}\n"
+                         "  c:\n    save_rate: {max: 0.5}\n";
+  std::vector<std::string> not_checked;
+  EXPECT_TRUE(check_expectations(s, path, &not_checked).empty());
+  EXPECT_EQ(not_checked, (std::vector<std::string>{"b", "c"}));
+  // A typo in an absent scenario's bound is still an error.
+  std::ofstream(path) << "scenarios:\n  b:\n    goal_ratio: {min: 0.9}\n";
+  EXPECT_THROW(check_expectations(s, path, &not_checked), InputError);
+  std::ofstream(path) << "scenarios:\n  b:\n    goal_rate: {min: 1.9}\n";
+  EXPECT_THROW(check_expectations(s, path, &not_checked), InputError);
 }
 
 TEST(Stats, MedianOfAnEvenCountIsTheMeanOfTheMiddleTwo) {
