@@ -1,7 +1,7 @@
 // `spotkick gaitgen [--out DIR] [--urdf FILE] [--check]`: writes the keyframe motion files
 // (robot/gait_generator.hpp) or, with --check, compares them with those on disk and exits 1
-// naming every file that differs. Paths default relative to the current directory
-// (assets/motions, assets/robot/kicker.urdf), so run it from the repository root.
+// naming every file that differs. Paths default to the shipped assets (motions/,
+// robot/kicker.urdf; found like every asset, sim/asset_dir.hpp), from any directory.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "common/error.hpp"
 #include "robot/gait_generator.hpp"
 #include "robot/robot_model.hpp"
+#include "sim/asset_dir.hpp"
 
 namespace spotkick::app {
 
@@ -30,8 +31,8 @@ bool read_file(const std::string& path, std::string& text) {
 
 // Generates every motion and writes or checks its file.
 int cmd_gaitgen(const GaitgenArgs& args) {
-  const std::string dir = args.out_dir.empty() ? "assets/motions" : args.out_dir;
-  const std::string urdf = args.urdf.empty() ? "assets/robot/kicker.urdf" : args.urdf;
+  const std::string dir = args.out_dir.empty() ? sim::asset_dir() + "/motions" : args.out_dir;
+  const std::string urdf = args.urdf.empty() ? sim::asset_dir() + "/robot/kicker.urdf" : args.urdf;
   const robot::RobotModel model = robot::RobotModel::load(urdf);
   const std::vector<robot::Motion> motions = robot::generate_motions(model);
   if (!args.check) {

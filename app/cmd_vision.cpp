@@ -4,9 +4,8 @@
 // `spotkick vision IMAGE`: the vision core on one image. Prints every region (kept or not)
 // in class order, then raster order; with a camera, the percepts too.
 //
-// Colours: --colors FILE, else the scenario's colour file (--scenario), else
-// assets/colors/default.yaml found from the executable (<prefix>/bin/spotkick or
-// build/<preset>/app/spotkick, two levels up: ../../assets or ../../../assets).
+// Colours: --colors FILE, else the scenario's colour file (--scenario), else the shipped
+// colors/default.yaml (sim/asset_dir.hpp: $SPOTKICK_ASSETS, the source tree, or the install).
 //
 // Camera file (--camera): a JSON object like `spotkick render --json`'s "camera":
 //   {"width": 320, "height": 240, "fx": 277.1, "fy": 277.1, "cx": 159.5, "cy": 119.5,
@@ -33,6 +32,7 @@
 #include "common/rng.hpp"
 #include "robot/gait_player.hpp"
 #include "robot/kinematics.hpp"
+#include "sim/asset_dir.hpp"
 #include "sim/episode.hpp"
 #include "sim/scenario.hpp"
 #include "vision/pipeline.hpp"
@@ -43,18 +43,8 @@ namespace {
 
 using nlohmann::ordered_json;
 
-// assets/colors/default.yaml next to the executable's install or build tree.
-std::string default_colors() {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec)
-    for (const char* up : {"../share/spotkick/assets", "../../assets", "../../../assets"}) {
-      const std::filesystem::path p = exe.parent_path() / up / "colors/default.yaml";
-      if (std::filesystem::exists(p)) return p.lexically_normal().string();
-    }
-  throw InputError("vision: no --colors given and assets/colors/default.yaml not found "
-                   "near the executable");
-}
+// The shipped default colour file (see sim/asset_dir.hpp for where assets are found).
+std::string default_colors() { return sim::asset_dir() + "/colors/default.yaml"; }
 
 // A camera file (see the file comment); errors name the file and the key.
 vision::CameraModel read_camera(const std::string& path) {

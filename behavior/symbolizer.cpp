@@ -32,13 +32,18 @@ std::vector<bool> Symbolizer::conditions(const WorldBelief& b, const BehaviorInp
   set(1, !near_);
   set(3, near_);
 
-  const Eigen::Vector2d u = (b.target - *b.ball).normalized();
+  // The shooting line from the ball to the target. A target on the ball gives no line: then
+  // there is nothing to align with, so w4 (aligned) cannot hold.
+  const Eigen::Vector2d to_target = b.target - *b.ball;
+  const bool has_line = to_target.norm() > 1e-3;
+  const Eigen::Vector2d u = has_line ? Eigen::Vector2d(to_target / to_target.norm()) : Eigen::Vector2d(1.0, 0.0);
   const double line_yaw = std::atan2(u.y(), u.x());
   const double yaw_err = std::abs(std::remainder(b.robot.yaw - line_yaw, 2 * M_PI));
   const Eigen::Vector2d from_ball = Eigen::Vector2d(b.robot.x, b.robot.y) - *b.ball;
   const double offset = std::abs(from_ball.dot(Eigen::Vector2d(-u.y(), u.x())));
   const bool behind = from_ball.dot(u) < 0;
-  set(4, b.target_chosen && near_ && behind && yaw_err < params_.aligned_rad && offset < params_.aligned_offset_m);
+  set(4, has_line && b.target_chosen && near_ && behind && yaw_err < params_.aligned_rad &&
+             offset < params_.aligned_offset_m);
 
   const double foot_y = b.foot == robot::Foot::left ? 0.045 : -0.045;
   const bool at_spot = std::abs(rel.x() - params_.kick_spot_x_m) < params_.kick_tol_x_m &&

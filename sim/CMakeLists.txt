@@ -1,5 +1,6 @@
 # sim: Bullet world, EGL renderer, keeper, referee, scenarios, episode loop.
 add_library(spotkick_sim
+  asset_dir.cpp
   baseline_gate.cpp
   batch.cpp
   episode.cpp

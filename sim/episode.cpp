@@ -6,6 +6,7 @@
 #include "behavior/penalty_behavior.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
+#include "common/yaml_reader.hpp"
 #include "robot/gait_player.hpp"
 #include "robot/kinematics.hpp"
 #include "sim/keeper_agent.hpp"
@@ -54,6 +55,21 @@ std::string numerical_trouble(const BallState& ball, const Eigen::Isometry3d& ro
   return "";
 }
 
+// The colour classes the episode's percepts come from: ball and goal always (the kicker
+// aims from the posts), keeper when there is one. A missing class would make that percept
+// silently never seen.
+void require_percept_classes(const vision::ColorSpec& colors, const Scenario& s) {
+  std::vector<std::string> needed = {"ball", "goal"};
+  if (s.keeper.script != KeeperScript::none) needed.push_back("keeper");
+  for (const std::string& name : needed)
+    if (colors.index_of(name) < 0) {
+      const YamlDocument doc = YamlDocument::load(s.colors_file);
+      throw_input_error(s.colors_file, doc.root_map().at("classes").line(), "classes",
+                        "no class named '" + name + "': the " + name + " percept of " + s.name +
+                            " (" + s.file + ") needs one");
+    }
+}
+
 }  // namespace
 
 Eigen::Isometry3d optical_from_link_pose(const Eigen::Isometry3d& world_from_camera_link) {
@@ -96,7 +112,9 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   const behavior::PenaltyBehavior check(automaton, field_info(scenario));
   vision::SceneGeometry geometry;
   geometry.ball_radius_m = scenario.ball.radius_m;
-  vision::Pipeline pipeline(vision::load_color_spec(scenario.colors_file), geometry);
+  vision::ColorSpec colors = vision::load_color_spec(scenario.colors_file);
+  if (!scenario.perception.oracle) require_percept_classes(colors, scenario);
+  vision::Pipeline pipeline(std::move(colors), geometry);
   return EpisodeModel{scenario_path, std::move(scenario), std::move(kicker), std::move(motions),
                       std::move(automaton), std::move(pipeline)};
 }

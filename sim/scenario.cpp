@@ -4,6 +4,7 @@
 
 #include "common/error.hpp"
 #include "common/yaml_reader.hpp"
+#include "sim/asset_dir.hpp"
 
 namespace spotkick::sim {
 
@@ -157,8 +158,8 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   section(top, "ball", [&](YamlMap& m) { read_ball(m, s.ball, spot_given); });
   if (!spot_given) s.ball.spot = {s.goal_line_x() - s.field.penalty_mark_m, 0.0};
   s.kicker.start = {s.ball.spot.x() - 1.0, s.ball.spot.y(), 0.0};
-  s.kicker.urdf = std::string(SPOTKICK_ASSET_DIR) + "/robot/kicker.urdf";
-  s.kicker.motions_dir = std::string(SPOTKICK_ASSET_DIR) + "/motions";
+  s.kicker.urdf = asset_dir() + "/robot/kicker.urdf";
+  s.kicker.motions_dir = asset_dir() + "/motions";
   section(top, "kicker", [&](YamlMap& m) {
     s.kicker.urdf = resolve(base_dir, m.get_string("urdf", s.kicker.urdf));
     s.kicker.motions_dir = resolve(base_dir, m.get_string("motions", s.kicker.motions_dir));
@@ -186,9 +187,9 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   section(top, "physics",
           [&](YamlMap& m) { s.physics_rate_hz = m.get_double("rate_hz", 500.0, 60.0, 5000.0); });
   s.time_limit_s = top.get_double("time_limit_s", s.time_limit_s, 1.0, 3600.0);
-  s.colors_file = resolve(base_dir, top.get_string("colors", std::string(SPOTKICK_ASSET_DIR) +
+  s.colors_file = resolve(base_dir, top.get_string("colors", asset_dir() +
                                                                  "/colors/default.yaml"));
-  s.behavior_file = resolve(base_dir, top.get_string("behavior", std::string(SPOTKICK_ASSET_DIR) +
+  s.behavior_file = resolve(base_dir, top.get_string("behavior", asset_dir() +
                                                                      "/behavior/paper.yaml"));
   top.finish();
   for (const std::string& key : top.keys()) s.section_lines[key] = top.at(key).line();

@@ -55,6 +55,18 @@ TEST(Symbolizer, AlignedNeedsAChosenTargetAndPrefersLettersWithATransition) {
   EXPECT_EQ(f.letter("q1"), "w3");
 }
 
+TEST(Symbolizer, ATargetOnTheBallGivesNoLineToAlignWith) {
+  Fixture f;
+  f.ball_at(0.3, 0.0);
+  f.b.target_chosen = true;
+  f.b.target = *f.b.ball;  // degenerate: no shooting line
+  EXPECT_EQ(f.letter("q2"), "w3");
+  f.b.target = *f.b.ball + Eigen::Vector2d(0.0005, 0.0);  // under a millimetre: still none
+  EXPECT_EQ(f.letter("q2"), "w3");
+  f.b.target = *f.b.ball + Eigen::Vector2d(1.0, 0.0);
+  EXPECT_EQ(f.letter("q2"), "w4");
+}
+
 TEST(Symbolizer, KickSpotAndStoppedGiveW5) {
   Fixture f;
   f.b.target = Eigen::Vector2d(4.5, -0.045);

@@ -74,6 +74,14 @@ TEST(HostileWorkers, AWorkerWithoutAContextIsNamedAndTheSummaryStillWritten) {
   EXPECT_EQ(run_cli("batch " + s + " --episodes 2 --jobs 1 --out " + b).status, 0);
 }
 
+TEST(HostileAssets, DefaultsResolveFromAnyDirectoryAndABadOverrideIsNamed) {
+  const CliResult r = run_cli_env("cd / &&", "gaitgen --check");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE((r.out + r.err).find("are up to date"), std::string::npos) << r.out << r.err;
+  expect_refused(run_cli_env("SPOTKICK_ASSETS=/nonexistent", "gaitgen --check"),
+                 "SPOTKICK_ASSETS='/nonexistent': not an asset folder");
+}
+
 TEST(HostileStats, AbsentScenariosAreNotCheckedAndShownOnce) {
   const std::string d = out_dir("absent");
   ASSERT_EQ(run_cli("batch " + quick_scenario() + " --episodes 1 --out " + d).status, 0);

@@ -119,6 +119,23 @@ TEST(InputErrors, ATableStateWithoutAnOptionFailsBeforeTheFirstEpisode) {
   EXPECT_EQ(run_cli("run " + s).status, 2);
 }
 
+TEST(InputErrors, AColourFileWithoutAClassThePerceptsNeedIsRefused) {
+  const std::string d = fresh_dir("colors");
+  std::ifstream in(asset("colors/default.yaml"));
+  std::string colors((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t from = colors.find("  - name: keeper"), to = colors.find("  - name: field");
+  ASSERT_NE(from, std::string::npos);
+  std::ofstream(d + "/no_keeper.yaml") << colors.substr(0, from) + colors.substr(to);
+  const std::string path = d + "/camera.yaml";
+  std::ofstream(path) << "name: c\ncolors: no_keeper.yaml\nkeeper: {script: static}\n";
+  const CliResult r = run_cli("batch " + path + " --episodes 1 --out " + d + "/out");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no_keeper.yaml:8: key 'classes': no class named 'keeper'"), std::string::npos) << r.err;
+  // Without a keeper the class is not needed.
+  std::ofstream(path) << "name: c\ncolors: no_keeper.yaml\nkeeper: {script: none}\n";
+  EXPECT_EQ(run_cli("render " + path).status, 0);
+}
+
 TEST(InputErrors, ErrorEpisodesRunAgainOnResume) {
   const std::string d = fresh_dir("rerun");
   // Numerical trouble injected at 0.5 s: an `error` outcome, the one kind a resume retries.

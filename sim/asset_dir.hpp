@@ -1,0 +1,13 @@
+// Where the shipped assets (robot, motions, colours, behaviour tables) are found at run time:
+// $SPOTKICK_ASSETS when set; else the source tree's assets/ this binary was built from, when it
+// is still there; else <prefix>/share/spotkick/assets next to an installed bin/spotkick.
+#pragma once
+
+#include <string>
+
+namespace spotkick::sim {
+
+/// The asset folder (no trailing slash); throws InputError saying where it looked.
+const std::string& asset_dir();
+
+}  // namespace spotkick::sim
