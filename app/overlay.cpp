@@ -2,17 +2,38 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+
 namespace spotkick::app {
 
 void draw_regions(cv::Mat& bgr, const std::vector<vision::Region>& regions,
                   const vision::ColorSpec& spec) {
+  // Labels sit in a dark box (readable on any background) above their region, moved down a
+  // row at a time until they overlap no label already placed.
+  std::vector<cv::Rect> placed;
+  const cv::Rect image(0, 0, bgr.cols, bgr.rows);
   for (const vision::Region& r : regions) {
     if (!r.kept) continue;
     const int c = r.class_index;
     const cv::Scalar colour((c * 97) % 256, 255 - (c * 53) % 200, (c * 151 + 80) % 256);
     cv::rectangle(bgr, cv::Point(r.x0, r.y0), cv::Point(r.x1, r.y1), colour, 1);
-    cv::putText(bgr, spec.classes[c].name, cv::Point(r.x0, std::max(10, r.y0 - 2)),
-                cv::FONT_HERSHEY_PLAIN, 0.8, colour, 1);
+    const std::string& name = spec.classes[c].name;
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(name, cv::FONT_HERSHEY_PLAIN, 0.8, 1, &baseline);
+    cv::Rect box(std::min(r.x0, bgr.cols - size.width - 2), std::max(0, r.y0 - size.height - 3),
+                 size.width + 2, size.height + 3);
+    for (int tries = 0; tries < 40; ++tries) {
+      const bool clash = std::any_of(placed.begin(), placed.end(),
+                                     [&](const cv::Rect& p) { return (p & box).area() > 0; });
+      if (!clash) break;
+      box.y += box.height;
+      if (box.y + box.height > bgr.rows) box.y = 0, box.x = std::min(box.x + box.width, bgr.cols - box.width);
+    }
+    box &= image;
+    placed.push_back(box);
+    cv::rectangle(bgr, box, cv::Scalar(0, 0, 0), cv::FILLED);
+    cv::putText(bgr, name, cv::Point(box.x + 1, box.y + box.height - 2), cv::FONT_HERSHEY_PLAIN, 0.8,
+                colour, 1);
   }
 }
 

@@ -82,9 +82,13 @@ Eigen::Isometry3d optical_from_link_pose(const Eigen::Isometry3d& world_from_cam
   return t;
 }
 
-CameraView overview_camera(const Scenario& s, int width, int height) {
-  const Eigen::Vector3d eye(s.ball.spot.x() - 2.2, s.ball.spot.y() - 2.6, 2.2);
-  const Eigen::Vector3d at(s.goal_line_x() - 0.6, 0.0, 0.2);
+CameraView overview_camera(const Scenario& s, int width, int height, const Eigen::Vector2d& kicker,
+                           const Eigen::Vector2d& ball) {
+  // Looks at the centroid of kicker, ball and goal mouth from behind and beside it, so the
+  // walk, the kick and the keeper stay in view as the play moves.
+  const Eigen::Vector2d play = (kicker + ball + Eigen::Vector2d(s.goal_line_x(), 0.0)) / 3.0;
+  const Eigen::Vector3d at(play.x() + 0.3, 0.5 * play.y(), 0.2);
+  const Eigen::Vector3d eye = at + Eigen::Vector3d(-3.1, -2.6, 2.0);
   const Eigen::Vector3d z = (at - eye).normalized();            // optical axis
   const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // image right
   const Eigen::Vector3d y = z.cross(x);                         // image down
@@ -159,7 +163,7 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
   CameraView overview_view;
   if (options.overview_width > 0) {
     overview = std::make_unique<Renderer>(context, options.overview_width, options.overview_height);
-    overview_view = overview_camera(s, options.overview_width, options.overview_height);
+
   }
 
   const double dt = 1.0 / s.physics_rate_hz;
@@ -245,6 +249,9 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
         frame.image = &image;
         if (overview) {
           dyn.skip_link = -1;
+          overview_view = overview_camera(s, options.overview_width, options.overview_height,
+                                          gait.world_from_root().translation().head<2>(),
+                                          dyn.ball_position.head<2>());
           overview->render(build_draw_list(s, field_items, dyn), overview_view, overview_image);
           frame.overview = &overview_image;
         }
@@ -256,6 +263,7 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
       if (options.max_ticks >= 0 && static_cast<long long>(result.trace_len) >= options.max_ticks) {
         // Stopped by the caller: its own outcome at the time it stopped, not a timeout.
         result.outcome = referee.outcome().value_or(Outcome::stopped);
+        result.ball_end = world.ball().position;
         result.sim_time_s = referee.decided_at().value_or(t);
         result.shot = referee.record();
         return result;
@@ -282,6 +290,7 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
       ++result.warnings;
       result.error = trouble + " at t=" + std::to_string(t + dt) + " s";
       result.outcome = Outcome::error;
+      result.ball_end = ball.position;
       result.sim_time_s = t + dt;
       result.shot = referee.record();
       return result;
@@ -296,6 +305,7 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
     result.profile.physics_s += seconds_since(t0);
   }
   result.outcome = referee.outcome().value_or(Outcome::timeout);
+  result.ball_end = world.ball().position;
   result.sim_time_s = referee.decided_at().value_or(s.time_limit_s);
   result.shot = referee.record();
   return result;

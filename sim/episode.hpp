@@ -55,7 +55,7 @@ struct FrameInfo {
   Eigen::Vector3d ball_position = Eigen::Vector3d::Zero();  ///< ground truth, field frame
   Eigen::Vector3d keeper_position = Eigen::Vector3d::Zero();  ///< ground truth, field frame
   const cv::Mat* image = nullptr;  ///< RGB head-camera frame
-  const cv::Mat* overview = nullptr;  ///< RGB frame of the fixed overview camera (when asked)
+  const cv::Mat* overview = nullptr;  ///< RGB frame of the overview camera following the play (when asked)
   const vision::VisionResult* vision = nullptr;
   const behavior::TraceEntry* trace = nullptr;
 };
@@ -74,6 +74,7 @@ struct EpisodeResult {
   Outcome outcome = Outcome::timeout;
   double sim_time_s = 0.0;
   ShotRecord shot;
+  Eigen::Vector3d ball_end = Eigen::Vector3d::Zero();  ///< ball position when the episode ended, m
   size_t trace_len = 0;
   std::string final_state;  ///< the automaton's state path at the end, e.g. "q5/wait"
   int warnings = 0;          ///< numerical trouble detected (the episode then ends in error)
@@ -86,8 +87,10 @@ struct EpisodeResult {
 EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglContext& context,
                           const EpisodeOptions& options = {});
 
-/// A fixed camera behind and beside the penalty area, looking at the goal mouth.
-CameraView overview_camera(const Scenario& scenario, int width, int height);
+/// A camera behind and beside the play, looking at the centroid of the kicker (KICKER),
+/// the ball (BALL) and the goal mouth (ground positions, field frame).
+CameraView overview_camera(const Scenario& scenario, int width, int height,
+                           const Eigen::Vector2d& kicker, const Eigen::Vector2d& ball);
 
 /// The head camera's optical frame (OpenCV axes) from the camera link's pose.
 Eigen::Isometry3d optical_from_link_pose(const Eigen::Isometry3d& world_from_camera_link);

@@ -20,6 +20,10 @@ nlohmann::ordered_json result_to_json(const EpisodeResult& r) {
           ? nlohmann::ordered_json::array({r.shot.keeper_at_shot->x(), r.shot.keeper_at_shot->y()})
           : nlohmann::ordered_json(nullptr);
   j["keeper_touched"] = r.shot.keeper_touched;
+  // Non-finite after numerical trouble: null then (JSON has no NaN).
+  j["ball_end"] = r.ball_end.allFinite()
+                      ? nlohmann::ordered_json::array({r.ball_end.x(), r.ball_end.y(), r.ball_end.z()})
+                      : nlohmann::ordered_json(nullptr);
   j["final_state"] = r.final_state;
   j["warnings"] = r.warnings;
   if (r.outcome == Outcome::error) j["error"] = r.error;

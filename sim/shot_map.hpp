@@ -1,5 +1,7 @@
-// The shot map: the goal mouth seen from the field, each crossing point coloured by outcome,
-// the keeper's position at each shot along the goal line, labelled axes (metres).
+// The shot map: the goal mouth seen from the field, one panel per scenario; each crossing
+// point a dot coloured by outcome, each ball that ended short (saved and kept out, stopped)
+// a cross where it ended; the keeper's position at each shot as a tick under the goal line;
+// labelled axes (metres).
 #pragma once
 
 #include <string>

@@ -67,6 +67,13 @@ EpisodeRecord parse_record(const std::string& text, const std::string& source, i
       r.crossing_z = c->at(1).get<double>();
     }
     if (const auto* k = pair("keeper_at_shot")) r.keeper_y = k->at(1).get<double>();
+    key = "ball_end";
+    if (r.line.contains("ball_end") && !r.line["ball_end"].is_null()) {
+      const nlohmann::ordered_json& e = r.line["ball_end"];
+      if (!e.is_array() || e.size() != 3)
+        throw_input_error(source, line_no, "ball_end", "expected three numbers, got '" + e.dump() + "'");
+      r.end_y = e.at(1).get<double>();
+    }
   } catch (const nlohmann::json::exception& e) {
     const nlohmann::ordered_json* value = r.line.contains(key) ? &r.line[key] : nullptr;
     throw_input_error(source, line_no, key,

@@ -24,6 +24,7 @@ struct EpisodeRecord {
   double shot_speed_mps = 0.0;
   std::optional<double> crossing_y, crossing_z;
   std::optional<double> keeper_y;
+  std::optional<double> end_y;  ///< lateral ball position when the episode ended (ball_end)
   nlohmann::ordered_json line;  ///< the whole line as read
   std::string source;           ///< the file it was read from
   int line_no = 0;              ///< its line there
