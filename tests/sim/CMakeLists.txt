@@ -9,6 +9,7 @@ add_executable(sim_tests
   render_egl_test.cpp
   render_gl_test.cpp
   scenario_test.cpp
+  shot_map_test.cpp
   stats_test.cpp
   world_test.cpp
 )
