@@ -2,6 +2,8 @@
 // (robot/gait_generator.hpp) or, with --check, compares them with those on disk and exits 1
 // naming every file that differs. Paths default to the shipped assets (motions/,
 // robot/kicker.urdf; found like every asset, sim/asset_dir.hpp), from any directory.
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -55,9 +57,11 @@ int cmd_gaitgen(const GaitgenArgs& args) {
       }
       continue;
     }
+    errno = 0;
     std::ofstream out(path, std::ios::binary);
     out << text;
-    if (!out) throw_input_error(path, 0, "", "cannot write");
+    out.flush();
+    if (!out) throw_input_error(path, 0, "", std::string("cannot write: ") + (errno ? std::strerror(errno) : "stream error"));
   }
   if (args.check) {
     if (differ > 0) {

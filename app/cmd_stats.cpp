@@ -57,8 +57,10 @@ int cmd_stats(const StatsArgs& args) {
   if (!args.write_baseline_file.empty()) {
     sim::Baseline baseline;
     baseline.scenarios = sim::gate_samples(records);
+    errno = 0;
     std::ofstream out(args.write_baseline_file);
     out << sim::baseline_to_json(baseline).dump(2) << "\n";
+    out.flush();
     if (!out) throw InputError(args.write_baseline_file + ": cannot write: " + std::strerror(errno));
     std::cerr << "stats: wrote the baseline " << args.write_baseline_file << "\n";
   }

@@ -156,6 +156,15 @@ std::pair<int, int> shard_from_environment(int shards_for_kubernetes) {
 
 namespace {
 
+// Writes TEXT to PATH whole; a failure names the path and the reason.
+void write_file(const std::string& path, const std::string& text) {
+  errno = 0;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (out) out << text;
+  out.flush();
+  if (!out) throw InputError(path + ": cannot write: " + (errno ? std::strerror(errno) : "stream error"));
+}
+
 // The scenarios of a batch, each with the provenance its lines carry.
 struct BatchModel {
   std::unique_ptr<EpisodeModel> model;
@@ -218,7 +227,7 @@ std::set<std::pair<std::string, long long>> resume(const std::string& jsonl,
   if (dropped) {
     // Rewritten whole and renamed over the old file, so a kill leaves one or the other.
     const std::string tmp = jsonl + ".tmp";
-    std::ofstream(tmp, std::ios::binary | std::ios::trunc) << kept;
+    write_file(tmp, kept);
     if (std::rename(tmp.c_str(), jsonl.c_str()) != 0)
       throw InputError(jsonl + ": cannot rewrite without its error episodes: " + std::strerror(errno));
   }
@@ -271,8 +280,8 @@ void write_summary(const BatchOptions& opt, const std::vector<BatchModel>& model
   summary["provenance"] = nlohmann::ordered_json::object();
   for (const BatchModel& m : models)
     summary["provenance"][m.model->scenario.name] = provenance_to_json(m.provenance);
-  std::ofstream(opt.out_dir + "/summary.json") << summary.dump(2) << "\n";
-  std::ofstream(opt.out_dir + "/summary.csv") << stats_to_csv(stats);
+  write_file(opt.out_dir + "/summary.json", summary.dump(2) + "\n");
+  write_file(opt.out_dir + "/summary.csv", stats_to_csv(stats));
   const Scenario& first = models.front().model->scenario;
   write_shot_map(records, first.goal.width_m, first.goal.height_m, opt.out_dir + "/shotmap.png",
                  "spotkick shot map: " + std::to_string(records.size()) + " episodes");

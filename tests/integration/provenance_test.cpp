@@ -65,6 +65,20 @@ TEST(Provenance, EveryLineAndTheSummaryCarryIt) {
   EXPECT_EQ(j.at("provenance").at("quick"), lines[0].at("provenance"));
 }
 
+// The README's recipe: a batch line's own "seed" replays that episode with `run --seed`.
+TEST(Provenance, ABatchEpisodeReplaysWithRunAndItsSeed) {
+  const std::string d = fresh_dir("replay");
+  const std::string s = asset("scenarios/keeper_dive.yaml");
+  ASSERT_EQ(run_cli("batch " + s + " --episodes 2 --seed 77 --out " + d + "/out").status, 0);
+  for (nlohmann::json line : lines_of(d + "/out/episodes.jsonl")) {
+    const CliResult r = run_cli("run " + s + " --seed " + line.at("seed").dump() + " --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    nlohmann::json run = nlohmann::json::parse(r.out);
+    for (const char* batch_only : {"index", "provenance", "wall_s"}) line.erase(batch_only);
+    EXPECT_EQ(run, line);
+  }
+}
+
 TEST(Provenance, ResumeWithAnotherSeedIsRefused) {
   const std::string d = fresh_dir("seed");
   const std::string s = write_scenario(d);
