@@ -300,7 +300,7 @@ EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglCont
     obs.position = ball.position;
     obs.velocity = ball.velocity;
     obs.keeper_contact = world.ball_touched_keeper();
-    obs.keeper_xy = keeper.pose().translation().head<2>();
+    if (keeper.present()) obs.keeper_xy = keeper.pose().translation().head<2>();
     referee.observe(obs);
     result.profile.physics_s += seconds_since(t0);
   }

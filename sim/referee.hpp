@@ -34,7 +34,7 @@ struct BallObservation {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   bool keeper_contact = false;  ///< ball touched the keeper during the step
-  Eigen::Vector2d keeper_xy = Eigen::Vector2d::Zero();
+  std::optional<Eigen::Vector2d> keeper_xy;  ///< keeper (x, y); none without a keeper
 };
 
 /// What the referee records about the trial.

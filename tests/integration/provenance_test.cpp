@@ -59,6 +59,8 @@ TEST(Provenance, EveryLineAndTheSummaryCarryIt) {
     EXPECT_EQ(p.at("inputs").at("colors"), sha256sum(asset("colors/default.yaml")));
     EXPECT_EQ(p.at("inputs").at("urdf"), sha256sum(asset("robot/kicker.urdf")));
     EXPECT_EQ(p.at("inputs").at("motions").get<std::string>().size(), 64u);
+    // No keeper: no keeper position at the shot (not a keeper at the origin).
+    EXPECT_TRUE(l.at("keeper_at_shot").is_null()) << l.dump();
   }
   std::ifstream summary(d + "/out/summary.json");
   const nlohmann::json j = nlohmann::json::parse(summary);
