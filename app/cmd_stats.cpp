@@ -50,7 +50,7 @@ int cmd_stats(const StatsArgs& args) {
   if (args.json) std::cout << sim::stats_to_json(stats).dump() << std::endl;
   else std::cout << sim::stats_to_table(stats);
   if (!args.plot_png.empty())
-    // episodes.jsonl does not carry the goal size: draw the KidSize goal (DESIGN.md §8).
+    // episodes.jsonl does not carry the goal size: draw the KidSize goal (KidSize laws; docs/design.md, Scenario files).
     sim::write_shot_map(records, kKidSizeGoalWidthM, kKidSizeGoalHeightM, args.plot_png,
                         "spotkick shot map: " + std::to_string(records.size()) + " episodes");
   int status = 0;

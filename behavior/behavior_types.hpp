@@ -13,7 +13,7 @@ namespace spotkick::behavior {
 /// What the referee tells the kicker: nothing yet, or the shot's result.
 enum class RefereeSignal { none, goal, no_goal };
 
-/// The field as the robot knows it (field frame, DESIGN.md §3).
+/// The field as the robot knows it (field frame, docs/design.md).
 struct FieldInfo {
   double goal_line_x_m = 4.5;      ///< x of the attacked goal line
   double goal_half_width_m = 1.3;  ///< inner half width between the posts
@@ -49,7 +49,7 @@ struct BehaviorInput {
   RefereeSignal signal = RefereeSignal::none;
 };
 
-/// One tick of the trace (DESIGN.md §6).
+/// One tick of the trace (docs/design.md, trace.jsonl).
 struct TraceEntry {
   double time_s = 0.0;
   std::string state_path;  ///< e.g. "q2/look_goal"

@@ -1,4 +1,4 @@
-// Error tiers (STYLE.md practice 8):
+// Error tiers (docs/design.md, Errors):
 //  - InputError: bad input at a file or API boundary. Names file, line, key and the bad
 //    value; the CLI turns it into exit status 2.
 //  - SPOTKICK_ASSERT: invariants, armed unless NDEBUG.

@@ -14,7 +14,7 @@ std::string sha256_hex(std::string_view bytes);
 std::string sha256_file(const std::string& path);
 
 /// SHA-256 over a folder's regular files whose names end in SUFFIX, in name order: the
-/// digest of the lines "NAME  SHA256\n" (sha256sum's format), so a renamed, added, removed
+/// digest of the lines "SHA256  NAME\n" (sha256sum's format), so a renamed, added, removed
 /// or edited file changes it. Throws InputError when the folder cannot be listed.
 std::string sha256_folder(const std::string& dir, const std::string& suffix);
 

@@ -1,5 +1,5 @@
 // Shared by the libFuzzer targets: a target passes when the only exception that leaves a
-// loader is spotkick::InputError (STYLE.md practice 8). Anything else escapes
+// loader is spotkick::InputError (docs/design.md, Errors). Anything else escapes
 // LLVMFuzzerTestOneInput, reaches std::terminate and is reported by libFuzzer as a crash;
 // broken invariants call trap() so they are crashes too.
 #pragma once

@@ -1,4 +1,4 @@
-// JSON forms of episode results and trace entries (the CLI contract of DESIGN.md §9).
+// JSON forms of episode results and trace entries (the CLI contract: README, The command line; docs/design.md, episodes.jsonl).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// The colour file (assets/colors/*.yaml, DESIGN.md §5): formula (2)'s `a`, the lambda table
+// The colour file (assets/colors/*.yaml, docs/design.md, Colour files): formula (2)'s `a`, the lambda table
 // (the paper's Table 1) and up to 16 colour classes, each with a strict box (Thl, where
 // regions start) and a loose box (Thh, over which they grow). Bounds are inclusive, in the
 // quantised units of hsi.hpp; a hue interval with lo > hi wraps through 0.

@@ -7,7 +7,7 @@ namespace spotkick::vision {
 
 namespace {
 
-// The three quantisers of DESIGN.md §5, shared by quantize_hsi and HsiLut so that both
+// The three quantisers of docs/design.md (Vision, HSI quantisation), shared by quantize_hsi and HsiLut so that both
 // evaluate the very same double expressions.
 int intensity8(double R, double G, double B) {
   const double I = (R + G + B) / 3.0;
@@ -28,7 +28,7 @@ int hue8(double R, double G, double B) {
 
 }  // namespace
 
-// DESIGN.md §5 quantisation, evaluated in double exactly as written there.
+// The quantisation of docs/design.md (HSI quantisation), evaluated in double exactly as written there.
 Hsi8 quantize_hsi(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
   const double R = r, G = g, B = b;
   Hsi8 out;

@@ -1,4 +1,4 @@
-// HSI quantisation of the paper's formula (1), exactly as DESIGN.md §5 fixes it: the
+// HSI quantisation of the paper's formula (1), exactly as docs/design.md (HSI quantisation) states it: the
 // reference function quantize_hsi, and HsiLut, the same numbers from tables.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Percepts: plain data in the robot frame (DESIGN.md §3: origin on the ground between the
+// Percepts: plain data in the robot frame (docs/design.md, Coordinate frames: origin on the ground between the
 // feet, x forward, y left, z up), with a status and a verify(). Filled by vision::Pipeline
 // from camera images, or by an oracle from ground truth.
 #pragma once

@@ -1,4 +1,4 @@
-// The CLI contract of DESIGN.md §9: render's ground truth, fsm, and bad input -> status 2.
+// The CLI contract (README, The command line): render's ground truth, fsm, and bad input -> status 2.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
