@@ -24,12 +24,14 @@ int cmd_run(const RunArgs& args) {
   }
   const sim::EpisodeResult result = sim::run_episode(model, args.seed, *context, options);
   nlohmann::ordered_json j = sim::result_to_json(result);
+  const sim::PhaseProfile& p = result.profile;
+  const std::pair<const char*, double> phases[] = {
+      {"render", p.render_s}, {"vision", p.vision_s},   {"behavior", p.behavior_s}, {"gait", p.gait_s},
+      {"keeper", p.keeper_s}, {"physics", p.physics_s}, {"referee", p.referee_s}};
   if (args.profile) {
-    j["profile_s"] = {{"render", result.profile.render_s},
-                      {"vision", result.profile.vision_s},
-                      {"behavior", result.profile.behavior_s},
-                      {"physics", result.profile.physics_s},
-                      {"renderer", context->renderer()}};
+    j["profile_s"] = nlohmann::ordered_json::object();
+    for (const auto& [name, sec] : phases) j["profile_s"][name] = sec;
+    j["profile_s"]["renderer"] = context->renderer();
   }
   if (args.json) {
     std::cout << j.dump() << std::endl;
@@ -40,14 +42,10 @@ int cmd_run(const RunArgs& args) {
       std::cout << ", crossing y=" << result.shot.crossing->x() << " z=" << result.shot.crossing->y();
     std::cout << ", shot " << result.shot.shot_speed_mps << " m/s\n";
     if (args.profile) {
-      const sim::PhaseProfile& p = result.profile;
-      const double total = p.render_s + p.vision_s + p.behavior_s + p.physics_s;
+      const double total = p.total_s();
       std::printf("wall time per phase (%s):\n", context->renderer().c_str());
-      for (const auto& [name, s] : {std::pair<const char*, double>{"render", p.render_s},
-                                    {"vision", p.vision_s},
-                                    {"behavior", p.behavior_s},
-                                    {"physics", p.physics_s}})
-        std::printf("  %-9s %8.3f s  %5.1f%%\n", name, s, total > 0 ? 100 * s / total : 0.0);
+      for (const auto& [name, sec] : phases)
+        std::printf("  %-9s %8.3f s  %5.1f%%\n", name, sec, total > 0 ? 100 * sec / total : 0.0);
     }
   }
   return 0;

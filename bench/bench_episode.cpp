@@ -29,14 +29,20 @@ void BM_Episode(benchmark::State& state) {
     total.render_s += r.profile.render_s;
     total.vision_s += r.profile.vision_s;
     total.behavior_s += r.profile.behavior_s;
+    total.gait_s += r.profile.gait_s;
+    total.keeper_s += r.profile.keeper_s;
     total.physics_s += r.profile.physics_s;
+    total.referee_s += r.profile.referee_s;
   }
   state.counters["real_time_factor"] = sim_s / wall_s;
   state.counters["baseline_real_time"] = 1.0;
   state.counters["render_pct"] = 100 * total.render_s / wall_s;
   state.counters["vision_pct"] = 100 * total.vision_s / wall_s;
   state.counters["behavior_pct"] = 100 * total.behavior_s / wall_s;
-  state.counters["physics_pct"] = 100 * total.physics_s / wall_s;
+  state.counters["gait_pct"] = 100 * total.gait_s / wall_s;
+  state.counters["keeper_pct"] = 100 * total.keeper_s / wall_s;
+  state.counters["physics_pct"] = 100 * total.physics_s / wall_s;  // Bullet substeps only
+  state.counters["referee_pct"] = 100 * total.referee_s / wall_s;
   state.counters["ms_per_tick_render"] = 1000 * total.render_s / (sim_s * 30.0);
   state.counters["ms_per_tick_vision"] = 1000 * total.vision_s / (sim_s * 30.0);
 }

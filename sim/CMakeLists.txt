@@ -5,8 +5,10 @@ add_library(spotkick_sim
   batch.cpp
   episode.cpp
   keeper_agent.cpp
+  kicker_policy.cpp
   oracle_percepts.cpp
   penalty_layout.cpp
+  percept_source.cpp
   provenance.cpp
   referee.cpp
   result_json.cpp

@@ -10,8 +10,10 @@
 #include "robot/gait_player.hpp"
 #include "robot/kinematics.hpp"
 #include "sim/keeper_agent.hpp"
+#include "sim/kicker_policy.hpp"
 #include "sim/oracle_percepts.hpp"
 #include "sim/penalty_layout.hpp"
+#include "sim/percept_source.hpp"
 #include "sim/render_gl.hpp"
 #include "sim/scene_draw.hpp"
 #include "sim/world.hpp"
@@ -26,14 +28,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-behavior::FieldInfo field_info(const Scenario& s) {
-  behavior::FieldInfo f;
-  f.goal_line_x_m = s.goal_line_x();
-  f.goal_half_width_m = 0.5 * s.goal.width_m;
-  f.post_radius_m = 0.5 * s.goal.post_diameter_m;
-  f.ball_radius_m = s.ball.radius_m;
-  return f;
-}
 
 // Adds seeded Gaussian noise of SIGMA levels to every channel.
 void add_noise(cv::Mat& rgb, double sigma, Rng& rng) {
@@ -113,7 +107,7 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   check_penalty_layout(scenario, kicker, motions);
   behavior::Automaton automaton = behavior::Automaton::load(scenario.behavior_file);
   // Every state needs its option: found now, not as an error outcome of every episode.
-  const behavior::PenaltyBehavior check(automaton, field_info(scenario));
+  const behavior::PenaltyBehavior check(automaton, field_info_of(scenario));
   vision::SceneGeometry geometry;
   geometry.ball_radius_m = scenario.ball.radius_m;
   vision::ColorSpec colors = vision::load_color_spec(scenario.colors_file);
@@ -123,192 +117,254 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
                       std::move(automaton), std::move(pipeline)};
 }
 
-EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglContext& context,
-                          const EpisodeOptions& options) {
+// ---------------------------------------------------------------------------------------
+// Episode: construction
+
+Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* context,
+                 EpisodeOptions options)
+    : model_(model),
+      options_(std::move(options)),
+      referee_(model.scenario),
+      noise_rng_(Rng::split(seed, "camera_noise")) {
   const Scenario& s = model.scenario;
   const robot::RobotModel& kicker = model.kicker;
-  EpisodeResult result;
-  result.scenario = s.name;
-  result.seed = seed;
+  result_.scenario = s.name;
+  result_.seed = seed;
+  // The factories were checked when the model was loaded.
+  source_ = find_percept_source(s.perception.source)(model, seed);
+  policy_ = find_kicker_policy(s.kicker.policy)(model, seed);
+  gait_ = std::make_unique<robot::GaitPlayer>(kicker, s.kicker.gait, s.kicker.start,
+                                              Rng::split(seed, "gait_slip"), &model.motions);
+  keeper_ = std::make_unique<KeeperAgent>(s, kicker, model.motions, Rng::split(seed, "keeper"));
+  links_ = robot::forward_kinematics(kicker, gait_->joint_angles(), gait_->world_from_root());
+  world_ = std::make_unique<World>(s, kicker, links_, keeper_->links());
 
-  Rng noise_rng = Rng::split(seed, "camera_noise");
-  Rng oracle_rng = Rng::split(seed, "oracle");
-  OracleParams oracle;
-  oracle.noise_rel = s.perception.oracle_noise_rel;
-  oracle.miss_rate = s.perception.oracle_miss_rate;
-  // Oracle episodes skip rendering unless someone watches the frames.
-  const bool render = !s.perception.oracle || static_cast<bool>(options.on_frame);
-  robot::GaitPlayer gait(kicker, s.kicker.gait, s.kicker.start, Rng::split(seed, "gait_slip"),
-                         &model.motions);
-  KeeperAgent keeper(s, kicker, model.motions, Rng::split(seed, "keeper"));
-  Referee referee(s);
-  behavior::PenaltyBehavior behavior(model.automaton, field_info(s));
-
-  std::vector<Eigen::Isometry3d> links =
-      robot::forward_kinematics(kicker, gait.joint_angles(), gait.world_from_root());
-  World world(s, kicker, links, keeper.links());
-
-  context.make_current();
-  Renderer renderer(context, s.camera.width, s.camera.height);
-  const std::vector<DrawItem> field_items = static_scene(s);
-  CameraView view;
-  view.intrinsics = vision::CameraIntrinsics::from_hfov(s.camera.width, s.camera.height,
-                                                        s.camera.hfov_rad);
-  vision::CameraModel camera_in_robot;
-  camera_in_robot.intrinsics = view.intrinsics;
-  const int camera_link = kicker.link_index("camera");
-  const int head_link = kicker.link_index("head");
-  cv::Mat image, overview_image;
-  std::unique_ptr<Renderer> overview;
-  CameraView overview_view;
-  if (options.overview_width > 0) {
-    overview = std::make_unique<Renderer>(context, options.overview_width, options.overview_height);
-
-  }
-
-  const double dt = 1.0 / s.physics_rate_hz;
-  const long long max_steps = static_cast<long long>(std::ceil((s.time_limit_s + 1.0) / dt));
-  long long last_tick = -1;
-  robot::MotionRequest request;
-  robot::HeadRequest head;
-  bool signalled = false;  // the referee's decision has been shown to the behaviour
-
-  for (long long n = 0; n < max_steps; ++n) {
-    const double t = n * dt;
-    const long long tick = static_cast<long long>(std::floor(t * s.camera.rate_hz + 1e-9));
-    if (tick != last_tick) {
-      last_tick = tick;
-      // ---- render: the head camera through EGL
-      Clock::time_point t0 = Clock::now();
-      view.world_from_camera = optical_from_link_pose(links[camera_link]);
-      DynamicScene dyn;
-      dyn.ball_position = world.ball().position;
-      dyn.model = &kicker;
-      dyn.kicker_links = &links;
-      dyn.skip_link = head_link;
-      dyn.keeper_links = &keeper.links();
-      if (render) {
-        renderer.render(build_draw_list(s, field_items, dyn), view, image);
-        ++result.profile.frames_rendered;
-        if (s.camera.noise_sigma > 0) add_noise(image, s.camera.noise_sigma, noise_rng);
-      }
-      result.profile.render_s += seconds_since(t0);
-
-      // ---- perceive: the camera pose the robot knows (its own kinematics, robot frame)
-      t0 = Clock::now();
-      const std::vector<Eigen::Isometry3d> own =
-          robot::forward_kinematics(kicker, gait.joint_angles(), gait.robot_from_root());
-      camera_in_robot.parent_from_camera = optical_from_link_pose(own[camera_link]);
-      vision::VisionResult seen;
-      if (s.perception.oracle) {
-        vision::CameraModel camera_in_world;
-        camera_in_world.intrinsics = view.intrinsics;
-        camera_in_world.parent_from_camera = view.world_from_camera;
-        OracleTruth truth;
-        truth.ball = dyn.ball_position;
-        truth.keeper = keeper.pose().translation();
-        truth.keeper_present = keeper.present();
-        truth.keeper_half_width_m = keeper.half_width_m();
-        truth.keeper_height_m = keeper.height_m();
-        seen.percepts = oracle_percepts(s, truth, camera_in_world, gait.pose().to_isometry(),
-                                        oracle, oracle_rng, t);
-      } else {
-        seen = model.pipeline.process(image, camera_in_robot, t);
-        ++result.profile.frames_classified;
-      }
-      result.profile.vision_s += seconds_since(t0);
-
-      // ---- decide
-      t0 = Clock::now();
-      behavior::BehaviorInput in;
-      in.time_s = t;
-      in.percepts = seen.percepts;
-      in.odometry = gait.odometry();
-      in.kicking = gait.kicking();
-      in.kicks_done = gait.kicks_done();
-      in.velocity = gait.velocity();
-      if (referee.outcome()) {
-        in.signal = *referee.outcome() == Outcome::goal ? behavior::RefereeSignal::goal
-                                                        : behavior::RefereeSignal::no_goal;
-        signalled = true;
-      }
-      const behavior::BehaviorOutput out = behavior.tick(in);
-      request = out.motion;
-      head = out.head;
-      ++result.trace_len;
-      result.final_state = out.trace.state_path;
-      if (options.keep_trace) result.trace.push_back(out.trace);
-      result.profile.behavior_s += seconds_since(t0);
-      if (options.on_frame) {
-        FrameInfo frame;
-        frame.time_s = t;
-        frame.world_from_camera = view.world_from_camera;
-        frame.intrinsics = view.intrinsics;
-        frame.ball_position = dyn.ball_position;
-        frame.keeper_position = keeper.pose().translation();
-        frame.image = &image;
-        if (overview) {
-          dyn.skip_link = -1;
-          overview_view = overview_camera(s, options.overview_width, options.overview_height,
-                                          gait.world_from_root().translation().head<2>(),
-                                          dyn.ball_position.head<2>());
-          overview->render(build_draw_list(s, field_items, dyn), overview_view, overview_image);
-          frame.overview = &overview_image;
-        }
-        frame.vision = &seen;
-        frame.trace = &out.trace;
-        options.on_frame(frame);
-      }
-      if (signalled) break;
-      if (options.max_ticks >= 0 && static_cast<long long>(result.trace_len) >= options.max_ticks) {
-        // Stopped by the caller: its own outcome at the time it stopped, not a timeout.
-        result.outcome = referee.outcome().value_or(Outcome::stopped);
-        result.ball_end = world.ball().position;
-        result.sim_time_s = referee.decided_at().value_or(t);
-        result.shot = referee.record();
-        return result;
-      }
+  // Frames are drawn only when someone needs them: the source, a watcher or the overview.
+  render_ = source_->needs_image() || static_cast<bool>(options_.on_frame);
+  if (render_ || options_.overview_width > 0) {
+    if (!context) {
+      own_context_ = EglContext::create();
+      context = own_context_.get();
     }
-    if (referee.outcome()) continue;  // decided: wait for the next tick to signal it
-
-    // ---- move, simulate, referee
-    const Clock::time_point t0 = Clock::now();
-    gait.step(dt, request, head);
-    links = robot::forward_kinematics(kicker, gait.joint_angles(), gait.world_from_root());
-    world.set_kicker_links(links);
-    const BallState before = world.ball();
-    keeper.step(t, dt, before.position, before.velocity);
-    world.set_keeper_links(keeper.links());
-    world.step(dt);
-    if (s.fault_corrupt_ball_at_s >= 0 && t < s.fault_corrupt_ball_at_s &&
-        t + dt >= s.fault_corrupt_ball_at_s)
-      world.set_ball(Eigen::Vector3d::Constant(NAN), Eigen::Vector3d::Constant(NAN));
-    const BallState ball = world.ball();
-    // Numerical trouble ends the episode with its reason instead of poisoning the result.
-    const std::string trouble = numerical_trouble(ball, gait.world_from_root());
-    if (!trouble.empty()) {
-      ++result.warnings;
-      result.error = trouble + " at t=" + std::to_string(t + dt) + " s";
-      result.outcome = Outcome::error;
-      result.ball_end = ball.position;
-      result.sim_time_s = t + dt;
-      result.shot = referee.record();
-      return result;
-    }
-    BallObservation obs;
-    obs.time_s = t + dt;
-    obs.position = ball.position;
-    obs.velocity = ball.velocity;
-    obs.keeper_contact = world.ball_touched_keeper();
-    if (keeper.present()) obs.keeper_xy = keeper.pose().translation().head<2>();
-    referee.observe(obs);
-    result.profile.physics_s += seconds_since(t0);
+    context->make_current();
+    renderer_ = std::make_unique<Renderer>(*context, s.camera.width, s.camera.height);
+    if (options_.overview_width > 0)
+      overview_ = std::make_unique<Renderer>(*context, options_.overview_width, options_.overview_height);
+    field_items_ = static_scene(s);
   }
-  result.outcome = referee.outcome().value_or(Outcome::timeout);
-  result.ball_end = world.ball().position;
-  result.sim_time_s = referee.decided_at().value_or(s.time_limit_s);
-  result.shot = referee.record();
-  return result;
+  view_.intrinsics = vision::CameraIntrinsics::from_hfov(s.camera.width, s.camera.height, s.camera.hfov_rad);
+  dt_ = 1.0 / s.physics_rate_hz;
+  max_steps_ = static_cast<long long>(std::ceil((s.time_limit_s + 1.0) / dt_));
+}
+
+Episode::~Episode() = default;
+
+double Episode::time_s() const { return n_ * dt_; }
+
+long long Episode::tick_of(long long n) const {
+  return static_cast<long long>(std::floor(n * dt_ * model_.scenario.camera.rate_hz + 1e-9));
+}
+
+EpisodeTruth Episode::truth() const {
+  EpisodeTruth t;
+  t.ball_position = world_->ball().position;
+  t.ball_velocity = world_->ball().velocity;
+  t.kicker_root = gait_->world_from_root();
+  t.keeper_pose = keeper_->pose();
+  t.keeper_present = keeper_->present();
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------
+// Episode: the control tick's phases
+
+void Episode::render_phase(double) {
+  const Clock::time_point t0 = Clock::now();
+  view_.world_from_camera = optical_from_link_pose(links_[model_.kicker.link_index("camera")]);
+  if (render_) {
+    DynamicScene dyn;
+    dyn.ball_position = world_->ball().position;
+    dyn.model = &model_.kicker;
+    dyn.kicker_links = &links_;
+    dyn.skip_link = model_.kicker.link_index("head");
+    dyn.keeper_links = &keeper_->links();
+    renderer_->render(build_draw_list(model_.scenario, field_items_, dyn), view_, image_);
+    ++result_.profile.frames_rendered;
+    const double sigma = model_.scenario.camera.noise_sigma;
+    if (sigma > 0) add_noise(image_, sigma, noise_rng_);
+  }
+  result_.profile.render_s += seconds_since(t0);
+}
+
+void Episode::vision_phase(double t) {
+  const Clock::time_point t0 = Clock::now();
+  const robot::RobotModel& kicker = model_.kicker;
+  PerceptInput in;
+  in.time_s = t;
+  in.image = source_->needs_image() ? &image_ : nullptr;
+  // The camera pose the robot knows (its own kinematics, robot frame) and the true one.
+  const std::vector<Eigen::Isometry3d> own =
+      robot::forward_kinematics(kicker, gait_->joint_angles(), gait_->robot_from_root());
+  in.camera_in_robot.intrinsics = view_.intrinsics;
+  in.camera_in_robot.parent_from_camera = optical_from_link_pose(own[kicker.link_index("camera")]);
+  in.camera_in_world.intrinsics = view_.intrinsics;
+  in.camera_in_world.parent_from_camera = view_.world_from_camera;
+  in.world_from_robot = gait_->pose().to_isometry();
+  in.truth.ball = world_->ball().position;
+  in.truth.keeper = keeper_->pose().translation();
+  in.truth.keeper_present = keeper_->present();
+  in.truth.keeper_half_width_m = keeper_->half_width_m();
+  in.truth.keeper_height_m = keeper_->height_m();
+  seen_ = source_->perceive(in);
+  if (in.image) ++result_.profile.frames_classified;
+  result_.profile.vision_s += seconds_since(t0);
+}
+
+void Episode::behavior_phase(double t) {
+  const Clock::time_point t0 = Clock::now();
+  behavior::BehaviorInput in;
+  in.time_s = t;
+  in.percepts = seen_.percepts;
+  in.odometry = gait_->odometry();
+  in.kicking = gait_->kicking();
+  in.kicks_done = gait_->kicks_done();
+  in.velocity = gait_->velocity();
+  if (referee_.outcome())
+    in.signal = *referee_.outcome() == Outcome::goal ? behavior::RefereeSignal::goal
+                                                     : behavior::RefereeSignal::no_goal;
+  const behavior::BehaviorOutput out = policy_->tick(in);
+  request_ = out.motion;
+  head_ = out.head;
+  trace_ = out.trace;
+  ++result_.trace_len;
+  result_.final_state = out.trace.state_path;
+  if (options_.keep_trace) result_.trace.push_back(out.trace);
+  result_.profile.behavior_s += seconds_since(t0);
+}
+
+void Episode::notify_frame(double t) {
+  if (!options_.on_frame) return;
+  FrameInfo frame;
+  frame.time_s = t;
+  frame.world_from_camera = view_.world_from_camera;
+  frame.intrinsics = view_.intrinsics;
+  frame.ball_position = world_->ball().position;
+  frame.keeper_position = keeper_->pose().translation();
+  frame.image = &image_;
+  if (overview_) {
+    DynamicScene dyn;
+    dyn.ball_position = frame.ball_position;
+    dyn.model = &model_.kicker;
+    dyn.kicker_links = &links_;
+    dyn.keeper_links = &keeper_->links();
+    const CameraView view = overview_camera(model_.scenario, options_.overview_width, options_.overview_height,
+                                            gait_->world_from_root().translation().head<2>(),
+                                            dyn.ball_position.head<2>());
+    overview_->render(build_draw_list(model_.scenario, field_items_, dyn), view, overview_image_);
+    frame.overview = &overview_image_;
+  }
+  frame.vision = &seen_;
+  frame.trace = &trace_;
+  options_.on_frame(frame);
+}
+
+// ---------------------------------------------------------------------------------------
+// Episode: one physics step (gait, keeper, physics, referee)
+
+bool Episode::physics_step(double t) {
+  const Scenario& s = model_.scenario;
+  Clock::time_point t0 = Clock::now();
+  gait_->step(dt_, request_, head_);
+  links_ = robot::forward_kinematics(model_.kicker, gait_->joint_angles(), gait_->world_from_root());
+  world_->set_kicker_links(links_);
+  result_.profile.gait_s += seconds_since(t0);
+
+  t0 = Clock::now();
+  const BallState before = world_->ball();
+  keeper_->step(t, dt_, before.position, before.velocity);
+  world_->set_keeper_links(keeper_->links());
+  result_.profile.keeper_s += seconds_since(t0);
+
+  t0 = Clock::now();
+  world_->step(dt_);
+  if (s.fault_corrupt_ball_at_s >= 0 && t < s.fault_corrupt_ball_at_s && t + dt_ >= s.fault_corrupt_ball_at_s)
+    world_->set_ball(Eigen::Vector3d::Constant(NAN), Eigen::Vector3d::Constant(NAN));
+  result_.profile.physics_s += seconds_since(t0);
+
+  t0 = Clock::now();
+  const BallState ball = world_->ball();
+  // Numerical trouble ends the episode with its reason instead of poisoning the result.
+  const std::string trouble = numerical_trouble(ball, gait_->world_from_root());
+  if (!trouble.empty()) {
+    ++result_.warnings;
+    result_.error = trouble + " at t=" + std::to_string(t + dt_) + " s";
+    result_.outcome = Outcome::error;
+    result_.ball_end = ball.position;
+    result_.sim_time_s = t + dt_;
+    result_.shot = referee_.record();
+    return false;
+  }
+  BallObservation obs;
+  obs.time_s = t + dt_;
+  obs.position = ball.position;
+  obs.velocity = ball.velocity;
+  obs.keeper_contact = world_->ball_touched_keeper();
+  if (keeper_->present()) obs.keeper_xy = keeper_->pose().translation().head<2>();
+  referee_.observe(obs);
+  result_.profile.referee_s += seconds_since(t0);
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------
+// Episode: step, finish
+
+void Episode::step() {
+  if (done_) return;
+  if (n_ >= max_steps_) return finish();
+  // A control tick at step n_.
+  const double t = n_ * dt_;
+  last_tick_ = tick_of(n_);
+  render_phase(t);
+  vision_phase(t);
+  const bool signalled = referee_.outcome().has_value();  // this tick shows the decision
+  behavior_phase(t);
+  notify_frame(t);
+  if (signalled) return finish();
+  if (options_.max_ticks >= 0 && static_cast<long long>(result_.trace_len) >= options_.max_ticks) {
+    // Stopped by the caller: its own outcome at the time it stopped, not a timeout.
+    result_.outcome = referee_.outcome().value_or(Outcome::stopped);
+    result_.ball_end = world_->ball().position;
+    result_.sim_time_s = referee_.decided_at().value_or(t);
+    result_.shot = referee_.record();
+    done_ = true;
+    return;
+  }
+  // The physics steps up to the next tick; once decided, time runs on to the next tick
+  // without physics so the behaviour is shown the decision.
+  do {
+    if (!referee_.outcome() && !physics_step(n_ * dt_)) {
+      done_ = true;
+      return;
+    }
+    ++n_;
+  } while (n_ < max_steps_ && tick_of(n_) == last_tick_);
+  if (n_ >= max_steps_) finish();
+}
+
+void Episode::finish() {
+  const Scenario& s = model_.scenario;
+  result_.outcome = referee_.outcome().value_or(Outcome::timeout);
+  result_.ball_end = world_->ball().position;
+  result_.sim_time_s = referee_.decided_at().value_or(s.time_limit_s);
+  result_.shot = referee_.record();
+  done_ = true;
+}
+
+EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglContext& context,
+                          const EpisodeOptions& options) {
+  Episode episode(model, seed, &context, options);
+  while (!episode.done()) episode.step();
+  return episode.result();
 }
 
 }  // namespace spotkick::sim

@@ -5,6 +5,8 @@
 #include "common/error.hpp"
 #include "common/yaml_reader.hpp"
 #include "sim/asset_dir.hpp"
+#include "sim/kicker_policy.hpp"
+#include "sim/percept_source.hpp"
 
 namespace spotkick::sim {
 
@@ -168,6 +170,14 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
       s.kicker.start = {p[0], p[1], p[2] * kDeg};
     }
     s.kicker.gait.slip_sigma = m.get_double("slip_sigma", s.kicker.gait.slip_sigma, 0.0, 0.5);
+    if (std::optional<YamlValue> v = m.maybe("policy")) {
+      s.kicker.policy = v->as_string();
+      if (!find_kicker_policy(s.kicker.policy)) {
+        std::string known;
+        for (const std::string& n : kicker_policy_names()) known += (known.empty() ? "" : ", ") + n;
+        v->fail("unknown kicker policy '" + s.kicker.policy + "' (" + known + ")");
+      }
+    }
   });
   section(top, "keeper", [&](YamlMap& m) { read_keeper(m, s.keeper); });
   section(top, "camera", [&](YamlMap& m) { read_camera(m, s.camera); });
@@ -175,7 +185,12 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   section(top, "perception", [&](YamlMap& m) {
     if (std::optional<YamlValue> v = m.maybe("source")) {
       const std::string src = v->as_string();
-      if (src != "vision" && src != "oracle") v->fail("unknown source '" + src + "' (vision, oracle)");
+      if (!find_percept_source(src)) {
+        std::string known;
+        for (const std::string& n : percept_source_names()) known += (known.empty() ? "" : ", ") + n;
+        v->fail("unknown source '" + src + "' (" + known + ")");
+      }
+      s.perception.source = src;
       s.perception.oracle = src == "oracle";
     }
     s.perception.oracle_noise_rel = m.get_double("oracle_noise_rel", s.perception.oracle_noise_rel, 0.0, 1.0);

@@ -44,6 +44,7 @@ struct KickerDef {
   std::string motions_dir;          ///< keyframe motion files (assets/motions by default)
   robot::Pose2 start{2.0, 0.0, 0.0};
   robot::GaitParams gait;
+  std::string policy = "automaton";  ///< a registered KickerPolicy (sim/kicker_policy.hpp)
 };
 
 enum class KeeperScript { none, static_pose, sway, random_walk, track_ball, dive };
@@ -70,9 +71,11 @@ struct CameraDef {
   double noise_sigma = 0.0;        ///< Gaussian pixel noise, 8-bit levels
 };
 
-/// Where percepts come from: the rendered camera through vision, or ground truth (oracle).
+/// Where percepts come from: a registered PerceptSource by name (sim/percept_source.hpp):
+/// "vision" (the rendered camera through the paper's vision) or "oracle" (ground truth).
 struct PerceptionDef {
-  bool oracle = false;
+  std::string source = "vision";
+  bool oracle = false;  ///< source == "oracle"
   double oracle_noise_rel = 0.02;  ///< position std-dev / distance
   double oracle_miss_rate = 0.0;
 };
