@@ -3,10 +3,11 @@ add_executable(integration_tests
   cli_test.cpp
   batch_test.cpp
   episode_test.cpp
+  golden_test.cpp
   hostile_input_test.cpp
   provenance_test.cpp
 )
-target_link_libraries(integration_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
+target_link_libraries(integration_tests PRIVATE spotkick::sim GTest::gtest_main nlohmann_json::nlohmann_json
                       opencv_core opencv_imgcodecs Eigen3::Eigen)
 target_include_directories(integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(integration_tests PRIVATE SPOTKICK_BIN="$<TARGET_FILE:spotkick>")
