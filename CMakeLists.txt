@@ -1,11 +1,12 @@
 cmake_minimum_required(VERSION 3.25)
 project(spotkick VERSION 0.1.0 LANGUAGES CXX)
 
-# Options only matter when spotkick is the top-level project.
+# Tests and benchmarks are on only when spotkick is the top-level project (not when a parent
+# project adds it with add_subdirectory or FetchContent).
 option(SPOTKICK_WERROR "Treat warnings as errors" OFF)
 option(SPOTKICK_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
-option(SPOTKICK_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(SPOTKICK_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SPOTKICK_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(SPOTKICK_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(SPOTKICK_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see scripts/fuzz.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -32,6 +33,7 @@ if(SPOTKICK_SANITIZE)
   endif()
 endif()
 
+include(GNUInstallDirs)  # before the modules: their install interfaces name these folders
 find_package(PkgConfig REQUIRED)
 # Debian's BulletConfig.cmake is broken; pkg-config is not.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
@@ -54,6 +56,34 @@ add_subdirectory(robot)
 add_subdirectory(behavior)
 add_subdirectory(sim)
 add_subdirectory(app)
+
+# ---- The installable library: `cmake --install` puts headers under include/spotkick/, the
+# static libraries, the assets under share/spotkick/assets, the program, and the CMake
+# package (find_package(spotkick) gives spotkick::spotkick and one target per module).
+include(CMakePackageConfigHelpers)
+add_library(spotkick_all INTERFACE)
+target_link_libraries(spotkick_all INTERFACE spotkick_sim)
+target_include_directories(spotkick_all INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(spotkick_all PROPERTIES EXPORT_NAME spotkick)
+add_library(spotkick::spotkick ALIAS spotkick_all)
+foreach(module common vision robot behavior sim)
+  set_target_properties(spotkick_${module} PROPERTIES EXPORT_NAME ${module})
+  install(DIRECTORY ${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spotkick/${module}
+          FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+install(TARGETS spotkick_common spotkick_vision spotkick_robot spotkick_behavior spotkick_sim spotkick_all
+        EXPORT spotkickTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS spotkick RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES include/spotkick/spotkick.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spotkick)
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/spotkick/assets)
+install(EXPORT spotkickTargets NAMESPACE spotkick:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/spotkick)
+configure_package_config_file(cmake/spotkickConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/spotkickConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/spotkick)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/spotkickConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spotkickConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/spotkickConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/spotkick)
 
 if(SPOTKICK_BUILD_TESTS)
   enable_testing()

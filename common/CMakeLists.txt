@@ -16,5 +16,6 @@ add_library(spotkick_common
 )
 add_dependencies(spotkick_common spotkick_version_file)
 add_library(spotkick::common ALIAS spotkick_common)
-target_include_directories(spotkick_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(spotkick_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/spotkick>)
 target_link_libraries(spotkick_common PUBLIC yaml-cpp PRIVATE PkgConfig::CRYPTO)

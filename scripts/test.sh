@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Quick start, command 2: set up, build, and run in turn
-#   1. the unit, integration and bad-input tests through ctest (Release build);
+#   1. the unit, integration and bad-input tests through ctest (Release build), then
+#      scripts/check_install.sh (install to a temporary prefix, build examples/custom_policies
+#      against it with find_package, run it);
 #   2. hardening: scripts/sanitize.sh (the clang `asan` preset: unit tests, integration
 #      tests, bad-input corpus and short episodes under ASan + UBSan), then every libFuzzer
 #      target for SPOTKICK_FUZZ_SECONDS (default 30) from its seed corpus (scripts/fuzz.sh all);
@@ -18,6 +20,8 @@ logs=build/test-logs
 rm -rf "$logs"
 mkdir -p "$logs"
 ctest --preset release -j "$jobs" -LE stats --no-tests=error "$@" 2>&1 | tee "$logs/ctest.log"
+# The installed library and the out-of-tree example built against it.
+[ $# -gt 0 ] || ./scripts/check_install.sh
 if [ "${SPOTKICK_QUICK:-0}" != 1 ]; then
   SPOTKICK_LOG_DIR="$logs" ./scripts/sanitize.sh
   # A fixed seed and an empty corpus each time, so a run does not depend on earlier runs

@@ -21,7 +21,8 @@ add_library(spotkick_sim
   world.cpp
 )
 add_library(spotkick::sim ALIAS spotkick_sim)
-target_compile_definitions(spotkick_sim PRIVATE SPOTKICK_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(spotkick_sim PRIVATE SPOTKICK_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+                           SPOTKICK_INSTALLED_ASSET_DIR="${CMAKE_INSTALL_PREFIX}/share/spotkick/assets")
 target_link_libraries(spotkick_sim
   PUBLIC spotkick::behavior spotkick::vision spotkick::robot spotkick::common Eigen3::Eigen
          opencv_core nlohmann_json::nlohmann_json

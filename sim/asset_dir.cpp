@@ -19,11 +19,13 @@ std::string find_asset_dir() {
     return fs::path(env).lexically_normal().string();
   }
   if (has_assets(SPOTKICK_ASSET_DIR)) return SPOTKICK_ASSET_DIR;
+  if (has_assets(SPOTKICK_INSTALLED_ASSET_DIR)) return SPOTKICK_INSTALLED_ASSET_DIR;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   const fs::path installed = exe.parent_path() / "../share/spotkick/assets";
   if (!ec && has_assets(installed)) return installed.lexically_normal().string();
   throw InputError("cannot find the spotkick assets: set SPOTKICK_ASSETS (looked in " +
-                   std::string(SPOTKICK_ASSET_DIR) + " and " + installed.string() + ")");
+                   std::string(SPOTKICK_ASSET_DIR) + ", " + SPOTKICK_INSTALLED_ASSET_DIR + " and " +
+                   installed.string() + ")");
 }
 
 }  // namespace

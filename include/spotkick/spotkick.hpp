@@ -1,0 +1,39 @@
+// spotkick as a library: one include for a program that loads scenarios, steps episodes and
+// plugs in its own kicker policies and percept sources.
+//
+//   #include <spotkick/spotkick.hpp>
+//   auto model = spotkick::EpisodeModel::load("my_scenario.yaml");
+//   spotkick::Episode ep(model, 7);          // creates its renderer when perception needs one
+//   while (!ep.done()) ep.step();
+//   spotkick::EpisodeResult r = ep.result(); // same as `spotkick run my_scenario.yaml --seed 7 --json`
+//   std::string o = spotkick::to_string(r.outcome);
+//
+// Find it with CMake: find_package(spotkick REQUIRED) and link spotkick::spotkick.
+#pragma once
+
+#include "sim/asset_dir.hpp"
+#include "sim/batch.hpp"
+#include "sim/episode.hpp"
+#include "sim/kicker_policy.hpp"
+#include "sim/percept_source.hpp"
+#include "sim/result_json.hpp"
+#include "sim/stats.hpp"
+
+namespace spotkick {
+
+using sim::Episode;
+using sim::EpisodeModel;
+using sim::EpisodeOptions;
+using sim::EpisodeResult;
+using sim::KickerPolicy;
+using sim::Outcome;
+using sim::PerceptSource;
+using sim::find_kicker_policy;
+using sim::find_percept_source;
+using sim::register_kicker_policy;
+using sim::register_percept_source;
+using sim::result_to_json;
+using sim::run_batch;
+using sim::to_string;
+
+}  // namespace spotkick

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The library as a consumer sees it: installs the Release build to a temporary prefix, builds
+# examples/custom_policies against it with find_package(spotkick), runs its 20 episodes with
+# the assets of the install, and checks that every one ended with an outcome.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+prefix=build/install-check/prefix
+work=build/install-check
+rm -rf "$work"
+mkdir -p "$work"
+cmake --install build/release --prefix "$prefix" >"$work/install.log"
+cmake -S examples/custom_policies -B "$work/example" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_PREFIX_PATH="$PWD/$prefix" >"$work/configure.log"
+cmake --build "$work/example" >"$work/build.log"
+out=$(cd "$work" && SPOTKICK_ASSETS="$PWD/prefix/share/spotkick/assets" ./example/custom_policies 20)
+echo "$out" | tail -1
+n=$(grep -cE '^episode .*: (goal|save|miss|out|timeout) ' <<<"$out" || true)
+[ "$n" = 20 ] || { echo "check_install: $n of 20 example episodes ended with an outcome" >&2; echo "$out" >&2; exit 1; }
+echo "check_install: installed tree, find_package(spotkick) and the example work"
