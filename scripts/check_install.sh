@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The library as a consumer sees it: installs the Release build to a temporary prefix, builds
-# examples/custom_policies against it with find_package(spotkick), runs its 20 episodes with
-# the assets of the install, and checks that every one ended with an outcome.
+# examples/custom_policies against it with find_package(spotkick), runs its 20 episodes (its
+# own kicker and keeper policies) with the assets of the install, and checks that every one
+# ended with an outcome and that its batch wrote 20 lines.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 prefix=build/install-check/prefix
@@ -16,4 +17,7 @@ out=$(cd "$work" && SPOTKICK_ASSETS="$PWD/prefix/share/spotkick/assets" ./exampl
 echo "$out" | tail -1
 n=$(grep -cE '^episode .*: (goal|save|miss|out|timeout) ' <<<"$out" || true)
 [ "$n" = 20 ] || { echo "check_install: $n of 20 example episodes ended with an outcome" >&2; echo "$out" >&2; exit 1; }
+# The batch run by the example's own runner: its lines name the example's keeper policy.
+lines=$(wc -l <"$work/custom_policies_batch/episodes.jsonl")
+[ "$lines" = 20 ] || { echo "check_install: the example's batch wrote $lines lines, not 20" >&2; exit 1; }
 echo "check_install: installed tree, find_package(spotkick) and the example work"

@@ -5,6 +5,7 @@ add_library(spotkick_sim
   batch.cpp
   episode.cpp
   keeper_agent.cpp
+  keeper_policy.cpp
   kicker_policy.cpp
   oracle_percepts.cpp
   penalty_layout.cpp

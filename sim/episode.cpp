@@ -281,7 +281,7 @@ bool Episode::physics_step(double t) {
 
   t0 = Clock::now();
   const BallState before = world_->ball();
-  keeper_->step(t, dt_, before.position, before.velocity);
+  keeper_->step(t, dt_, before.position, before.velocity, gait_->world_from_root().translation().head<2>());
   world_->set_keeper_links(keeper_->links());
   result_.profile.keeper_s += seconds_since(t0);
 

@@ -35,8 +35,10 @@ robot::GaitParams keeper_gait_params(const robot::GaitParams& kicker) {
 
 KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
                          const robot::MotionLibrary& motions, Rng rng)
-    : def_(s.keeper), model_(model), goal_x_(s.goal_line_x()), spot_(s.ball.spot), rng_(rng) {
+    : def_(s.keeper), model_(model), goal_x_(s.goal_line_x()), spot_(s.ball.spot) {
   if (!present()) return;
+  // The factory exists: the scenario loader checked the name.
+  policy_ = find_keeper_policy(def_.policy)(def_, rng);
   const robot::GaitParams gait = keeper_gait_params(s.kicker.gait);
   {
     // The standing figure's size, in its own ground frame (x forward, y left).
@@ -57,79 +59,42 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
   left_foot_ = model.link_index("l_foot");
   right_foot_ = model.link_index("r_foot");
   half_goal_ = std::max(0.0, 0.5 * s.goal.width_m - half_width_);
-  double y = def_.y_m;
-  if (def_.script == KeeperScript::sway) y += def_.amplitude_m * std::sin(def_.phase_rad);
-  walk_target_ = y;
+  const double y = policy_->start_y_m();
   speed_limit_ = gait.max_vy_mps;
-  if (def_.script == KeeperScript::random_walk) speed_limit_ = std::min(speed_limit_, def_.speed_mps);
-  if (def_.script == KeeperScript::track_ball)
-    speed_limit_ = std::min(speed_limit_, def_.max_speed_mps);
-  dive_delay_s_ = def_.reaction_delay_s;
-  if (def_.script == KeeperScript::dive && def_.reaction_jitter_s > 0)
-    dive_delay_s_ = std::max(0.0, def_.reaction_delay_s + def_.reaction_jitter_s * rng_.normal());
   gait_.emplace(model, gait, robot::Pose2{line_x_, y, M_PI}, Rng(0), &motions);
   update_links();
 }
 
-double KeeperAgent::script_target(double now, const Eigen::Vector3d& seen) {
-  switch (def_.script) {
-    case KeeperScript::sway:
-      return def_.y_m +
-             def_.amplitude_m * std::sin(2.0 * M_PI * now / def_.period_s + def_.phase_rad);
-    case KeeperScript::random_walk:
-      if (now >= next_pick_s_) {
-        walk_target_ = def_.y_m + rng_.uniform(-def_.amplitude_m, def_.amplitude_m);
-        next_pick_s_ = now + def_.period_s;
-      }
-      return walk_target_;
-    case KeeperScript::track_ball:
-      return std::clamp(seen.y() + def_.noise_m * rng_.normal(), -half_goal_, half_goal_);
-    case KeeperScript::none:
-    case KeeperScript::static_pose:
-    case KeeperScript::dive:
-      break;
-  }
-  return def_.y_m;
-}
-
 void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
-                       const Eigen::Vector3d& ball_v) {
+                       const Eigen::Vector3d& ball_v, const Eigen::Vector2d& kicker_xy) {
   if (!present()) return;
-  const double now = t + dt;
-  if (!in_play_since_ && (ball_p.head<2>() - spot_).norm() > 0.05) in_play_since_ = now;
-  seen_.push_back({now, Eigen::Vector3d(ball_p.x(), ball_p.y(), 0.0)});
-  // The newest observation at least reaction_delay_s old is what the keeper "sees".
-  while (seen_.size() > 1 && seen_[1].first <= now - def_.reaction_delay_s) seen_.pop_front();
-
   const robot::HeadRequest head;
   robot::MotionRequest request;
-  if (def_.script == KeeperScript::dive && !dive_target_ && in_play_since_ &&
-      now - *in_play_since_ >= dive_delay_s_) {
-    // Straight-line prediction from the ball's velocity when the keeper reacts.
-    const double vx = ball_v.x();
-    const double y_cross =
-        vx > 0.1 ? ball_p.y() + ball_v.y() / vx * (goal_x_ - ball_p.x()) : ball_p.y();
-    dive_target_ = std::clamp(y_cross, -half_goal_, half_goal_);
-    dive_y_ = gait_->pose().y;
-    dive_toward_plus_y_ = *dive_target_ >= dive_y_;
-    // Facing -x, the keeper's own right is the field's +y.
-    request.kind = robot::MotionRequest::Kind::dive;
-    request.dive.side = dive_toward_plus_y_ ? robot::Foot::right : robot::Foot::left;
-    gait_->step(dt, request, head);
-    // The file's last key stands the robot up again; a fallen keeper stays in the held pose.
-    const robot::Motion& dive = *gait_->motion();
-    dive_hold_end_s_ = dive.duration_s() - dive.keys.back().duration_s;
-  } else if (dive_target_) {
-    if (gait_->motion_time() + dt <= dive_hold_end_s_)
+  if (!dive_target_) {
+    KeeperObservation obs;
+    obs.time_s = t + dt;
+    obs.ball_position = ball_p;
+    obs.ball_velocity = ball_v;
+    obs.kicker_xy = kicker_xy;
+    obs.keeper_y_m = gait_->pose().y;
+    obs.reach_y_m = half_goal_;
+    obs.goal_line_x_m = goal_x_;
+    obs.spot = spot_;
+    const KeeperCommand cmd = policy_->decide(obs);
+    if (cmd.dive_to_y_m) {
+      start_dive(dt, std::clamp(*cmd.dive_to_y_m, -half_goal_, half_goal_));
+    } else {
+      const double error = cmd.target_y_m - gait_->pose().y;
+      const double limit = std::min(speed_limit_, cmd.max_speed_mps);
+      request.kind = robot::MotionRequest::Kind::walk;
+      // The keeper's own left is the field's -y.
+      request.walk.vy_mps = -std::clamp(error / kResponseS, -limit, limit);
       gait_->step(dt, request, head);
-    else if (dive_y_ == *dive_target_ && std::abs(tilt_) == kDiveTiltRad)
-      return;  // at rest on the ground: nothing moves any more
-  } else {
-    const double error = script_target(now, seen_.front().second) - gait_->pose().y;
-    request.kind = robot::MotionRequest::Kind::walk;
-    // The keeper's own left is the field's -y.
-    request.walk.vy_mps = -std::clamp(error / kResponseS, -speed_limit_, speed_limit_);
+    }
+  } else if (gait_->motion_time() + dt <= dive_hold_end_s_) {
     gait_->step(dt, request, head);
+  } else if (dive_y_ == *dive_target_ && std::abs(tilt_) == kDiveTiltRad) {
+    return;  // at rest on the ground: nothing moves any more
   }
   if (dive_target_) {
     dive_y_ = approach(dive_y_, *dive_target_, def_.dive_speed_mps * dt);
@@ -144,6 +109,20 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
     if (unchanged) return;
   }
   update_links();
+}
+
+void KeeperAgent::start_dive(double dt, double target_y) {
+  dive_target_ = target_y;
+  dive_y_ = gait_->pose().y;
+  dive_toward_plus_y_ = *dive_target_ >= dive_y_;
+  // Facing -x, the keeper's own right is the field's +y.
+  robot::MotionRequest request;
+  request.kind = robot::MotionRequest::Kind::dive;
+  request.dive.side = dive_toward_plus_y_ ? robot::Foot::right : robot::Foot::left;
+  gait_->step(dt, request, robot::HeadRequest{});
+  // The file's last key stands the robot up again; a fallen keeper stays in the held pose.
+  const robot::Motion& dive = *gait_->motion();
+  dive_hold_end_s_ = dive.duration_s() - dive.keys.back().duration_s;
 }
 
 void KeeperAgent::update_links() {

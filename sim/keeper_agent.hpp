@@ -20,7 +20,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <deque>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -28,6 +28,7 @@
 #include "robot/gait_player.hpp"
 #include "robot/motion_library.hpp"
 #include "robot/robot_model.hpp"
+#include "sim/keeper_policy.hpp"
 #include "sim/scenario.hpp"
 
 namespace spotkick::sim {
@@ -41,12 +42,14 @@ class KeeperAgent {
   KeeperAgent(const Scenario& scenario, const robot::RobotModel& model,
               const robot::MotionLibrary& motions, Rng rng);
 
-  /// Advances to time T_S + DT given the ball's true state (the agent applies its own delay
-  /// and noise).
+  /// Advances to time T_S + DT given the ball's true state and the kicker's ground position
+  /// (its policy applies its own delay and noise).
   void step(double t_s, double dt, const Eigen::Vector3d& ball_position,
-            const Eigen::Vector3d& ball_velocity);
+            const Eigen::Vector3d& ball_velocity,
+            const Eigen::Vector2d& kicker_xy = Eigen::Vector2d::Zero());
 
   bool present() const { return def_.script != KeeperScript::none; }
+  const KeeperPolicy* policy() const { return policy_.get(); }
   const KeeperDef& def() const { return def_; }
   /// Ground pose of the figure: between its feet, facing the field (-x), tipped during a dive.
   const Eigen::Isometry3d& pose() const { return pose_; }
@@ -63,7 +66,7 @@ class KeeperAgent {
   }
 
  private:
-  double script_target(double now, const Eigen::Vector3d& seen_ball);
+  void start_dive(double dt, double target_y);
   void update_links();
 
   KeeperDef def_;
@@ -72,14 +75,9 @@ class KeeperAgent {
   double line_x_ = 0, goal_x_ = 0, half_goal_ = 0, half_width_ = 0, height_ = 0;
   double ankle_height_ = 0;  // ankle axis above the sole
   Eigen::Vector2d spot_;
-  Rng rng_;
+  std::unique_ptr<KeeperPolicy> policy_;
   std::optional<robot::GaitPlayer> gait_;
-  double dive_delay_s_ = 0.0;  // this episode's reaction delay of the dive
-  double speed_limit_ = 0.0;   // the script's lateral speed limit, m/s
-  double walk_target_ = 0.0;   // random_walk
-  double next_pick_s_ = 0.0;   // random_walk
-  std::deque<std::pair<double, Eigen::Vector3d>> seen_;  // (time, ball position): track_ball's delay
-  std::optional<double> in_play_since_;
+  double speed_limit_ = 0.0;   // the gait's lateral speed limit, m/s
   std::optional<double> dive_target_;  // world y the dive aims at
   bool dive_toward_plus_y_ = false;
   double dive_hold_end_s_ = 0.0;  // the dive file's time when its held pose ends

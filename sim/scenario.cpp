@@ -1,10 +1,12 @@
 #include "sim/scenario.hpp"
 
 #include <cmath>
+#include <map>
 
 #include "common/error.hpp"
 #include "common/yaml_reader.hpp"
 #include "sim/asset_dir.hpp"
+#include "sim/keeper_policy.hpp"
 #include "sim/kicker_policy.hpp"
 #include "sim/percept_source.hpp"
 
@@ -75,16 +77,30 @@ void read_ball(YamlMap& m, BallDef& b, bool& spot_given) {
 }
 
 void read_keeper(YamlMap& m, KeeperDef& k) {
-  if (std::optional<YamlValue> v = m.maybe("script")) {
-    const std::string s = v->as_string();
-    if (s == "none") k.script = KeeperScript::none;
-    else if (s == "static") k.script = KeeperScript::static_pose;
-    else if (s == "sway") k.script = KeeperScript::sway;
-    else if (s == "random_walk") k.script = KeeperScript::random_walk;
-    else if (s == "track_ball") k.script = KeeperScript::track_ball;
-    else if (s == "dive") k.script = KeeperScript::dive;
-    else v->fail("unknown keeper script '" + s +
-                 "' (none, static, sway, random_walk, track_ball, dive)");
+  // `policy:` names any registered keeper policy; `script:` is its older name.
+  std::optional<YamlValue> v = m.maybe("policy");
+  const char* word = "policy";
+  if (std::optional<YamlValue> script = m.maybe("script")) {
+    if (v) script->fail("give keeper.policy or keeper.script, not both");
+    v = script;
+    word = "script";
+  }
+  if (v) {
+    static const std::map<std::string, KeeperScript> shipped = {
+        {"none", KeeperScript::none},           {"static", KeeperScript::static_pose},
+        {"sway", KeeperScript::sway},           {"random_walk", KeeperScript::random_walk},
+        {"track_ball", KeeperScript::track_ball}, {"dive", KeeperScript::dive}};
+    k.policy = v->as_string();
+    const auto it = shipped.find(k.policy);
+    if (it != shipped.end()) {
+      k.script = it->second;
+    } else if (find_keeper_policy(k.policy)) {
+      k.script = KeeperScript::custom;
+    } else {
+      std::string known = "none";
+      for (const std::string& n : keeper_policy_names()) known += ", " + n;
+      v->fail(std::string("unknown keeper ") + word + " '" + k.policy + "' (" + known + ")");
+    }
   }
   k.y_m = m.get_double("y_m", k.y_m);
   k.amplitude_m = m.get_double("amplitude_m", k.amplitude_m, 0.0, 10.0);

@@ -47,10 +47,12 @@ struct KickerDef {
   std::string policy = "automaton";  ///< a registered KickerPolicy (sim/kicker_policy.hpp)
 };
 
-enum class KeeperScript { none, static_pose, sway, random_walk, track_ball, dive };
+/// The shipped keeper policies, and `custom` for one registered by a program.
+enum class KeeperScript { none, static_pose, sway, random_walk, track_ball, dive, custom };
 
 struct KeeperDef {
   KeeperScript script = KeeperScript::static_pose;
+  std::string policy = "static";  ///< a registered KeeperPolicy (sim/keeper_policy.hpp) or "none"
   double y_m = 0.0;            ///< static position / sway centre on the goal line
   double amplitude_m = 0.6;    ///< sway
   double period_s = 4.0;       ///< sway

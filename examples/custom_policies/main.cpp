@@ -1,9 +1,13 @@
-// A kicker policy written outside spotkick, registered by name and chosen by a scenario key
-// (`kicker: {policy: far_post}`): walk to a point behind the ball on the line to the far post
-// (the post on the other side of the goal from where the kicker stands), face the post, kick.
-// Runs EPISODES episodes of the shipped keeper_sway scenario with it and prints the outcomes.
+// Policies written outside spotkick, registered by name and chosen by scenario keys:
+//  - kicker `far_post`: walk to a point behind the ball on the line to the far post (the post
+//    on the other side of the goal from where the kicker stands), face the post, kick;
+//  - keeper `mirror`: stand on the goal line at the kicker's y mirrored (-y).
+// Runs EPISODES episodes through the library's Episode and prints each outcome, then the same
+// scenario as a batch (spotkick's own batch runner: episodes.jsonl with provenance, resumable)
+// into custom_policies_batch/.
 #include <spotkick/spotkick.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -64,6 +68,14 @@ class FarPostStriker : public spotkick::KickerPolicy {
   bool seen_ = false;
 };
 
+class MirrorKeeper : public spotkick::KeeperPolicy {
+ public:
+  double start_y_m() const override { return 0.0; }
+  spotkick::KeeperCommand decide(const spotkick::KeeperObservation& o) override {
+    return {std::clamp(-o.kicker_xy.y(), -o.reach_y_m, o.reach_y_m)};
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -71,10 +83,13 @@ int main(int argc, char** argv) {
   spotkick::register_kicker_policy("far_post", [](const spotkick::EpisodeModel&, std::uint64_t) {
     return std::make_unique<FarPostStriker>();
   });
-  // A scenario of our own: the shipped field and swaying keeper, with our kicker, and the
-  // oracle percepts so that it runs without rendering.
+  spotkick::register_keeper_policy("mirror", [](const spotkick::sim::KeeperDef&, spotkick::Rng) {
+    return std::make_unique<MirrorKeeper>();
+  });
+  // A scenario of our own: the shipped field with both our policies, and the oracle percepts
+  // so that it runs without rendering.
   const std::string scenario = "custom_policies_scenario.yaml";
-  std::ofstream(scenario) << "name: custom_far_post\nkicker: {policy: far_post}\nkeeper: {script: sway}\n"
+  std::ofstream(scenario) << "name: custom_far_post\nkicker: {policy: far_post}\nkeeper: {policy: mirror}\n"
                              "perception: {source: oracle}\ntime_limit_s: 40\n";
   try {
     const spotkick::EpisodeModel model = spotkick::EpisodeModel::load(scenario);
@@ -90,6 +105,14 @@ int main(int argc, char** argv) {
     std::printf("outcomes:");
     for (const auto& [name, n] : counts) std::printf(" %s %d", name.c_str(), n);
     std::printf("\n");
+    spotkick::sim::BatchOptions batch;
+    batch.scenario_files = {scenario};
+    batch.episodes = episodes;
+    batch.jobs = 2;
+    batch.out_dir = "custom_policies_batch";
+    const spotkick::sim::BatchReport report = spotkick::run_batch(batch);
+    std::printf("batch: %lld episodes run, %lld already there, into %s/episodes.jsonl\n", report.ran,
+                report.skipped, batch.out_dir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "custom_policies: %s\n", e.what());
     return 2;

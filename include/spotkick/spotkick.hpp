@@ -1,5 +1,5 @@
 // spotkick as a library: one include for a program that loads scenarios, steps episodes and
-// plugs in its own kicker policies and percept sources.
+// plugs in its own kicker and keeper policies and percept sources.
 //
 //   #include <spotkick/spotkick.hpp>
 //   auto model = spotkick::EpisodeModel::load("my_scenario.yaml");
@@ -14,6 +14,7 @@
 #include "sim/asset_dir.hpp"
 #include "sim/batch.hpp"
 #include "sim/episode.hpp"
+#include "sim/keeper_policy.hpp"
 #include "sim/kicker_policy.hpp"
 #include "sim/percept_source.hpp"
 #include "sim/result_json.hpp"
@@ -21,15 +22,20 @@
 
 namespace spotkick {
 
+using sim::BatchOptions;
 using sim::Episode;
 using sim::EpisodeModel;
 using sim::EpisodeOptions;
 using sim::EpisodeResult;
+using sim::KeeperCommand;
+using sim::KeeperObservation;
+using sim::KeeperPolicy;
 using sim::KickerPolicy;
 using sim::Outcome;
 using sim::PerceptSource;
 using sim::find_kicker_policy;
 using sim::find_percept_source;
+using sim::register_keeper_policy;
 using sim::register_kicker_policy;
 using sim::register_percept_source;
 using sim::result_to_json;

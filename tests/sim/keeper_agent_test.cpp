@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/error.hpp"
 #include "robot/figure_bounds.hpp"
 
 namespace spotkick::sim {
@@ -203,6 +204,55 @@ TEST(KeeperAgent, DiveReactionDelayIsDrawnPerEpisodeWithItsJitter) {
   EXPECT_NEAR(mean, 0.4, 0.012);  // standard error 0.05 / sqrt(200) = 0.0035, plus 2 ms steps
   EXPECT_NEAR(sd, 0.05, 0.012);
   EXPECT_EQ(dive_start(s, 7), dive_start(s, 7));
+}
+
+// A keeper policy registered by name mirrors the kicker's y (and tells what it was given).
+class MirrorKicker : public KeeperPolicy {
+ public:
+  double start_y_m() const override { return 0.0; }
+  KeeperCommand decide(const KeeperObservation& o) override {
+    last = o;
+    return {-o.kicker_xy.y()};
+  }
+  static inline KeeperObservation last;
+};
+
+TEST(KeeperPolicy, ARegisteredPolicyDrivesTheKeeperAndSeesWhatItIsGiven) {
+  register_keeper_policy("test_mirror", [](const KeeperDef&, Rng) { return std::make_unique<MirrorKicker>(); });
+  const Scenario s = with_keeper("{policy: test_mirror}");
+  EXPECT_EQ(s.keeper.script, KeeperScript::custom);
+  KeeperAgent k = make(s);
+  ASSERT_TRUE(k.present());
+  const Eigen::Vector3d ball(s.ball.spot.x(), s.ball.spot.y(), s.ball.radius_m);
+  for (int i = 0; i < 1500; ++i) k.step(i * 0.002, 0.002, ball, Eigen::Vector3d::Zero(), {2.0, 0.3});
+  // 3 s at up to 0.30 m/s: it has side-stepped to the mirrored y = -0.3.
+  EXPECT_NEAR(k.pose().translation().y(), -0.3, 0.01);
+  EXPECT_NEAR(MirrorKicker::last.time_s, 1500 * 0.002, 1e-9);
+  EXPECT_EQ(MirrorKicker::last.kicker_xy, Eigen::Vector2d(2.0, 0.3));
+  EXPECT_NEAR(MirrorKicker::last.goal_line_x_m, s.goal_line_x(), 1e-12);
+  EXPECT_GT(MirrorKicker::last.reach_y_m, 0.5);
+  // The older key and the new one name the same shipped policies; both together are refused.
+  EXPECT_EQ(with_keeper("{policy: sway}").keeper.script, KeeperScript::sway);
+  EXPECT_THROW(with_keeper("{policy: sway, script: sway}"), InputError);
+  EXPECT_THROW(with_keeper("{policy: juggle}"), InputError);
+}
+
+TEST(KeeperPolicy, ACustomDiveIsClampedToTheGoal) {
+  struct DiveFar : KeeperPolicy {
+    double start_y_m() const override { return 0.0; }
+    KeeperCommand decide(const KeeperObservation&) override {
+      KeeperCommand c;
+      c.dive_to_y_m = 5.0;  // far outside the goal
+      return c;
+    }
+  };
+  register_keeper_policy("test_dive_far", [](const KeeperDef&, Rng) { return std::make_unique<DiveFar>(); });
+  KeeperAgent k = make(with_keeper("{policy: test_dive_far}"));
+  const Eigen::Vector3d ball(3.0, 0.0, 0.07);
+  for (int i = 0; i < 1000; ++i) k.step(i * 0.002, 0.002, ball, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(k.diving());
+  EXPECT_LE(k.pose().translation().y(), 1.3 + 1e-9);  // within the 2.6 m goal
+  EXPECT_GT(k.pose().translation().y(), 0.5);
 }
 
 }  // namespace
