@@ -82,6 +82,28 @@ TEST(HostileAssets, DefaultsResolveFromAnyDirectoryAndABadOverrideIsNamed) {
                  "SPOTKICK_ASSETS='/nonexistent': not an asset folder");
 }
 
+TEST(NewUser, HelpShowsEveryDefaultAndRecordNamesWhatItWrites) {
+  const CliResult batch = run_cli("batch --help");
+  EXPECT_EQ(batch.status, 0);
+  for (const char* d : {"--episodes INT=100", "--jobs INT=1", "--seed TEXT=1", "--out TEXT=results", "--behavior"})
+    EXPECT_NE(batch.out.find(d), std::string::npos) << d << "\n" << batch.out;
+  const CliResult run = run_cli("run --help");
+  for (const char* d : {"camera.mp4", "overview.mp4", "trace.jsonl", "camera_kick.png", "overview_kick.png"})
+    EXPECT_NE(run.out.find(d), std::string::npos) << d;
+}
+
+TEST(NewUser, RecordedVideosAreH264WhereTheEncoderExists) {
+  const std::string dir = out_dir("record");
+  const CliResult r = run_cli("run " + quick_scenario() + " --record " + dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string video = slurp(dir + "/camera.mp4");
+  // An H.264 track carries an avcC box; without the encoder the fallback is said on stderr.
+  const bool h264 = video.find("avcC") != std::string::npos;
+  EXPECT_TRUE(h264 || r.err.find("no H.264 encoder") != std::string::npos) << r.err;
+  EXPECT_GT(slurp(dir + "/overview.mp4").size(), 1000u);
+  EXPECT_FALSE(slurp(dir + "/trace.jsonl").empty());
+}
+
 TEST(HostileStats, AbsentScenariosAreNotCheckedAndShownOnce) {
   const std::string d = out_dir("absent");
   ASSERT_EQ(run_cli("batch " + quick_scenario() + " --episodes 1 --out " + d).status, 0);
