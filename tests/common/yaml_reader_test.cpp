@@ -88,6 +88,17 @@ TEST(YamlReader, DevicesFifosHugeFilesAndSecondDocumentsAreErrors) {
   EXPECT_EQ(error_of([] { YamlDocument::parse("---\na: 1\n", "one.yaml").root_map(); }), "");
 }
 
+TEST(YamlReader, ARepeatedKeyIsAnErrorAtItsSecondLine) {
+  // yaml-cpp keeps both entries and node[key] finds the first: `a: 1` then `a: 2` would read 1.
+  EXPECT_EQ(error_of([] { YamlDocument::parse("a: 1\nb: 2\na: 3\n", "d.yaml").root_map(); }),
+            "d.yaml:3: key 'a': duplicate key (also given above)");
+  EXPECT_EQ(error_of([] {
+              YamlMap m = YamlDocument::parse("s:\n  x: 1\n  x: 2\n", "n.yaml").root_map();
+              m.at("s").as_map();
+            }),
+            "n.yaml:3: key 's.x': duplicate key (also given above)");
+}
+
 TEST(YamlReader, MissingRequiredKeyNamesIt) {
   YamlDocument doc = YamlDocument::parse("a: 1\n", "r.yaml");
   YamlMap m = doc.root_map();
