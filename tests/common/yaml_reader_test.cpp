@@ -57,6 +57,12 @@ TEST(YamlReader, WrongTypeRangeAndNonFiniteAreErrors) {
             "v.yaml:2: key 'b': value '-1' must not be negative");
   EXPECT_NE(error_of([&] { m.get_double("c", 0); }).find("key 'c'"), std::string::npos);
   EXPECT_NE(error_of([&] { m.get_double("d", 0); }).find("out of range"), std::string::npos);
+  // strtod's own spellings of NaN and infinity parse as numbers: still refused.
+  YamlDocument words = YamlDocument::parse("n: nan\ni: inf\nj: -Infinity\n", "w.yaml");
+  YamlMap w = words.root_map();
+  EXPECT_EQ(error_of([&] { w.get_double("n", 0); }), "w.yaml:1: key 'n': number out of range: 'nan'");
+  EXPECT_EQ(error_of([&] { w.get_double("i", 0); }), "w.yaml:2: key 'i': number out of range: 'inf'");
+  EXPECT_EQ(error_of([&] { w.get_double("j", 0); }), "w.yaml:3: key 'j': number out of range: '-Infinity'");
 }
 
 TEST(YamlReader, MissingFileEmptyFileAndDirectoryAreErrors) {
