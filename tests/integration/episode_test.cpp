@@ -1,8 +1,9 @@
 // End-to-end episodes through the CLI: the run --json contract and determinism.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
+#include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "tests/integration/cli_runner.hpp"
@@ -10,31 +11,42 @@
 namespace spotkick::testing {
 namespace {
 
-TEST(Episode, RunJsonHasTheContractKeysAndAConsistentOutcome) {
-  const CliResult r = run_cli("run " + asset("scenarios/default.yaml") + " --seed 1 --json");
+// The default scenario (assets/scenarios/default.yaml: keeper swaying 0.5 m over 5 s) with
+// seed 1 is deterministic (fixed physics steps, seeded noise, -ffp-contract=off), so its
+// result is pinned: a goal, and the values it had when recorded (2026-12-15, llvmpipe). A
+// change here means the episode changed; update the numbers only for an intended change.
+TEST(Episode, RunJsonHasTheContractKeysAndTheRecordedOutcome) {
+  const std::string cmd = "run " + asset("scenarios/default.yaml") + " --seed 1 --json";
+  const CliResult r = run_cli(cmd);
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  for (const char* key : {"scenario", "seed", "outcome", "sim_time_s", "time_to_shot_s",
-                          "crossing", "shot_speed_mps", "trace_len"})
+  for (const char* key :
+       {"scenario", "seed", "outcome", "sim_time_s", "time_to_shot_s", "crossing", "shot_speed_mps",
+        "trace_len", "keeper_at_shot", "keeper_touched", "final_state"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["scenario"], "default");
   EXPECT_EQ(j["seed"], 1);
-  const std::string outcome = j["outcome"];
-  EXPECT_TRUE((std::set<std::string>{"goal", "save", "miss", "out", "timeout"}.count(outcome)));
-  if (outcome == "goal") {
-    // A goal crossed the line between the posts, under the bar, after a real shot.
-    ASSERT_TRUE(j["crossing"].is_array());
-    EXPECT_LT(std::abs(j["crossing"][0].get<double>()), 1.3);
-    EXPECT_LT(j["crossing"][1].get<double>(), 1.2);
-    EXPECT_GT(j["shot_speed_mps"].get<double>(), 1.0);
-    EXPECT_EQ(j["final_state"], "q5/wait");
-  }
-  if (outcome != "timeout") {
-    ASSERT_TRUE(j["time_to_shot_s"].is_number());
-    EXPECT_LT(j["time_to_shot_s"].get<double>(), j["sim_time_s"].get<double>());
-  }
+  ASSERT_EQ(j["outcome"], "goal") << r.out;
+  EXPECT_EQ(j["final_state"], "q5/wait");  // the automaton's final state after a goal
+  EXPECT_EQ(j["keeper_touched"], false);
+  // A goal: the whole ball inside the posts (goal 2.6 m, ball radius 0.07 m) and, for a
+  // rolling shot, its centre at the ball's radius above the ground.
+  ASSERT_TRUE(j["crossing"].is_array());
+  const double y = j["crossing"][0].get<double>(), z = j["crossing"][1].get<double>();
+  EXPECT_LE(std::abs(y) + 0.07, 1.3);
+  EXPECT_NEAR(z, 0.07, 0.005);
+  EXPECT_NEAR(y, 0.854, 0.02);  // recorded: left of the keeper's swept interval
+  EXPECT_NEAR(j["time_to_shot_s"].get<double>(), 10.84, 0.1);  // recorded
+  EXPECT_NEAR(j["shot_speed_mps"].get<double>(), 3.28, 0.05);  // recorded
+  EXPECT_LT(j["time_to_shot_s"].get<double>(), j["sim_time_s"].get<double>());
+  // The keeper stands on its goal line (x = 4.5) within the sway range at the shot.
+  ASSERT_TRUE(j["keeper_at_shot"].is_array());
+  EXPECT_NEAR(j["keeper_at_shot"][0].get<double>(), 4.5, 0.1);
+  EXPECT_LE(std::abs(j["keeper_at_shot"][1].get<double>()), 0.5 + 1e-9);
   // 30 Hz control ticks over the episode.
   EXPECT_NEAR(j["trace_len"].get<double>(), 30.0 * j["sim_time_s"].get<double>(), 2.0);
+  // And the same bytes a second time.
+  EXPECT_EQ(run_cli(cmd).out, r.out);
 }
 
 TEST(Episode, SameScenarioAndSeedGiveByteIdenticalJson) {

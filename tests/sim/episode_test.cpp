@@ -91,6 +91,26 @@ TEST(Episode, SteppingByHandGivesTheSameResultAsRunEpisode) {
     EXPECT_GT(sec, 0.0);
 }
 
+// What the episode gives its behaviour and its referee, checked against the truth: vision's
+// ball percept in the robot frame, and the keeper's position at the shot.
+TEST(Episode, PerceptsAreInTheRobotFrameAndTheKeeperIsWhereTheRefereeSaysAtTheShot) {
+  const EpisodeModel model =
+      EpisodeModel::load(scenario_file("frames", "keeper: {script: static, y_m: 0.3}\nkicker: {start: [2.2, 0.4, -20]}\n"));
+  Episode ep(model, 2);
+  ep.step();
+  const vision::BallPercept& ball = ep.percepts().percepts.ball;
+  ASSERT_EQ(ball.status, vision::SeenStatus::seen);
+  // The ball in the robot frame from the truth: the robot stands at (2.2, 0.4), yaw -20 deg.
+  const Eigen::Isometry3d world_from_robot = robot::Pose2{2.2, 0.4, -20.0 * M_PI / 180}.to_isometry();
+  const Eigen::Vector3d truth = world_from_robot.inverse() * ep.truth().ball_position;
+  EXPECT_NEAR(ball.position_m.x(), truth.x(), 0.03 * truth.head<2>().norm());
+  EXPECT_NEAR(ball.position_m.y(), truth.y(), 0.03 * truth.head<2>().norm());
+  while (!ep.done()) ep.step();
+  ASSERT_TRUE(ep.result().shot.keeper_at_shot.has_value());
+  EXPECT_NEAR(ep.result().shot.keeper_at_shot->y(), 0.3, 0.02);
+  EXPECT_NEAR(ep.result().shot.keeper_at_shot->x(), model.scenario.goal_line_x(), 0.2);
+}
+
 // An oracle episode needs no EGL at all: run in a fresh process whose Mesa has no driver, it
 // still plays to the end.
 TEST(EpisodeDeathTest, OracleEpisodesNeedNoEglContext) {

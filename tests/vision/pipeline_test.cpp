@@ -2,12 +2,18 @@
 // ground with the renderer's albedos (sim/scene_draw.hpp) and uniform lighting formula
 // (albedo * (0.45 + 0.55 max(0, n.l)), sun toward (-0.4, 0.3, 1)), so the percepts can be
 // checked against the scene that made them. Real rendered frames: rendered_frames_test.cpp.
+// The ray caster and the expected pixels use the test's own pinhole (Pinhole below), not
+// vision/camera_model.*, so a bug in the camera model under test (a mirrored or flipped
+// axis, a wrong focal length or principal point) cannot cancel out between the image and
+// its interpretation.
 #include "vision/pipeline.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <optional>
+#include <vector>
 
 namespace spotkick::vision {
 namespace {
@@ -23,16 +29,50 @@ struct Scene {
   std::optional<Sphere> ball;
 };
 
-// Camera DIST_M above the ground at the robot origin, looking along x, pitched down.
-CameraModel camera(double height_m, double pitch_rad, int width = 320, int height = 240) {
-  CameraModel cam;
-  cam.intrinsics = CameraIntrinsics::from_hfov(width, height, 60.0 * M_PI / 180.0);
-  Eigen::Matrix3d optical_to_parent;
-  optical_to_parent << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  cam.parent_from_camera.linear() =
-      Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix() *
-      optical_to_parent;
-  cam.parent_from_camera.translation() = Eigen::Vector3d(0, 0, height_m);
+// A pinhole written from its definition: OpenCV camera axes (x right, y down, z forward),
+// square pixels, focal length f = (width / 2) / tan(hfov / 2), principal point at the image
+// centre ((width - 1) / 2, (height - 1) / 2: pixel centres on integers).
+struct Pinhole {
+  int width = 320, height = 240;
+  double hfov = 60.0 * M_PI / 180.0;
+  Eigen::Vector3d right, down, forward;  // camera axes in the parent frame
+  Eigen::Vector3d centre;
+
+  double f() const { return 0.5 * width / std::tan(0.5 * hfov); }
+  double cx() const { return 0.5 * (width - 1); }
+  double cy() const { return 0.5 * (height - 1); }
+  // Unit ray through the centre of pixel (u, v), parent frame.
+  Eigen::Vector3d ray(double u, double v) const {
+    return ((u - cx()) / f() * right + (v - cy()) / f() * down + forward).normalized();
+  }
+  // Pixel of a point in front of the camera.
+  Eigen::Vector2d pixel(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d d = p - centre;
+    const double z = d.dot(forward);
+    return {cx() + f() * d.dot(right) / z, cy() + f() * d.dot(down) / z};
+  }
+  // What the pipeline is given: the camera model under test with the same pose.
+  CameraModel model() const {
+    CameraModel cam;
+    cam.intrinsics = CameraIntrinsics::from_hfov(width, height, hfov);
+    cam.parent_from_camera.linear().col(0) = right;
+    cam.parent_from_camera.linear().col(1) = down;
+    cam.parent_from_camera.linear().col(2) = forward;
+    cam.parent_from_camera.translation() = centre;
+    return cam;
+  }
+};
+
+// Camera HEIGHT_M above the ground at the robot origin, turned YAW_RAD to the left of x
+// and pitched PITCH_RAD down.
+Pinhole camera(double height_m, double pitch_rad, double yaw_rad = 0.0) {
+  Pinhole cam;
+  const double cp = std::cos(pitch_rad), sp = std::sin(pitch_rad);
+  const double cyaw = std::cos(yaw_rad), syaw = std::sin(yaw_rad);
+  cam.forward = Eigen::Vector3d(cp * cyaw, cp * syaw, -sp);
+  cam.right = Eigen::Vector3d(syaw, -cyaw, 0.0);  // horizontal, to the camera's right
+  cam.down = cam.forward.cross(cam.right);        // so that right x down = forward
+  cam.centre = Eigen::Vector3d(0, 0, height_m);
   return cam;
 }
 
@@ -59,13 +99,13 @@ std::optional<std::pair<double, Eigen::Vector3d>> hit_box(const Box& b, const Ei
 }
 
 // Renders SCENE through CAM with one sample per pixel centre, 8-bit RGB.
-cv::Mat render(const Scene& scene, const CameraModel& cam, double light_scale = 1.0) {
+cv::Mat render(const Scene& scene, const Pinhole& cam, double light_scale = 1.0) {
   const Eigen::Vector3d to_sun = Eigen::Vector3d(-0.4, 0.3, 1.0).normalized();
-  cv::Mat img(cam.intrinsics.height, cam.intrinsics.width, CV_8UC3);
-  const Eigen::Vector3d o = cam.parent_from_camera.translation();
+  cv::Mat img(cam.height, cam.width, CV_8UC3);
+  const Eigen::Vector3d o = cam.centre;
   for (int v = 0; v < img.rows; ++v)
     for (int u = 0; u < img.cols; ++u) {
-      const Eigen::Vector3d d = cam.ray(Eigen::Vector2d(u, v));
+      const Eigen::Vector3d d = cam.ray(u, v);
       double best = 1e9;
       Eigen::Vector3d albedo = kSky, n = Eigen::Vector3d::Zero();
       bool lit = false;
@@ -99,23 +139,70 @@ Pipeline default_pipeline() {
 
 TEST(Pipeline, BallComesBackWithinAFewPercent) {
   const Pipeline pipeline = default_pipeline();
-  const CameraModel cam = camera(0.5, 30.0 * M_PI / 180.0);
+  const Pinhole cam = camera(0.5, 30.0 * M_PI / 180.0);
   for (const Eigen::Vector2d& truth : {Eigen::Vector2d(1.5, 0.2), Eigen::Vector2d(0.9, -0.25),
                                       Eigen::Vector2d(2.5, 0.4)}) {
     Scene scene;
     scene.ball = Sphere{Eigen::Vector3d(truth.x(), truth.y(), 0.07), 0.07, kBall};
-    const VisionResult out = pipeline.process(render(scene, cam), cam, 1.25);
+    const VisionResult out = pipeline.process(render(scene, cam), cam.model(), 1.25);
     const BallPercept& ball = out.percepts.ball;
     ASSERT_EQ(ball.status, SeenStatus::seen) << truth.transpose();
     EXPECT_LT((ball.position_m - truth).norm(), 0.03 * truth.norm()) << ball.position_m.transpose();
-    const Eigen::Vector2d px = *cam.project(Eigen::Vector3d(truth.x(), truth.y(), 0.07));
+    // A ball left of the axis (y > 0) lies left of the image centre, and the other way.
+    const Eigen::Vector2d px = cam.pixel(Eigen::Vector3d(truth.x(), truth.y(), 0.07));
+    EXPECT_EQ(px.x() < cam.cx(), truth.y() > 0);
     EXPECT_LT((ball.image_center_px - px).norm(), 1.5);
-    const double d = (Eigen::Vector3d(truth.x(), truth.y(), 0.07) - Eigen::Vector3d(0, 0, 0.5)).norm();
-    EXPECT_NEAR(ball.image_radius_px, cam.intrinsics.fx * 0.07 / d, 1.5);
+    const double d = (Eigen::Vector3d(truth.x(), truth.y(), 0.07) - cam.centre).norm();
+    EXPECT_NEAR(ball.image_radius_px, cam.f() * 0.07 / d, 1.5);
     EXPECT_GT(ball.confidence, 0.8);
     EXPECT_TRUE(out.percepts.verify());
     EXPECT_DOUBLE_EQ(out.percepts.time_s, 1.25);
     EXPECT_EQ(out.percepts.keeper.status, SeenStatus::not_seen);
+  }
+}
+
+// The root of a decreasing or increasing F on [LO, HI] by bisection.
+double solve(const std::function<double(double)>& f, double lo, double hi) {
+  const bool rising = f(hi) > f(lo);
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    ((f(mid) > 0) == rising ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// A ball cut in half by the image's left, right or bottom edge: the centroid of what is
+// left is biased by half a radius, so the centre is put one radius in from the opposite,
+// unclipped edge (the file comment of vision/pipeline.cpp). Off axis a sphere's image is
+// an ellipse, up to 0.5 f (tan(t + a) - tan(t - a)) in radius (t: angle off axis, a: the
+// ball's angular radius), hence the pixel tolerances; the position must be within 3%.
+TEST(Pipeline, ABallCutByTheImageEdgeIsCentredFromItsWholeEdge) {
+  const Pipeline pipeline = default_pipeline();
+  const Pinhole cam = camera(0.5, 30.0 * M_PI / 180.0);
+  const auto ball_at = [](double x, double y) { return Eigen::Vector3d(x, y, 0.07); };
+  std::vector<Eigen::Vector3d> centres;
+  for (const double u : {0.0, cam.width - 1.0})  // left edge (y > 0), right edge (y < 0)
+    centres.push_back(ball_at(
+        1.2, solve([&](double y) { return cam.pixel(ball_at(1.2, y)).x() - u; }, -1.5, 1.5)));
+  centres.push_back(
+      ball_at(solve([&](double x) { return cam.pixel(ball_at(x, 0.1)).y() - (cam.height - 1.0); },
+                    0.2, 1.0),
+              0.1));
+  for (const Eigen::Vector3d& c : centres) {
+    Scene scene;
+    scene.ball = Sphere{c, 0.07, kBall};
+    const VisionResult out = pipeline.process(render(scene, cam), cam.model(), 0);
+    const BallPercept& ball = out.percepts.ball;
+    ASSERT_EQ(ball.status, SeenStatus::seen) << c.transpose();
+    const double d = (c - cam.centre).norm();
+    const double t = std::acos((c - cam.centre).dot(cam.forward) / d), a = std::asin(0.07 / d);
+    const double r = cam.f() * std::tan(a);  // image radius on the axis
+    const double r_max = 0.5 * cam.f() * (std::tan(t + a) - std::tan(t - a));
+    EXPECT_GE(ball.image_radius_px, r - 1.0) << c.transpose();
+    EXPECT_LE(ball.image_radius_px, r_max + 1.0) << c.transpose();
+    EXPECT_LT((ball.image_center_px - cam.pixel(c)).norm(), r_max - r + 1.0) << c.transpose();
+    EXPECT_LT((ball.position_m - c.head<2>()).norm(), 0.03 * c.head<2>().norm())
+        << ball.position_m.transpose() << " vs " << c.transpose();
   }
 }
 
@@ -132,8 +219,8 @@ Scene goal_scene(double goal_x, bool with_keeper) {
 
 TEST(Pipeline, GoalPostsAndKeeperInTheRobotFrame) {
   const Pipeline pipeline = default_pipeline();
-  const CameraModel cam = camera(0.45, 5.0 * M_PI / 180.0);
-  const VisionResult out = pipeline.process(render(goal_scene(3.5, true), cam), cam, 0);
+  const Pinhole cam = camera(0.45, 5.0 * M_PI / 180.0);
+  const VisionResult out = pipeline.process(render(goal_scene(3.5, true), cam), cam.model(), 0);
   const GoalPercept& goal = out.percepts.goal;
   ASSERT_EQ(goal.left_post, SeenStatus::seen);
   ASSERT_EQ(goal.right_post, SeenStatus::seen);
@@ -153,7 +240,7 @@ TEST(Pipeline, GoalPostsAndKeeperInTheRobotFrame) {
 
 TEST(Pipeline, AKeeperSeenInPiecesIsOneKeeperAndAFarBlueThingIsNotPartOfIt) {
   const Pipeline pipeline = default_pipeline();
-  const CameraModel cam = camera(0.45, 5.0 * M_PI / 180.0);
+  const Pinhole cam = camera(0.45, 5.0 * M_PI / 180.0);
   // A humanoid from the front at x = 3.1..3.2, centred on y = 0.2: two legs with a gap,
   // a torso on them and two arms hanging clear of the torso (separate regions in the image).
   Scene scene;
@@ -165,7 +252,7 @@ TEST(Pipeline, AKeeperSeenInPiecesIsOneKeeperAndAFarBlueThingIsNotPartOfIt) {
   scene.boxes.push_back({{x0, yc - 0.12, 0.25}, {x1, yc - 0.09, 0.42}, kKeeper});  // right arm
   // A blue thing far to the right (more than a keeper height away in the image).
   scene.boxes.push_back({{x0, -1.1, 0}, {x1, -1.0, 0.1}, kKeeper});
-  const VisionResult out = pipeline.process(render(scene, cam), cam, 0);
+  const VisionResult out = pipeline.process(render(scene, cam), cam.model(), 0);
   int keeper_regions = 0;
   const int keeper_class = pipeline.spec().index_of("keeper");
   for (const Region& r : out.regions) keeper_regions += r.class_index == keeper_class && r.kept;
@@ -180,11 +267,8 @@ TEST(Pipeline, AKeeperSeenInPiecesIsOneKeeperAndAFarBlueThingIsNotPartOfIt) {
 TEST(Pipeline, ALonePostTakesItsSideFromTheCrossbar) {
   const Pipeline pipeline = default_pipeline();
   // Turned 25 degrees left: only the left post (and the bar running right from it) in view.
-  CameraModel cam = camera(0.45, 5.0 * M_PI / 180.0);
-  cam.parent_from_camera.linear() =
-      Eigen::AngleAxisd(25.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-      cam.parent_from_camera.linear();
-  const VisionResult out = pipeline.process(render(goal_scene(3.5, false), cam), cam, 0);
+  const Pinhole cam = camera(0.45, 5.0 * M_PI / 180.0, 25.0 * M_PI / 180.0);
+  const VisionResult out = pipeline.process(render(goal_scene(3.5, false), cam), cam.model(), 0);
   const GoalPercept& goal = out.percepts.goal;
   ASSERT_EQ(goal.left_post, SeenStatus::seen);
   EXPECT_EQ(goal.right_post, SeenStatus::not_seen);
@@ -197,12 +281,12 @@ TEST(Pipeline, MissingClassesAndEmptyImagesSeeNothing) {
   ColorSpec spec = load_color_spec(std::string(SPOTKICK_SOURCE_DIR) + "/assets/colors/default.yaml");
   spec.classes.erase(spec.classes.begin() + 2);  // no keeper class
   const Pipeline pipeline(spec, SceneGeometry{});
-  const CameraModel cam = camera(0.45, 5.0 * M_PI / 180.0);
-  const VisionResult out = pipeline.process(render(goal_scene(3.5, true), cam), cam, 0);
+  const Pinhole cam = camera(0.45, 5.0 * M_PI / 180.0);
+  const VisionResult out = pipeline.process(render(goal_scene(3.5, true), cam), cam.model(), 0);
   EXPECT_EQ(out.percepts.keeper.status, SeenStatus::not_seen);
   EXPECT_EQ(out.percepts.goal.left_post, SeenStatus::seen);
   const cv::Mat black(240, 320, CV_8UC3, cv::Scalar::all(0));
-  const VisionResult none = default_pipeline().process(black, cam, 0);
+  const VisionResult none = default_pipeline().process(black, cam.model(), 0);
   EXPECT_TRUE(none.regions.empty());
   EXPECT_EQ(none.percepts.ball.status, SeenStatus::not_seen);
   EXPECT_TRUE(none.percepts.verify());

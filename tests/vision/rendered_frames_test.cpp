@@ -1,16 +1,19 @@
 // The vision core on frames of the real renderer (tests/vision/testdata, made with
 // `spotkick render`; README.md there): the table against brute force pixel for pixel, the
 // fast path against the exact path region for region, each class against OpenCV's
-// connected components, and the ball percept against the renderer's ground truth.
+// connected components, and the ball, keeper and post percepts against the renderer's
+// ground truth.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <set>
+#include <string>
 #include <tuple>
 
 #include "vision/pipeline.hpp"
@@ -201,22 +204,101 @@ TEST(RenderedFrames, BallPositionWithinThreePercentOfDistance) {
   }
 }
 
-// Keeper (static at y = 0.3 m on the goal line) and posts where the frame shows them whole.
+// True when every point of PTS (field frame) projects at least kMarginPx inside the image.
+// The pinhole is written out here from the frame's ground truth rather than taken from
+// vision/camera_model, which is under test.
+constexpr double kMarginPx = 10.0;
+bool in_view(const Frame& f, std::initializer_list<Eigen::Vector3d> pts) {
+  const CameraIntrinsics& k = f.camera.intrinsics;
+  for (const Eigen::Vector3d& p : pts) {
+    const Eigen::Vector3d q = f.camera.parent_from_camera.inverse() * p;  // camera frame
+    if (q.z() <= 0) return false;
+    const double u = k.cx + k.fx * q.x() / q.z(), v = k.cy + k.fy * q.y() / q.z();
+    if (u < kMarginPx || u > k.width - 1 - kMarginPx || v < kMarginPx ||
+        v > k.height - 1 - kMarginPx)
+      return false;
+  }
+  return true;
+}
+
+double ground_distance(const Frame& f, const Eigen::Vector2d& xy) {
+  return (xy - f.camera.parent_from_camera.translation().head<2>()).norm();
+}
+
+// Keeper (static at y = 0.3 m on the goal line) wherever its feet and shins are in view: the
+// goal_* frames show it from 1.1-1.5 m (testdata/README.md), most of the others show its
+// lower part at the top edge. With the head's start pitch no frame shows the whole figure.
 TEST(RenderedFrames, KeeperIsSeenWhereItIsInView) {
+  int checked = 0;
+  std::string names;
+  for (const Frame& f : frames()) {
+    const nlohmann::json& k = f.truth.at("keeper").at("position");
+    const Eigen::Vector2d keeper(k.at(0).get<double>(), k.at(1).get<double>());
+    if (!in_view(f, {Eigen::Vector3d(keeper.x(), keeper.y(), 0.0),
+                     Eigen::Vector3d(keeper.x(), keeper.y(), 0.1)}))
+      continue;
+    ++checked;
+    names += " " + f.name;
+    const Pipeline pipeline(spec_for(f), SceneGeometry{});
+    const KeeperPercept p = pipeline.process(f.rgb, f.camera, 0).percepts.keeper;
+    ASSERT_EQ(p.status, SeenStatus::seen) << f.name;
+    // The foot point is the bottom of the figure's front (its toes, or the old box figure's
+    // front face, up to 0.1 m ahead of its position): within 0.1 m + 3% of the distance.
+    EXPECT_LT((p.position_m - keeper).norm(), 0.1 + 0.03 * ground_distance(f, keeper))
+        << f.name << ": seen " << p.position_m.transpose() << ", truth " << keeper.transpose();
+    EXPECT_GT(p.half_width_m, 0.05) << f.name;
+    EXPECT_LT(p.half_width_m, 0.25) << f.name;
+  }
+  // 4 penalty-mark frames and 5 goal_* frames; fewer means the check went blind again.
+  EXPECT_GE(checked, 9) << "checked:" << names;
+}
+
+// Each post whose foot and lowest 0.2 m are in view is reported within 5 cm + 3% of the
+// distance of its foot (the bottom of its near face, at the goal line): as the left or
+// right post, or as a post of unknown side when the crossbar is not in view to tell.
+TEST(RenderedFrames, PostsAreSeenWhereTheyAreInView) {
+  int checked = 0;
+  std::string names;
   for (const Frame& f : frames()) {
     const Pipeline pipeline(spec_for(f), SceneGeometry{});
-    const Percepts p = pipeline.process(f.rgb, f.camera, 0).percepts;
-    const nlohmann::json& k = f.truth.at("keeper").at("position");
-    const Eigen::Vector3d keeper(k.at(0).get<double>(), k.at(1).get<double>(), 0.25);
-    const auto px = f.camera.project(keeper);
-    const bool in_view = px && px->x() > 10 && px->x() < f.rgb.cols - 10 && px->y() > 10 &&
-                         px->y() < f.rgb.rows - 10;
-    if (!in_view) continue;
-    ASSERT_EQ(p.keeper.status, SeenStatus::seen) << f.name;
-    // The foot point is the bottom of the front face (depth 0.15 m): within 0.1 m + 3%.
-    const double dist = (keeper.head<2>() - f.camera.parent_from_camera.translation().head<2>()).norm();
-    EXPECT_LT((p.keeper.position_m - keeper.head<2>()).norm(), 0.1 + 0.03 * dist) << f.name;
+    const GoalPercept goal = pipeline.process(f.rgb, f.camera, 0).percepts.goal;
+    EXPECT_TRUE(goal.verify()) << f.name;
+    const double radius = 0.05;                   // post_diameter_m / 2 of the default scenario
+    const auto foot_of = [&](const char* side) {  // the post's axis, moved to its near face
+      const nlohmann::json& a = f.truth.at("goal").at(side);
+      return Eigen::Vector2d(a.at(0).get<double>() - radius, a.at(1).get<double>());
+    };
+    const auto visible = [&](const Eigen::Vector2d& foot) {
+      return in_view(
+          f, {Eigen::Vector3d(foot.x(), foot.y(), 0.0), Eigen::Vector3d(foot.x(), foot.y(), 0.2)});
+    };
+    const Eigen::Vector2d left_foot = foot_of("left_post"), right_foot = foot_of("right_post");
+    const bool left_in = visible(left_foot), right_in = visible(right_foot);
+    for (const bool left : {true, false}) {
+      if (!(left ? left_in : right_in)) continue;
+      const char* side = left ? "left" : "right";
+      ++checked;
+      names += " " + f.name + "/" + side;
+      const Eigen::Vector2d foot = left ? left_foot : right_foot;
+      const SeenStatus same = left ? goal.left_post : goal.right_post;
+      ASSERT_TRUE(same == SeenStatus::seen || goal.unknown_post == SeenStatus::seen)
+          << f.name << " " << side;
+      const Eigen::Vector2d seen = same == SeenStatus::seen
+                                       ? (left ? goal.left_post_m : goal.right_post_m)
+                                       : goal.unknown_post_m;
+      EXPECT_LT((seen - foot).norm(), 0.05 + 0.03 * ground_distance(f, foot))
+          << f.name << " " << side << ": seen " << seen.transpose() << ", truth "
+          << foot.transpose();
+      // With the other post out of view, seeing it would mean a mirrored goal.
+      if (!(left ? right_in : left_in)) {
+        EXPECT_EQ(left ? goal.right_post : goal.left_post, SeenStatus::not_seen)
+            << f.name << " " << side;
+      }
+    }
   }
+  // Two left and two right posts, in four goal_* frames (the penalty-mark frames show the
+  // posts only clipped at the image edges or at the top edge).
+  EXPECT_GE(checked, 4) << "checked:" << names;
 }
 
 }  // namespace

@@ -1,0 +1,1 @@
+keeper: {policy: sway, script: dive}

@@ -1,0 +1,1 @@
+kicker: {policy: telepathy}
