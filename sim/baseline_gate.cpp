@@ -138,8 +138,8 @@ class BaselineReader {
 
   void only(const nlohmann::json& obj, const std::string& where,
             std::initializer_list<const char*> keys) const {
-    for (const auto& [k, v] : obj.items()) {
-      (void)v;
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      const std::string k = it.key();
       if (std::find_if(keys.begin(), keys.end(), [&](const char* n) { return k == n; }) == keys.end())
         fail(where + "." + k, "unknown key");
     }
