@@ -86,11 +86,13 @@ def prepare(work, jobs):
         # Copy only what changed, so the scratch build stays incremental between runs.
         if not os.path.exists(d) or open(s, "rb").read() != open(d, "rb").read():
             shutil.copy2(s, d)
-    if not os.path.exists(os.path.join(build, "build.ninja")):
-        rc = run(["cmake", "-S", src, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                  "-DSPOTKICK_BUILD_BENCH=OFF"], ROOT, log=os.path.join(work, "configure.log"))
-        if rc != 0:
-            sys.exit(f"mutants: configure failed, see {work}/configure.log")
+    # Tests are listed when they run, not after each link (gtest's discovery at build time
+    # times out on a busy machine and would look like a mutant that does not compile).
+    rc = run(["cmake", "-S", src, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+              "-DSPOTKICK_BUILD_BENCH=OFF", "-DCMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE=PRE_TEST"],
+             ROOT, log=os.path.join(work, "configure.log"))
+    if rc != 0:
+        sys.exit(f"mutants: configure failed, see {work}/configure.log")
     return src, build
 
 
