@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -38,18 +39,39 @@ YamlDocument YamlDocument::load(const std::string& path) {
   return parse(buffer.str(), path);
 }
 
+namespace {
+
+// The line of a second document in TEXT (a `---` or `...` marker line after content), or 0.
+// YAML::Load reads only the first document; YAML::LoadAll would tell, but it loops forever on
+// some malformed input (found by fuzz_scenario), so the markers are found by hand.
+int second_document_line(const std::string& text) {
+  bool content = false;
+  int line_no = 0;
+  for (size_t at = 0; at < text.size();) {
+    const size_t end = std::min(text.find('\n', at), text.size());
+    const std::string line = text.substr(at, end - at);
+    ++line_no;
+    const bool marker = (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
+                        (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (marker && content) return line_no;
+    if (!marker && first != std::string::npos && line[first] != '#') content = true;
+    at = end + 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
 YamlDocument YamlDocument::parse(const std::string& text, const std::string& file_name) {
   YamlDocument doc;
   doc.file_ = file_name;
   if (text.find('\0') != std::string::npos)
     throw_input_error(file_name, 0, "", "binary data (NUL byte), not YAML");
+  if (const int second = second_document_line(text))
+    throw_input_error(file_name, second, "", "a second YAML document (after '---'): a file holds one");
   try {
-    // A second document (after `---`) would be ignored by Load: refuse it instead.
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      throw_input_error(file_name, node_line(docs[1]), "",
-                        "a second YAML document (after '---'): a file holds one");
-    if (!docs.empty()) doc.root_ = docs[0];
+    doc.root_ = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw_input_error(file_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
                       "YAML syntax error: " + e.msg);

@@ -89,7 +89,7 @@ TEST(YamlReader, DevicesFifosHugeFilesAndSecondDocumentsAreErrors) {
   std::ofstream(big) << "a: 1\n" << std::string(1000, '#');  // small again: accepted
   EXPECT_EQ(error_of([&] { YamlDocument::load(big).root_map(); }), "");
   EXPECT_EQ(error_of([] { YamlDocument::parse("a: 1\n---\nb: 2\n", "two.yaml"); }),
-            "two.yaml:3: a second YAML document (after '---'): a file holds one");
+            "two.yaml:2: a second YAML document (after '---'): a file holds one");
   // A leading document marker is one document.
   EXPECT_EQ(error_of([] { YamlDocument::parse("---\na: 1\n", "one.yaml").root_map(); }), "");
 }
