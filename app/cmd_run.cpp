@@ -26,8 +26,9 @@ int cmd_run(const RunArgs& args) {
   nlohmann::ordered_json j = sim::result_to_json(result);
   const sim::PhaseProfile& p = result.profile;
   const std::pair<const char*, double> phases[] = {
-      {"render", p.render_s}, {"vision", p.vision_s},   {"behavior", p.behavior_s}, {"gait", p.gait_s},
-      {"keeper", p.keeper_s}, {"physics", p.physics_s}, {"referee", p.referee_s}};
+      {"render", p.render_s},  {"vision", p.vision_s}, {"behavior", p.behavior_s},
+      {"gait", p.gait_s},      {"keeper", p.keeper_s}, {"physics", p.physics_s},
+      {"referee", p.referee_s}};
   if (args.profile) {
     j["profile_s"] = nlohmann::ordered_json::object();
     for (const auto& [name, sec] : phases) j["profile_s"][name] = sec;
@@ -39,7 +40,8 @@ int cmd_run(const RunArgs& args) {
     std::cout << result.scenario << " seed " << result.seed << ": "
               << sim::to_string(result.outcome) << " after " << result.sim_time_s << " s";
     if (result.shot.crossing)
-      std::cout << ", crossing y=" << result.shot.crossing->x() << " z=" << result.shot.crossing->y();
+      std::cout << ", crossing y=" << result.shot.crossing->x()
+                << " z=" << result.shot.crossing->y();
     std::cout << ", shot " << result.shot.shot_speed_mps << " m/s\n";
     if (args.profile) {
       const double total = p.total_s();

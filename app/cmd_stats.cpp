@@ -29,7 +29,8 @@ int cmd_stats(const StatsArgs& args) {
       throw InputError(path + ": cannot open: " +
                        (errno == ENOENT ? std::string("no such file") : std::strerror(errno)));
     if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not an episodes.jsonl");
-    if (!S_ISREG(st.st_mode)) throw InputError(path + ": not a regular file (a device, FIFO or socket)");
+    if (!S_ISREG(st.st_mode))
+      throw InputError(path + ": not a regular file (a device, FIFO or socket)");
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
     std::string line;
@@ -47,10 +48,13 @@ int cmd_stats(const StatsArgs& args) {
   sim::check_complete(records, args.allow_gaps);
   if (!args.allow_mixed) sim::check_one_experiment(records);
   const std::vector<sim::ScenarioStats> stats = sim::summarize(records);
-  if (args.json) std::cout << sim::stats_to_json(stats).dump() << std::endl;
-  else std::cout << sim::stats_to_table(stats);
+  if (args.json)
+    std::cout << sim::stats_to_json(stats).dump() << std::endl;
+  else
+    std::cout << sim::stats_to_table(stats);
   if (!args.plot_png.empty())
-    // episodes.jsonl does not carry the goal size: draw the KidSize goal (KidSize laws; docs/design.md, Scenario files).
+    // episodes.jsonl does not carry the goal size: draw the KidSize goal (KidSize laws;
+    // docs/design.md, Scenario files).
     sim::write_shot_map(records, kKidSizeGoalWidthM, kKidSizeGoalHeightM, args.plot_png,
                         "spotkick shot map: " + std::to_string(records.size()) + " episodes");
   int status = 0;
@@ -61,14 +65,17 @@ int cmd_stats(const StatsArgs& args) {
     std::ofstream out(args.write_baseline_file);
     out << sim::baseline_to_json(baseline).dump(2) << "\n";
     out.flush();
-    if (!out) throw InputError(args.write_baseline_file + ": cannot write: " + std::strerror(errno));
+    if (!out)
+      throw InputError(args.write_baseline_file + ": cannot write: " + std::strerror(errno));
     std::cerr << "stats: wrote the baseline " << args.write_baseline_file << "\n";
   }
   if (!args.expect_file.empty()) {
     std::vector<std::string> not_checked;
-    const std::vector<std::string> failures = sim::check_expectations(stats, args.expect_file, &not_checked);
+    const std::vector<std::string> failures =
+        sim::check_expectations(stats, args.expect_file, &not_checked);
     if (!not_checked.empty())
-      std::cerr << "stats: not checked (no episodes in these results): " << sim::join(not_checked, ", ") << "\n";
+      std::cerr << "stats: not checked (no episodes in these results): "
+                << sim::join(not_checked, ", ") << "\n";
     for (const std::string& f : failures) std::cerr << "stats: FAILED " << f << "\n";
     if (failures.empty()) std::cerr << "stats: all bounds in " << args.expect_file << " hold\n";
     if (!failures.empty()) status = 1;
@@ -79,8 +86,10 @@ int cmd_stats(const StatsArgs& args) {
     std::cerr << "stats: against the baseline " << args.baseline_file << "\n"
               << sim::gate_report_table(report);
     for (const std::string& f : report.failures) std::cerr << "stats: FAILED " << f << "\n";
-    if (report.failures.empty()) std::cerr << "stats: no significant change from the baseline\n";
-    else status = 1;
+    if (report.failures.empty())
+      std::cerr << "stats: no significant change from the baseline\n";
+    else
+      status = 1;
   }
   return status;
 }

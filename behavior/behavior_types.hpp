@@ -23,27 +23,27 @@ struct FieldInfo {
 
 /// Thresholds of the symboliser and the options, with their units.
 struct BehaviorParams {
-  int lost_frames = 10;               ///< w2 after this many frames without the ball
-  double near_m = 0.55;               ///< w3 when the ball is closer than this
-  double near_exit_m = 0.70;          ///< hysteresis: w3 stays true until farther than this
-  double aligned_rad = 0.10;          ///< w4: heading error to the target line
-  double aligned_offset_m = 0.05;     ///< w4: lateral offset from the target line
-  double kick_spot_x_m = 0.15;        ///< ball centre ahead of the robot origin for a kick
-  double kick_tol_x_m = 0.025;        ///< w5 tolerances around the kick spot
+  int lost_frames = 10;            ///< w2 after this many frames without the ball
+  double near_m = 0.55;            ///< w3 when the ball is closer than this
+  double near_exit_m = 0.70;       ///< hysteresis: w3 stays true until farther than this
+  double aligned_rad = 0.10;       ///< w4: heading error to the target line
+  double aligned_offset_m = 0.05;  ///< w4: lateral offset from the target line
+  double kick_spot_x_m = 0.15;     ///< ball centre ahead of the robot origin for a kick
+  double kick_tol_x_m = 0.025;     ///< w5 tolerances around the kick spot
   double kick_tol_y_m = 0.018;
   double kick_tol_yaw_rad = 0.08;
   double approach_standoff_m = 0.30;  ///< q1/q2 stop this far behind the ball
   double ball_clearance_m = 0.25;     ///< keep the body this far from the ball while circling
-  double look_goal_s = 1.8;           ///< q2 looks at the left post, right post and keeper this long
-  double scan_turn_after_s = 4.0;     ///< q0 turns after scanning this long
-  double kick_strength = 1.0;         ///< 0.3..1
+  double look_goal_s = 1.8;        ///< q2 looks at the left post, right post and keeper this long
+  double scan_turn_after_s = 4.0;  ///< q0 turns after scanning this long
+  double kick_strength = 1.0;      ///< 0.3..1
 };
 
 struct BehaviorInput {
   double time_s = 0.0;
   vision::Percepts percepts;
-  robot::Pose2 odometry;            ///< believed robot pose in the field
-  bool kicking = false;             ///< a kick motion is playing
+  robot::Pose2 odometry;  ///< believed robot pose in the field
+  bool kicking = false;   ///< a kick motion is playing
   int kicks_done = 0;
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< current walk velocity (vx, vy, omega)
   RefereeSignal signal = RefereeSignal::none;
@@ -52,8 +52,8 @@ struct BehaviorInput {
 /// One tick of the trace (docs/design.md, trace.jsonl).
 struct TraceEntry {
   double time_s = 0.0;
-  std::string state_path;  ///< e.g. "q2/look_goal"
-  std::string letter;      ///< e.g. "w3"
+  std::string state_path;                            ///< e.g. "q2/look_goal"
+  std::string letter;                                ///< e.g. "w3"
   Eigen::Vector2d target = Eigen::Vector2d::Zero();  ///< aim point, field frame
   robot::MotionRequest motion;
   robot::HeadRequest head;

@@ -69,7 +69,8 @@ YamlDocument YamlDocument::parse(const std::string& text, const std::string& fil
   if (text.find('\0') != std::string::npos)
     throw_input_error(file_name, 0, "", "binary data (NUL byte), not YAML");
   if (const int second = second_document_line(text))
-    throw_input_error(file_name, second, "", "a second YAML document (after '---'): a file holds one");
+    throw_input_error(file_name, second, "",
+                      "a second YAML document (after '---'): a file holds one");
   try {
     doc.root_ = YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -205,14 +206,13 @@ double YamlMap::get_required_double(const std::string& key, double lo, double hi
   return require_range(v, v.as_double(), lo, hi);
 }
 
-long long YamlMap::get_int(const std::string& key, long long fallback, long long lo,
-                           long long hi) {
+long long YamlMap::get_int(const std::string& key, long long fallback, long long lo, long long hi) {
   const std::optional<YamlValue> v = maybe(key);
   if (!v) return fallback;
   const long long x = v->as_int();
   if (x < lo || x > hi)
-    v->fail("value " + v->text() + " outside [" + std::to_string(lo) + ", " +
-            std::to_string(hi) + "]");
+    v->fail("value " + v->text() + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
+            "]");
   return x;
 }
 

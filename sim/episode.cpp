@@ -28,7 +28,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-
 // Adds seeded Gaussian noise of SIGMA levels to every channel.
 void add_noise(cv::Mat& rgb, double sigma, Rng& rng) {
   for (int y = 0; y < rgb.rows; ++y) {
@@ -83,9 +82,9 @@ CameraView overview_camera(const Scenario& s, int width, int height, const Eigen
   const Eigen::Vector2d play = (kicker + ball + Eigen::Vector2d(s.goal_line_x(), 0.0)) / 3.0;
   const Eigen::Vector3d at(play.x() + 0.3, 0.5 * play.y(), 0.2);
   const Eigen::Vector3d eye = at + Eigen::Vector3d(-3.1, -2.6, 2.0);
-  const Eigen::Vector3d z = (at - eye).normalized();            // optical axis
+  const Eigen::Vector3d z = (at - eye).normalized();                         // optical axis
   const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // image right
-  const Eigen::Vector3d y = z.cross(x);                         // image down
+  const Eigen::Vector3d y = z.cross(x);                                      // image down
   CameraView view;
   view.intrinsics = vision::CameraIntrinsics::from_hfov(width, height, 60.0 * M_PI / 180.0);
   view.world_from_camera.linear().col(0) = x;
@@ -113,8 +112,8 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   vision::ColorSpec colors = vision::load_color_spec(scenario.colors_file);
   if (!scenario.perception.oracle) require_percept_classes(colors, scenario);
   vision::Pipeline pipeline(std::move(colors), geometry);
-  return EpisodeModel{scenario_path, std::move(scenario), std::move(kicker), std::move(motions),
-                      std::move(automaton), std::move(pipeline)};
+  return EpisodeModel{scenario_path,      std::move(scenario),  std::move(kicker),
+                      std::move(motions), std::move(automaton), std::move(pipeline)};
 }
 
 // ---------------------------------------------------------------------------------------
@@ -128,6 +127,9 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
       noise_rng_(Rng::split(seed, "camera_noise")) {
   const Scenario& s = model.scenario;
   const robot::RobotModel& kicker = model.kicker;
+  // Checked when the model was loaded; looked up once, not every tick.
+  camera_link_ = kicker.link_index("camera");
+  head_link_ = kicker.link_index("head");
   result_.scenario = s.name;
   result_.seed = seed;
   // The factories were checked when the model was loaded.
@@ -149,10 +151,12 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
     context->make_current();
     renderer_ = std::make_unique<Renderer>(*context, s.camera.width, s.camera.height);
     if (options_.overview_width > 0)
-      overview_ = std::make_unique<Renderer>(*context, options_.overview_width, options_.overview_height);
+      overview_ =
+          std::make_unique<Renderer>(*context, options_.overview_width, options_.overview_height);
     field_items_ = static_scene(s);
   }
-  view_.intrinsics = vision::CameraIntrinsics::from_hfov(s.camera.width, s.camera.height, s.camera.hfov_rad);
+  view_.intrinsics =
+      vision::CameraIntrinsics::from_hfov(s.camera.width, s.camera.height, s.camera.hfov_rad);
   dt_ = 1.0 / s.physics_rate_hz;
   max_steps_ = static_cast<long long>(std::ceil((s.time_limit_s + 1.0) / dt_));
 }
@@ -180,13 +184,13 @@ EpisodeTruth Episode::truth() const {
 
 void Episode::render_phase(double) {
   const Clock::time_point t0 = Clock::now();
-  view_.world_from_camera = optical_from_link_pose(links_[model_.kicker.link_index("camera")]);
+  view_.world_from_camera = optical_from_link_pose(links_[camera_link_]);
   if (render_) {
     DynamicScene dyn;
     dyn.ball_position = world_->ball().position;
     dyn.model = &model_.kicker;
     dyn.kicker_links = &links_;
-    dyn.skip_link = model_.kicker.link_index("head");
+    dyn.skip_link = head_link_;
     dyn.keeper_links = &keeper_->links();
     renderer_->render(build_draw_list(model_.scenario, field_items_, dyn), view_, image_);
     ++result_.profile.frames_rendered;
@@ -206,7 +210,7 @@ void Episode::vision_phase(double t) {
   const std::vector<Eigen::Isometry3d> own =
       robot::forward_kinematics(kicker, gait_->joint_angles(), gait_->robot_from_root());
   in.camera_in_robot.intrinsics = view_.intrinsics;
-  in.camera_in_robot.parent_from_camera = optical_from_link_pose(own[kicker.link_index("camera")]);
+  in.camera_in_robot.parent_from_camera = optical_from_link_pose(own[camera_link_]);
   in.camera_in_world.intrinsics = view_.intrinsics;
   in.camera_in_world.parent_from_camera = view_.world_from_camera;
   in.world_from_robot = gait_->pose().to_isometry();
@@ -257,9 +261,9 @@ void Episode::notify_frame(double t) {
     dyn.model = &model_.kicker;
     dyn.kicker_links = &links_;
     dyn.keeper_links = &keeper_->links();
-    const CameraView view = overview_camera(model_.scenario, options_.overview_width, options_.overview_height,
-                                            gait_->world_from_root().translation().head<2>(),
-                                            dyn.ball_position.head<2>());
+    const CameraView view = overview_camera(
+        model_.scenario, options_.overview_width, options_.overview_height,
+        gait_->world_from_root().translation().head<2>(), dyn.ball_position.head<2>());
     overview_->render(build_draw_list(model_.scenario, field_items_, dyn), view, overview_image_);
     frame.overview = &overview_image_;
   }
@@ -275,19 +279,22 @@ bool Episode::physics_step(double t) {
   const Scenario& s = model_.scenario;
   Clock::time_point t0 = Clock::now();
   gait_->step(dt_, request_, head_);
-  links_ = robot::forward_kinematics(model_.kicker, gait_->joint_angles(), gait_->world_from_root());
+  links_ =
+      robot::forward_kinematics(model_.kicker, gait_->joint_angles(), gait_->world_from_root());
   world_->set_kicker_links(links_);
   result_.profile.gait_s += seconds_since(t0);
 
   t0 = Clock::now();
   const BallState before = world_->ball();
-  keeper_->step(t, dt_, before.position, before.velocity, gait_->world_from_root().translation().head<2>());
+  keeper_->step(t, dt_, before.position, before.velocity,
+                gait_->world_from_root().translation().head<2>());
   world_->set_keeper_links(keeper_->links());
   result_.profile.keeper_s += seconds_since(t0);
 
   t0 = Clock::now();
   world_->step(dt_);
-  if (s.fault_corrupt_ball_at_s >= 0 && t < s.fault_corrupt_ball_at_s && t + dt_ >= s.fault_corrupt_ball_at_s)
+  if (s.fault_corrupt_ball_at_s >= 0 && t < s.fault_corrupt_ball_at_s &&
+      t + dt_ >= s.fault_corrupt_ball_at_s)
     world_->set_ball(Eigen::Vector3d::Constant(NAN), Eigen::Vector3d::Constant(NAN));
   result_.profile.physics_s += seconds_since(t0);
 

@@ -64,19 +64,20 @@ struct FrameInfo {
   double time_s = 0.0;
   Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();  ///< optical frame
   vision::CameraIntrinsics intrinsics;
-  Eigen::Vector3d ball_position = Eigen::Vector3d::Zero();  ///< ground truth, field frame
+  Eigen::Vector3d ball_position = Eigen::Vector3d::Zero();    ///< ground truth, field frame
   Eigen::Vector3d keeper_position = Eigen::Vector3d::Zero();  ///< ground truth, field frame
-  const cv::Mat* image = nullptr;  ///< RGB head-camera frame
-  const cv::Mat* overview = nullptr;  ///< RGB frame of the overview camera following the play (when asked)
+  const cv::Mat* image = nullptr;                             ///< RGB head-camera frame
+  const cv::Mat* overview =
+      nullptr;  ///< RGB frame of the overview camera following the play (when asked)
   const vision::VisionResult* vision = nullptr;
   const behavior::TraceEntry* trace = nullptr;
 };
 
 struct EpisodeOptions {
-  bool keep_trace = false;                          ///< fill EpisodeResult::trace
-  std::function<void(const FrameInfo&)> on_frame;   ///< called every control tick
-  long long max_ticks = -1;                         ///< stop after this many ticks (-1: no limit)
-  int overview_width = 0;   ///< > 0: also render the overview camera at this size per tick
+  bool keep_trace = false;                         ///< fill EpisodeResult::trace
+  std::function<void(const FrameInfo&)> on_frame;  ///< called every control tick
+  long long max_ticks = -1;                        ///< stop after this many ticks (-1: no limit)
+  int overview_width = 0;  ///< > 0: also render the overview camera at this size per tick
   int overview_height = 0;
 };
 
@@ -89,8 +90,8 @@ struct EpisodeResult {
   Eigen::Vector3d ball_end = Eigen::Vector3d::Zero();  ///< ball position when the episode ended, m
   size_t trace_len = 0;
   std::string final_state;  ///< the automaton's state path at the end, e.g. "q5/wait"
-  int warnings = 0;          ///< numerical trouble detected (the episode then ends in error)
-  std::string error;         ///< why the outcome is `error`
+  int warnings = 0;         ///< numerical trouble detected (the episode then ends in error)
+  std::string error;        ///< why the outcome is `error`
   std::vector<behavior::TraceEntry> trace;
   PhaseProfile profile;
 };
@@ -106,7 +107,8 @@ class Renderer;
 struct EpisodeTruth {
   Eigen::Vector3d ball_position = Eigen::Vector3d::Zero();
   Eigen::Vector3d ball_velocity = Eigen::Vector3d::Zero();
-  Eigen::Isometry3d kicker_root = Eigen::Isometry3d::Identity();  ///< world from the kicker's root link
+  Eigen::Isometry3d kicker_root =
+      Eigen::Isometry3d::Identity();  ///< world from the kicker's root link
   Eigen::Isometry3d keeper_pose = Eigen::Isometry3d::Identity();  ///< keeper ground pose
   bool keeper_present = false;
 };
@@ -129,10 +131,14 @@ class Episode {
   /// The result so far; final once done().
   const EpisodeResult& result() const { return result_; }
 
-  double time_s() const;                       ///< simulated time of the next step
-  const cv::Mat& camera_frame() const { return image_; }  ///< last head-camera frame (RGB; empty if none)
+  double time_s() const;  ///< simulated time of the next step
+  const cv::Mat& camera_frame() const {
+    return image_;
+  }  ///< last head-camera frame (RGB; empty if none)
   const vision::VisionResult& percepts() const { return seen_; }  ///< last tick's vision result
-  const behavior::TraceEntry& last_trace() const { return trace_; }  ///< state path, letter, requests
+  const behavior::TraceEntry& last_trace() const {
+    return trace_;
+  }  ///< state path, letter, requests
   const Referee& referee() const { return referee_; }
   EpisodeTruth truth() const;
 
@@ -166,6 +172,7 @@ class Episode {
   behavior::TraceEntry trace_;
   robot::MotionRequest request_;
   robot::HeadRequest head_;
+  int camera_link_ = -1, head_link_ = -1;
   double dt_ = 0.002;
   long long n_ = 0, max_steps_ = 0, last_tick_ = -1;
   bool done_ = false;

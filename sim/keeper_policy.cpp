@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <map>
-#include <mutex>
+
+#include "sim/named_registry.hpp"
 
 namespace spotkick::sim {
 
@@ -23,9 +23,12 @@ class StaticPolicy : public KeeperPolicy {
 class SwayPolicy : public StaticPolicy {
  public:
   using StaticPolicy::StaticPolicy;
-  double start_y_m() const override { return def_.y_m + def_.amplitude_m * std::sin(def_.phase_rad); }
+  double start_y_m() const override {
+    return def_.y_m + def_.amplitude_m * std::sin(def_.phase_rad);
+  }
   KeeperCommand decide(const KeeperObservation& o) override {
-    return {def_.y_m + def_.amplitude_m * std::sin(2.0 * M_PI * o.time_s / def_.period_s + def_.phase_rad)};
+    return {def_.y_m +
+            def_.amplitude_m * std::sin(2.0 * M_PI * o.time_s / def_.period_s + def_.phase_rad)};
   }
 };
 
@@ -53,8 +56,10 @@ class TrackBallPolicy : public StaticPolicy {
   KeeperCommand decide(const KeeperObservation& o) override {
     seen_.push_back({o.time_s, o.ball_position.y()});
     // The newest observation at least reaction_delay_s old is what the keeper "sees".
-    while (seen_.size() > 1 && seen_[1].first <= o.time_s - def_.reaction_delay_s) seen_.pop_front();
-    const double y = std::clamp(seen_.front().second + def_.noise_m * rng_.normal(), -o.reach_y_m, o.reach_y_m);
+    while (seen_.size() > 1 && seen_[1].first <= o.time_s - def_.reaction_delay_s)
+      seen_.pop_front();
+    const double y =
+        std::clamp(seen_.front().second + def_.noise_m * rng_.normal(), -o.reach_y_m, o.reach_y_m);
     return {y, def_.max_speed_mps};
   }
 
@@ -68,11 +73,13 @@ class TrackBallPolicy : public StaticPolicy {
 class DivePolicy : public StaticPolicy {
  public:
   DivePolicy(const KeeperDef& d, Rng rng) : StaticPolicy(d), delay_s_(d.reaction_delay_s) {
-    if (d.reaction_jitter_s > 0) delay_s_ = std::max(0.0, d.reaction_delay_s + d.reaction_jitter_s * rng.normal());
+    if (d.reaction_jitter_s > 0)
+      delay_s_ = std::max(0.0, d.reaction_delay_s + d.reaction_jitter_s * rng.normal());
   }
   KeeperCommand decide(const KeeperObservation& o) override {
     KeeperCommand c{def_.y_m};
-    if (!in_play_since_ && (o.ball_position.head<2>() - o.spot).norm() > 0.05) in_play_since_ = o.time_s;
+    if (!in_play_since_ && (o.ball_position.head<2>() - o.spot).norm() > 0.05)
+      in_play_since_ = o.time_s;
     if (dived_ || !in_play_since_ || o.time_s - *in_play_since_ < delay_s_) return c;
     const Eigen::Vector3d& p = o.ball_position;
     const Eigen::Vector3d& v = o.ball_velocity;
@@ -93,39 +100,24 @@ KeeperPolicyFactory with_rng() {
   return [](const KeeperDef& d, Rng rng) { return std::make_unique<P>(d, rng); };
 }
 
-struct Registry {
-  std::mutex mutex;
-  std::map<std::string, KeeperPolicyFactory> factories = {
-      {"static", [](const KeeperDef& d, Rng) { return std::make_unique<StaticPolicy>(d); }},
-      {"sway", [](const KeeperDef& d, Rng) { return std::make_unique<SwayPolicy>(d); }},
-      {"random_walk", with_rng<RandomWalkPolicy>()},
-      {"track_ball", with_rng<TrackBallPolicy>()},
-      {"dive", with_rng<DivePolicy>()}};
-};
-
-Registry& registry() {
-  static Registry r;
+NamedRegistry<KeeperPolicyFactory>& registry() {
+  static NamedRegistry<KeeperPolicyFactory> r(
+      {{"static", [](const KeeperDef& d, Rng) { return std::make_unique<StaticPolicy>(d); }},
+       {"sway", [](const KeeperDef& d, Rng) { return std::make_unique<SwayPolicy>(d); }},
+       {"random_walk", with_rng<RandomWalkPolicy>()},
+       {"track_ball", with_rng<TrackBallPolicy>()},
+       {"dive", with_rng<DivePolicy>()}});
   return r;
 }
 
 }  // namespace
 
 void register_keeper_policy(const std::string& name, KeeperPolicyFactory factory) {
-  std::lock_guard<std::mutex> lock(registry().mutex);
-  registry().factories[name] = std::move(factory);
+  registry().add(name, std::move(factory));
 }
 
-KeeperPolicyFactory find_keeper_policy(const std::string& name) {
-  std::lock_guard<std::mutex> lock(registry().mutex);
-  const auto it = registry().factories.find(name);
-  return it == registry().factories.end() ? KeeperPolicyFactory{} : it->second;
-}
+KeeperPolicyFactory find_keeper_policy(const std::string& name) { return registry().find(name); }
 
-std::vector<std::string> keeper_policy_names() {
-  std::lock_guard<std::mutex> lock(registry().mutex);
-  std::vector<std::string> names;
-  for (const auto& [name, f] : registry().factories) names.push_back(name);
-  return names;
-}
+std::vector<std::string> keeper_policy_names() { return registry().names(); }
 
 }  // namespace spotkick::sim

@@ -1,10 +1,8 @@
 #include "sim/kicker_policy.hpp"
 
-#include <map>
-#include <mutex>
-
 #include "behavior/penalty_behavior.hpp"
 #include "sim/episode.hpp"
+#include "sim/named_registry.hpp"
 
 namespace spotkick::sim {
 
@@ -13,22 +11,21 @@ namespace {
 // The paper's automaton behaviour on the model's table.
 class AutomatonPolicy : public KickerPolicy {
  public:
-  explicit AutomatonPolicy(const EpisodeModel& m) : behavior_(m.automaton, field_info_of(m.scenario)) {}
-  behavior::BehaviorOutput tick(const behavior::BehaviorInput& in) override { return behavior_.tick(in); }
+  explicit AutomatonPolicy(const EpisodeModel& m)
+      : behavior_(m.automaton, field_info_of(m.scenario)) {}
+  behavior::BehaviorOutput tick(const behavior::BehaviorInput& in) override {
+    return behavior_.tick(in);
+  }
 
  private:
   behavior::PenaltyBehavior behavior_;
 };
 
-struct Registry {
-  std::mutex mutex;
-  std::map<std::string, KickerPolicyFactory> factories = {
-      {"automaton",
-       [](const EpisodeModel& m, std::uint64_t) { return std::make_unique<AutomatonPolicy>(m); }}};
-};
-
-Registry& registry() {
-  static Registry r;
+NamedRegistry<KickerPolicyFactory>& registry() {
+  static NamedRegistry<KickerPolicyFactory> r(
+      {{"automaton", [](const EpisodeModel& m, std::uint64_t) {
+          return std::make_unique<AutomatonPolicy>(m);
+        }}});
   return r;
 }
 
@@ -44,21 +41,11 @@ behavior::FieldInfo field_info_of(const Scenario& s) {
 }
 
 void register_kicker_policy(const std::string& name, KickerPolicyFactory factory) {
-  std::lock_guard<std::mutex> lock(registry().mutex);
-  registry().factories[name] = std::move(factory);
+  registry().add(name, std::move(factory));
 }
 
-KickerPolicyFactory find_kicker_policy(const std::string& name) {
-  std::lock_guard<std::mutex> lock(registry().mutex);
-  const auto it = registry().factories.find(name);
-  return it == registry().factories.end() ? KickerPolicyFactory{} : it->second;
-}
+KickerPolicyFactory find_kicker_policy(const std::string& name) { return registry().find(name); }
 
-std::vector<std::string> kicker_policy_names() {
-  std::lock_guard<std::mutex> lock(registry().mutex);
-  std::vector<std::string> names;
-  for (const auto& [name, f] : registry().factories) names.push_back(name);
-  return names;
-}
+std::vector<std::string> kicker_policy_names() { return registry().names(); }
 
 }  // namespace spotkick::sim

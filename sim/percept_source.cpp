@@ -1,10 +1,8 @@
 #include "sim/percept_source.hpp"
 
-#include <map>
-#include <mutex>
-
 #include "common/rng.hpp"
 #include "sim/episode.hpp"
+#include "sim/named_registry.hpp"
 
 namespace spotkick::sim {
 
@@ -26,15 +24,16 @@ class VisionSource : public PerceptSource {
 // Ground truth with noise and misses (sim/oracle_percepts.hpp).
 class OracleSource : public PerceptSource {
  public:
-  OracleSource(const Scenario& s, std::uint64_t seed) : scenario_(s), rng_(Rng::split(seed, "oracle")) {
+  OracleSource(const Scenario& s, std::uint64_t seed)
+      : scenario_(s), rng_(Rng::split(seed, "oracle")) {
     params_.noise_rel = s.perception.oracle_noise_rel;
     params_.miss_rate = s.perception.oracle_miss_rate;
   }
   bool needs_image() const override { return false; }
   vision::VisionResult perceive(const PerceptInput& in) override {
     vision::VisionResult out;
-    out.percepts = oracle_percepts(scenario_, in.truth, in.camera_in_world, in.world_from_robot, params_,
-                                   rng_, in.time_s);
+    out.percepts = oracle_percepts(scenario_, in.truth, in.camera_in_world, in.world_from_robot,
+                                   params_, rng_, in.time_s);
     return out;
   }
 
@@ -44,38 +43,24 @@ class OracleSource : public PerceptSource {
   Rng rng_;
 };
 
-struct Registry {
-  std::mutex mutex;
-  std::map<std::string, PerceptSourceFactory> factories = {
-      {"vision", [](const EpisodeModel& m, std::uint64_t) { return std::make_unique<VisionSource>(m.pipeline); }},
-      {"oracle", [](const EpisodeModel& m, std::uint64_t seed) {
-         return std::make_unique<OracleSource>(m.scenario, seed);
-       }}};
-};
-
-Registry& registry() {
-  static Registry r;
+NamedRegistry<PerceptSourceFactory>& registry() {
+  static NamedRegistry<PerceptSourceFactory> r(
+      {{"vision", [](const EpisodeModel& m,
+                     std::uint64_t) { return std::make_unique<VisionSource>(m.pipeline); }},
+       {"oracle", [](const EpisodeModel& m, std::uint64_t seed) {
+          return std::make_unique<OracleSource>(m.scenario, seed);
+        }}});
   return r;
 }
 
 }  // namespace
 
 void register_percept_source(const std::string& name, PerceptSourceFactory factory) {
-  std::lock_guard<std::mutex> lock(registry().mutex);
-  registry().factories[name] = std::move(factory);
+  registry().add(name, std::move(factory));
 }
 
-PerceptSourceFactory find_percept_source(const std::string& name) {
-  std::lock_guard<std::mutex> lock(registry().mutex);
-  const auto it = registry().factories.find(name);
-  return it == registry().factories.end() ? PerceptSourceFactory{} : it->second;
-}
+PerceptSourceFactory find_percept_source(const std::string& name) { return registry().find(name); }
 
-std::vector<std::string> percept_source_names() {
-  std::lock_guard<std::mutex> lock(registry().mutex);
-  std::vector<std::string> names;
-  for (const auto& [name, f] : registry().factories) names.push_back(name);
-  return names;
-}
+std::vector<std::string> percept_source_names() { return registry().names(); }
 
 }  // namespace spotkick::sim

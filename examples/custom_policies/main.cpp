@@ -59,7 +59,8 @@ class FarPostStriker : public spotkick::KickerPolicy {
   }
 
  private:
-  spotkick::behavior::BehaviorOutput& state(spotkick::behavior::BehaviorOutput& out, const char* name) {
+  spotkick::behavior::BehaviorOutput& state(spotkick::behavior::BehaviorOutput& out,
+                                            const char* name) {
     out.trace.state_path = std::string("far_post/") + name;
     out.trace.target = ball_;
     return out;
@@ -89,8 +90,9 @@ int main(int argc, char** argv) {
   // A scenario of our own: the shipped field with both our policies, and the oracle percepts
   // so that it runs without rendering.
   const std::string scenario = "custom_policies_scenario.yaml";
-  std::ofstream(scenario) << "name: custom_far_post\nkicker: {policy: far_post}\nkeeper: {policy: mirror}\n"
-                             "perception: {source: oracle}\ntime_limit_s: 40\n";
+  std::ofstream(scenario)
+      << "name: custom_far_post\nkicker: {policy: far_post}\nkeeper: {policy: mirror}\n"
+         "perception: {source: oracle}\ntime_limit_s: 40\n";
   try {
     const spotkick::EpisodeModel model = spotkick::EpisodeModel::load(scenario);
     std::map<std::string, int> counts;
@@ -111,8 +113,8 @@ int main(int argc, char** argv) {
     batch.jobs = 2;
     batch.out_dir = "custom_policies_batch";
     const spotkick::sim::BatchReport report = spotkick::run_batch(batch);
-    std::printf("batch: %lld episodes run, %lld already there, into %s/episodes.jsonl\n", report.ran,
-                report.skipped, batch.out_dir.c_str());
+    std::printf("batch: %lld episodes run, %lld already there, into %s/episodes.jsonl\n",
+                report.ran, report.skipped, batch.out_dir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "custom_policies: %s\n", e.what());
     return 2;
