@@ -48,7 +48,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
-# Modules; the dependency direction is common -> vision, robot -> behavior -> sim -> app,
+# Modules; the dependency direction is common -> vision, robot -> behavior -> sim -> app
+# (sim/CMakeLists.txt splits sim into render, world, analysis, episode and batch),
 # enforced by each module's target_link_libraries.
 add_subdirectory(common)
 add_subdirectory(vision)
@@ -67,12 +68,16 @@ target_include_directories(spotkick_all INTERFACE $<BUILD_INTERFACE:${PROJECT_SO
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(spotkick_all PROPERTIES EXPORT_NAME spotkick)
 add_library(spotkick::spotkick ALIAS spotkick_all)
-foreach(module common vision robot behavior sim)
+set(spotkick_libraries common vision robot behavior render world analysis episode batch sim)
+foreach(module ${spotkick_libraries})
   set_target_properties(spotkick_${module} PROPERTIES EXPORT_NAME ${module})
-  install(DIRECTORY ${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spotkick/${module}
+  list(APPEND spotkick_library_targets spotkick_${module})
+endforeach()
+foreach(folder common vision robot behavior sim)
+  install(DIRECTORY ${folder}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spotkick/${folder}
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()
-install(TARGETS spotkick_common spotkick_vision spotkick_robot spotkick_behavior spotkick_sim spotkick_all
+install(TARGETS ${spotkick_library_targets} spotkick_all
         EXPORT spotkickTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS spotkick RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES include/spotkick/spotkick.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spotkick)

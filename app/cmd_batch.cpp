@@ -4,8 +4,8 @@
 
 #include "app/commands.hpp"
 #include "common/error.hpp"
-#include "sim/batch.hpp"
-#include "sim/stats.hpp"
+#include "sim/batch/batch.hpp"
+#include "sim/analysis/stats.hpp"
 
 namespace spotkick::app {
 

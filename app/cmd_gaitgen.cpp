@@ -1,7 +1,7 @@
 // `spotkick gaitgen [--out DIR] [--urdf FILE] [--check]`: writes the keyframe motion files
 // (robot/gait_generator.hpp) or, with --check, compares them with those on disk and exits 1
 // naming every file that differs. Paths default to the shipped assets (motions/,
-// robot/kicker.urdf; found like every asset, sim/asset_dir.hpp), from any directory.
+// robot/kicker.urdf; found like every asset, sim/episode/asset_dir.hpp), from any directory.
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -13,7 +13,7 @@
 #include "common/error.hpp"
 #include "robot/gait_generator.hpp"
 #include "robot/robot_model.hpp"
-#include "sim/asset_dir.hpp"
+#include "sim/episode/asset_dir.hpp"
 
 namespace spotkick::app {
 

@@ -7,7 +7,7 @@
 #include "app/commands.hpp"
 #include "app/image_files.hpp"
 #include "common/error.hpp"
-#include "sim/episode.hpp"
+#include "sim/episode/episode.hpp"
 
 namespace spotkick::app {
 

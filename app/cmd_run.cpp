@@ -5,8 +5,8 @@
 #include "app/commands.hpp"
 #include "app/recorder.hpp"
 #include "common/error.hpp"
-#include "sim/episode.hpp"
-#include "sim/result_json.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/episode/result_json.hpp"
 
 namespace spotkick::app {
 

@@ -8,10 +8,10 @@
 #include "app/commands.hpp"
 #include "app/image_files.hpp"
 #include "common/error.hpp"
-#include "sim/baseline_gate.hpp"
-#include "sim/provenance.hpp"
-#include "sim/shot_map.hpp"
-#include "sim/stats.hpp"
+#include "sim/analysis/baseline_gate.hpp"
+#include "sim/batch/provenance.hpp"
+#include "sim/analysis/shot_map.hpp"
+#include "sim/analysis/stats.hpp"
 
 namespace spotkick::app {
 

@@ -5,7 +5,7 @@
 // in class order, then raster order; with a camera, the percepts too.
 //
 // Colours: --colors FILE, else the scenario's colour file (--scenario), else the shipped
-// colors/default.yaml (sim/asset_dir.hpp: $SPOTKICK_ASSETS, the source tree, or the install).
+// colors/default.yaml (sim/episode/asset_dir.hpp: $SPOTKICK_ASSETS, the source tree, or the install).
 //
 // Camera file (--camera): a JSON object like `spotkick render --json`'s "camera":
 //   {"width": 320, "height": 240, "fx": 277.1, "fy": 277.1, "cx": 159.5, "cy": 119.5,
@@ -32,9 +32,9 @@
 #include "common/rng.hpp"
 #include "robot/gait_player.hpp"
 #include "robot/kinematics.hpp"
-#include "sim/asset_dir.hpp"
-#include "sim/episode.hpp"
-#include "sim/scenario.hpp"
+#include "sim/episode/asset_dir.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/episode/scenario.hpp"
 #include "vision/pipeline.hpp"
 
 namespace spotkick::app {
@@ -43,7 +43,7 @@ namespace {
 
 using nlohmann::ordered_json;
 
-// The shipped default colour file (see sim/asset_dir.hpp for where assets are found).
+// The shipped default colour file (see sim/episode/asset_dir.hpp for where assets are found).
 std::string default_colors() { return sim::asset_dir() + "/colors/default.yaml"; }
 
 // A camera file (see the file comment); errors name the file and the key.

@@ -6,7 +6,7 @@
 #include "app/cli_values.hpp"
 #include "app/commands.hpp"
 #include "common/error.hpp"
-#include "sim/render_egl.hpp"
+#include "sim/render/render_egl.hpp"
 
 int main(int argc, char** argv) {
   using namespace spotkick::app;

@@ -8,7 +8,7 @@
 
 #include "app/overlay.hpp"
 #include "common/error.hpp"
-#include "sim/result_json.hpp"
+#include "sim/episode/result_json.hpp"
 
 namespace spotkick::app {
 

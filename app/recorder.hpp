@@ -8,7 +8,7 @@
 #include <opencv2/videoio.hpp>
 #include <string>
 
-#include "sim/episode.hpp"
+#include "sim/episode/episode.hpp"
 
 namespace spotkick::app {
 

@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/batch.hpp"
-#include "sim/episode.hpp"
+#include "sim/batch/batch.hpp"
+#include "sim/episode/episode.hpp"
 
 namespace {
 

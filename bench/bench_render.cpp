@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "sim/render_gl.hpp"
+#include "sim/render/render_gl.hpp"
 
 namespace spotkick::sim {
 namespace {

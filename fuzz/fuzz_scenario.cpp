@@ -2,7 +2,7 @@
 // exist, so only the scenario file itself is parsed.
 #include "common/error.hpp"
 #include "fuzz/fuzz_common.hpp"
-#include "sim/scenario.hpp"
+#include "sim/episode/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

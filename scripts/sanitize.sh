@@ -18,11 +18,12 @@ export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTI
 # The integration tests run the same way (they start the asan spotkick for each case).
 logs="${SPOTKICK_LOG_DIR:-build/asan}"
 mkdir -p "$logs"
-unit=(integration vision sim robot behavior common)
+unit=(integration vision sim robot behavior common analysis)
+binary() { [ "$1" = analysis ] && echo tests/sim/analysis_tests || echo "tests/$1/$1_tests"; }
 pids=()
 for t in "${unit[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 0.2; done
-  "build/asan/tests/$t/${t}_tests" >"$logs/asan_$t.log" 2>&1 &
+  "build/asan/$(binary "$t")" >"$logs/asan_$t.log" 2>&1 &
   pids+=($!)
 done
 failed=0

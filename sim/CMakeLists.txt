@@ -1,31 +1,52 @@
-# sim: Bullet world, EGL renderer, keeper, referee, scenarios, episode loop.
-add_library(spotkick_sim
-  asset_dir.cpp
-  baseline_gate.cpp
-  batch.cpp
-  episode.cpp
-  keeper_agent.cpp
-  keeper_policy.cpp
-  kicker_policy.cpp
-  oracle_percepts.cpp
-  penalty_layout.cpp
-  percept_source.cpp
-  provenance.cpp
-  referee.cpp
-  result_json.cpp
-  render_egl.cpp
-  render_gl.cpp
-  scenario.cpp
-  scene_draw.cpp
-  shot_map.cpp
-  stats.cpp
-  world.cpp
+# sim: five targets, one folder each, with one-way dependencies (enforced here):
+#
+#   render    EGL context, GL renderer, draw list          -> vision (camera model)
+#   world     the Bullet world of one episode               -> robot
+#   analysis  statistics, shot map, regression gate         -> common (no Bullet, no EGL)
+#   episode   scenario, keeper, referee, oracle, Episode    -> world, render, behavior
+#   batch     seeded parallel batches, provenance           -> episode, analysis
+#
+# spotkick::sim is all of them (what the program, the benches and spotkick::spotkick use).
+
+add_library(spotkick_render render/render_egl.cpp render/render_gl.cpp)
+target_link_libraries(spotkick_render
+  PUBLIC spotkick::vision Eigen3::Eigen opencv_core
+  PRIVATE PkgConfig::EGL PkgConfig::GLES opencv_imgproc)
+
+add_library(spotkick_world world/world.cpp)
+target_link_libraries(spotkick_world PUBLIC spotkick::robot Eigen3::Eigen PRIVATE PkgConfig::BULLET)
+
+add_library(spotkick_analysis analysis/stats.cpp analysis/shot_map.cpp analysis/baseline_gate.cpp)
+target_link_libraries(spotkick_analysis
+  PUBLIC spotkick::common nlohmann_json::nlohmann_json
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+
+add_library(spotkick_episode
+  episode/asset_dir.cpp
+  episode/episode.cpp
+  episode/keeper_agent.cpp
+  episode/keeper_policy.cpp
+  episode/kicker_policy.cpp
+  episode/oracle_percepts.cpp
+  episode/penalty_layout.cpp
+  episode/percept_source.cpp
+  episode/referee.cpp
+  episode/result_json.cpp
+  episode/scenario.cpp
+  episode/scene_draw.cpp
 )
-add_library(spotkick::sim ALIAS spotkick_sim)
-target_compile_definitions(spotkick_sim PRIVATE SPOTKICK_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+target_compile_definitions(spotkick_episode PRIVATE SPOTKICK_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
                            SPOTKICK_INSTALLED_ASSET_DIR="${CMAKE_INSTALL_PREFIX}/share/spotkick/assets")
-target_link_libraries(spotkick_sim
-  PUBLIC spotkick::behavior spotkick::vision spotkick::robot spotkick::common Eigen3::Eigen
-         opencv_core nlohmann_json::nlohmann_json
-         Threads::Threads opencv_imgproc opencv_imgcodecs
-  PRIVATE PkgConfig::BULLET PkgConfig::EGL PkgConfig::GLES)
+target_link_libraries(spotkick_episode
+  PUBLIC spotkick::world spotkick::render spotkick::behavior spotkick::vision spotkick::robot
+         spotkick::common Eigen3::Eigen opencv_core nlohmann_json::nlohmann_json)
+
+add_library(spotkick_batch batch/batch.cpp batch/provenance.cpp)
+target_link_libraries(spotkick_batch PUBLIC spotkick::episode spotkick::analysis Threads::Threads)
+
+add_library(spotkick_sim INTERFACE)
+target_link_libraries(spotkick_sim INTERFACE spotkick_batch)
+
+foreach(t render world analysis episode batch sim)
+  add_library(spotkick::${t} ALIAS spotkick_${t})
+endforeach()

@@ -1,5 +1,5 @@
 # Colour classes for the uniform, bright and spot lighting profiles (neutral 6500 K light),
-# tuned on frames rendered with the scene albedos of sim/scene_draw.hpp. How the numbers
+# tuned on frames rendered with the scene albedos of sim/episode/scene_draw.hpp. How the numbers
 # were chosen: README.md in this folder.
 a: 1.0                      # formula (2): field needs a > 0.96 (dark edge of a spot), line a <= 1.0
 lambda_table: [[20, 0.15], [40, 0.25], [80, 0.45], [160, 0.5], [320, 0.5],

@@ -1,5 +1,5 @@
 # Colour classes for the dim lighting profile (ambient 0.22, diffuse 0.28, neutral 6500 K),
-# tuned on frames rendered with the scene albedos of sim/scene_draw.hpp. Same hue and
+# tuned on frames rendered with the scene albedos of sim/episode/scene_draw.hpp. Same hue and
 # saturation boxes as default.yaml; lower intensity bounds and a steeper formula (2).
 # How the numbers were chosen: README.md in this folder.
 a: 2.0                      # formula (2): keeper's unlit faces need a > 1.71, line a <= 2.24

@@ -11,14 +11,14 @@
 // Find it with CMake: find_package(spotkick REQUIRED) and link spotkick::spotkick.
 #pragma once
 
-#include "sim/asset_dir.hpp"
-#include "sim/batch.hpp"
-#include "sim/episode.hpp"
-#include "sim/keeper_policy.hpp"
-#include "sim/kicker_policy.hpp"
-#include "sim/percept_source.hpp"
-#include "sim/result_json.hpp"
-#include "sim/stats.hpp"
+#include "sim/episode/asset_dir.hpp"
+#include "sim/batch/batch.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/episode/keeper_policy.hpp"
+#include "sim/episode/kicker_policy.hpp"
+#include "sim/episode/percept_source.hpp"
+#include "sim/episode/result_json.hpp"
+#include "sim/analysis/stats.hpp"
 
 namespace spotkick {
 

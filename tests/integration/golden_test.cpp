@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/sha256.hpp"
-#include "sim/episode.hpp"
-#include "sim/result_json.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/episode/result_json.hpp"
 #include "tests/integration/cli_runner.hpp"
 
 namespace spotkick::testing {

@@ -1,17 +1,25 @@
+# One binary per layer that needs different libraries: analysis_tests links only
+# spotkick::analysis, so it also proves that statistics need neither Bullet nor EGL.
 add_executable(sim_tests
-  baseline_gate_test.cpp
-  episode_test.cpp
-  keeper_agent_test.cpp
-  kick_world_test.cpp
-  oracle_percepts_test.cpp
-  penalty_layout_test.cpp
-  referee_test.cpp
-  render_egl_test.cpp
-  render_gl_test.cpp
-  scenario_test.cpp
-  shot_map_test.cpp
-  stats_test.cpp
-  world_test.cpp
+  render/render_egl_test.cpp
+  render/render_gl_test.cpp
+  world/world_test.cpp
+  world/kick_world_test.cpp
+  episode/episode_test.cpp
+  episode/keeper_agent_test.cpp
+  episode/oracle_percepts_test.cpp
+  episode/penalty_layout_test.cpp
+  episode/referee_test.cpp
+  episode/scenario_test.cpp
 )
-target_link_libraries(sim_tests PRIVATE spotkick::sim GTest::gtest_main)
+target_link_libraries(sim_tests PRIVATE spotkick::episode GTest::gtest_main)
 gtest_discover_tests(sim_tests PROPERTIES LABELS unit)
+
+add_executable(analysis_tests
+  analysis/baseline_gate_test.cpp
+  analysis/shot_map_test.cpp
+  analysis/stats_test.cpp
+)
+target_link_libraries(analysis_tests PRIVATE spotkick::analysis GTest::gtest_main opencv_core
+                      opencv_imgcodecs)
+gtest_discover_tests(analysis_tests PROPERTIES LABELS unit)

@@ -110,7 +110,7 @@ TEST(ColorTable, AgreesWithBruteForceOnRandomSpecsAndImages) {
   }
 }
 
-// The renderer's colour (sim/render_scene.hpp Lighting, neutral tint) of ALBEDO under a
+// The renderer's colour (sim/render/render_scene.hpp Lighting, neutral tint) of ALBEDO under a
 // profile's AMBIENT and DIFFUSE light, on a face with lambert factor F (n.l), times the
 // spot factor SPOT (1 outside spot lighting).
 cv::Vec3b lit(const double albedo[3], double ambient, double diffuse, double f, double spot) {
@@ -149,7 +149,7 @@ void expect_covered(const ColorTable& table, int j, const double albedo[3], cons
     }
 }
 
-// The claims of assets/colors/README.md, on the albedos of sim/scene_draw.hpp.
+// The claims of assets/colors/README.md, on the albedos of sim/episode/scene_draw.hpp.
 TEST(ColorTable, ShippedFilesCoverTheRenderedColours) {
   const double ball[3] = {1.0, 0.45, 0.05}, goal[3] = {0.95, 0.85, 0.10},
                keeper[3] = {0.05, 0.20, 0.90}, field[3] = {0.02, 0.50, 0.06},

@@ -1,5 +1,5 @@
 // The whole pipeline on synthetic images: a tiny ray caster shades boxes, a sphere and the
-// ground with the renderer's albedos (sim/scene_draw.hpp) and uniform lighting formula
+// ground with the renderer's albedos (sim/episode/scene_draw.hpp) and uniform lighting formula
 // (albedo * (0.45 + 0.55 max(0, n.l)), sun toward (-0.4, 0.3, 1)), so the percepts can be
 // checked against the scene that made them. Real rendered frames: rendered_frames_test.cpp.
 // The ray caster and the expected pixels use the test's own pinhole (Pinhole below), not

@@ -1,0 +1,377 @@
+#include "sim/episode/episode.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "behavior/penalty_behavior.hpp"
+#include "common/error.hpp"
+#include "common/rng.hpp"
+#include "common/yaml_reader.hpp"
+#include "robot/gait_player.hpp"
+#include "robot/kinematics.hpp"
+#include "sim/episode/keeper_agent.hpp"
+#include "sim/episode/kicker_policy.hpp"
+#include "sim/episode/oracle_percepts.hpp"
+#include "sim/episode/penalty_layout.hpp"
+#include "sim/episode/percept_source.hpp"
+#include "sim/render/render_gl.hpp"
+#include "sim/episode/scene_draw.hpp"
+#include "sim/world/world.hpp"
+
+namespace spotkick::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Adds seeded Gaussian noise of SIGMA levels to every channel.
+void add_noise(cv::Mat& rgb, double sigma, Rng& rng) {
+  for (int y = 0; y < rgb.rows; ++y) {
+    unsigned char* row = rgb.ptr<unsigned char>(y);
+    for (int i = 0; i < rgb.cols * 3; ++i) {
+      const double v = row[i] + sigma * rng.normal();
+      row[i] = static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L));
+    }
+  }
+}
+
+// Empty when the state is sane, else what is wrong with it.
+std::string numerical_trouble(const BallState& ball, const Eigen::Isometry3d& root) {
+  if (!ball.position.allFinite() || !ball.velocity.allFinite()) return "ball state is not finite";
+  if (ball.velocity.norm() > 50.0) return "ball speed exploded (> 50 m/s)";
+  if (ball.position.norm() > 1000.0) return "ball left the world (> 1 km)";
+  if (!root.matrix().allFinite()) return "kicker pose is not finite";
+  return "";
+}
+
+// The colour classes the episode's percepts come from: ball and goal always (the kicker
+// aims from the posts), keeper when there is one. A missing class would make that percept
+// silently never seen.
+void require_percept_classes(const vision::ColorSpec& colors, const Scenario& s) {
+  std::vector<std::string> needed = {"ball", "goal"};
+  if (s.keeper.script != KeeperScript::none) needed.push_back("keeper");
+  for (const std::string& name : needed)
+    if (colors.index_of(name) < 0) {
+      const YamlDocument doc = YamlDocument::load(s.colors_file);
+      throw_input_error(s.colors_file, doc.root_map().at("classes").line(), "classes",
+                        "no class named '" + name + "': the " + name + " percept of " + s.name +
+                            " (" + s.file + ") needs one");
+    }
+}
+
+}  // namespace
+
+Eigen::Isometry3d optical_from_link_pose(const Eigen::Isometry3d& world_from_camera_link) {
+  Eigen::Matrix3d link_from_optical;
+  link_from_optical << 0, 0, 1,  //
+      -1, 0, 0,                  //
+      0, -1, 0;
+  Eigen::Isometry3d t = world_from_camera_link;
+  t.linear() = world_from_camera_link.linear() * link_from_optical;
+  return t;
+}
+
+CameraView overview_camera(const Scenario& s, int width, int height, const Eigen::Vector2d& kicker,
+                           const Eigen::Vector2d& ball) {
+  // Looks at the centroid of kicker, ball and goal mouth from behind and beside it, so the
+  // walk, the kick and the keeper stay in view as the play moves.
+  const Eigen::Vector2d play = (kicker + ball + Eigen::Vector2d(s.goal_line_x(), 0.0)) / 3.0;
+  const Eigen::Vector3d at(play.x() + 0.3, 0.5 * play.y(), 0.2);
+  const Eigen::Vector3d eye = at + Eigen::Vector3d(-3.1, -2.6, 2.0);
+  const Eigen::Vector3d z = (at - eye).normalized();                         // optical axis
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // image right
+  const Eigen::Vector3d y = z.cross(x);                                      // image down
+  CameraView view;
+  view.intrinsics = vision::CameraIntrinsics::from_hfov(width, height, 60.0 * M_PI / 180.0);
+  view.world_from_camera.linear().col(0) = x;
+  view.world_from_camera.linear().col(1) = y;
+  view.world_from_camera.linear().col(2) = z;
+  view.world_from_camera.translation() = eye;
+  return view;
+}
+
+EpisodeModel EpisodeModel::load(const std::string& scenario_path,
+                                const std::string& behavior_table) {
+  Scenario scenario = load_scenario(scenario_path);
+  if (!behavior_table.empty()) scenario.behavior_file = behavior_table;
+  robot::RobotModel kicker = robot::RobotModel::load(scenario.kicker.urdf);
+  for (const char* link : {"camera", "head"})
+    if (kicker.link_index(link) < 0)
+      throw InputError(scenario.kicker.urdf + ": the kicker needs a link named '" + link + "'");
+  robot::MotionLibrary motions = robot::MotionLibrary::load(scenario.kicker.motions_dir, kicker);
+  check_penalty_layout(scenario, kicker, motions);
+  behavior::Automaton automaton = behavior::Automaton::load(scenario.behavior_file);
+  // Every state needs its option: found now, not as an error outcome of every episode.
+  const behavior::PenaltyBehavior check(automaton, field_info_of(scenario));
+  vision::SceneGeometry geometry;
+  geometry.ball_radius_m = scenario.ball.radius_m;
+  vision::ColorSpec colors = vision::load_color_spec(scenario.colors_file);
+  if (!scenario.perception.oracle) require_percept_classes(colors, scenario);
+  vision::Pipeline pipeline(std::move(colors), geometry);
+  return EpisodeModel{scenario_path,      std::move(scenario),  std::move(kicker),
+                      std::move(motions), std::move(automaton), std::move(pipeline)};
+}
+
+// ---------------------------------------------------------------------------------------
+// Episode: construction
+
+Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* context,
+                 EpisodeOptions options)
+    : model_(model),
+      options_(std::move(options)),
+      referee_(model.scenario),
+      noise_rng_(Rng::split(seed, "camera_noise")) {
+  const Scenario& s = model.scenario;
+  const robot::RobotModel& kicker = model.kicker;
+  // Checked when the model was loaded; looked up once, not every tick.
+  camera_link_ = kicker.link_index("camera");
+  head_link_ = kicker.link_index("head");
+  result_.scenario = s.name;
+  result_.seed = seed;
+  // The factories were checked when the model was loaded.
+  source_ = find_percept_source(s.perception.source)(model, seed);
+  policy_ = find_kicker_policy(s.kicker.policy)(model, seed);
+  gait_ = std::make_unique<robot::GaitPlayer>(kicker, s.kicker.gait, s.kicker.start,
+                                              Rng::split(seed, "gait_slip"), &model.motions);
+  keeper_ = std::make_unique<KeeperAgent>(s, kicker, model.motions, Rng::split(seed, "keeper"));
+  links_ = robot::forward_kinematics(kicker, gait_->joint_angles(), gait_->world_from_root());
+  world_ = std::make_unique<World>(s.field, s.goal, s.ball, kicker, links_, keeper_->links());
+
+  // Frames are drawn only when someone needs them: the source, a watcher or the overview.
+  render_ = source_->needs_image() || static_cast<bool>(options_.on_frame);
+  if (render_ || options_.overview_width > 0) {
+    if (!context) {
+      own_context_ = EglContext::create();
+      context = own_context_.get();
+    }
+    context->make_current();
+    renderer_ = std::make_unique<Renderer>(*context, s.camera.width, s.camera.height);
+    if (options_.overview_width > 0)
+      overview_ =
+          std::make_unique<Renderer>(*context, options_.overview_width, options_.overview_height);
+    field_items_ = static_scene(s);
+  }
+  view_.intrinsics =
+      vision::CameraIntrinsics::from_hfov(s.camera.width, s.camera.height, s.camera.hfov_rad);
+  dt_ = 1.0 / s.physics_rate_hz;
+  max_steps_ = static_cast<long long>(std::ceil((s.time_limit_s + 1.0) / dt_));
+}
+
+Episode::~Episode() = default;
+
+double Episode::time_s() const { return n_ * dt_; }
+
+long long Episode::tick_of(long long n) const {
+  return static_cast<long long>(std::floor(n * dt_ * model_.scenario.camera.rate_hz + 1e-9));
+}
+
+EpisodeTruth Episode::truth() const {
+  EpisodeTruth t;
+  t.ball_position = world_->ball().position;
+  t.ball_velocity = world_->ball().velocity;
+  t.kicker_root = gait_->world_from_root();
+  t.keeper_pose = keeper_->pose();
+  t.keeper_present = keeper_->present();
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------
+// Episode: the control tick's phases
+
+void Episode::render_phase(double) {
+  const Clock::time_point t0 = Clock::now();
+  view_.world_from_camera = optical_from_link_pose(links_[camera_link_]);
+  if (render_) {
+    DynamicScene dyn;
+    dyn.ball_position = world_->ball().position;
+    dyn.model = &model_.kicker;
+    dyn.kicker_links = &links_;
+    dyn.skip_link = head_link_;
+    dyn.keeper_links = &keeper_->links();
+    renderer_->render(build_draw_list(model_.scenario, field_items_, dyn), view_, image_);
+    ++result_.profile.frames_rendered;
+    const double sigma = model_.scenario.camera.noise_sigma;
+    if (sigma > 0) add_noise(image_, sigma, noise_rng_);
+  }
+  result_.profile.render_s += seconds_since(t0);
+}
+
+void Episode::vision_phase(double t) {
+  const Clock::time_point t0 = Clock::now();
+  const robot::RobotModel& kicker = model_.kicker;
+  PerceptInput in;
+  in.time_s = t;
+  in.image = source_->needs_image() ? &image_ : nullptr;
+  // The camera pose the robot knows (its own kinematics, robot frame) and the true one.
+  const std::vector<Eigen::Isometry3d> own =
+      robot::forward_kinematics(kicker, gait_->joint_angles(), gait_->robot_from_root());
+  in.camera_in_robot.intrinsics = view_.intrinsics;
+  in.camera_in_robot.parent_from_camera = optical_from_link_pose(own[camera_link_]);
+  in.camera_in_world.intrinsics = view_.intrinsics;
+  in.camera_in_world.parent_from_camera = view_.world_from_camera;
+  in.world_from_robot = gait_->pose().to_isometry();
+  in.truth.ball = world_->ball().position;
+  in.truth.keeper = keeper_->pose().translation();
+  in.truth.keeper_present = keeper_->present();
+  in.truth.keeper_half_width_m = keeper_->half_width_m();
+  in.truth.keeper_height_m = keeper_->height_m();
+  seen_ = source_->perceive(in);
+  if (in.image) ++result_.profile.frames_classified;
+  result_.profile.vision_s += seconds_since(t0);
+}
+
+void Episode::behavior_phase(double t) {
+  const Clock::time_point t0 = Clock::now();
+  behavior::BehaviorInput in;
+  in.time_s = t;
+  in.percepts = seen_.percepts;
+  in.odometry = gait_->odometry();
+  in.kicking = gait_->kicking();
+  in.kicks_done = gait_->kicks_done();
+  in.velocity = gait_->velocity();
+  if (referee_.outcome())
+    in.signal = *referee_.outcome() == Outcome::goal ? behavior::RefereeSignal::goal
+                                                     : behavior::RefereeSignal::no_goal;
+  const behavior::BehaviorOutput out = policy_->tick(in);
+  request_ = out.motion;
+  head_ = out.head;
+  trace_ = out.trace;
+  ++result_.trace_len;
+  result_.final_state = out.trace.state_path;
+  if (options_.keep_trace) result_.trace.push_back(out.trace);
+  result_.profile.behavior_s += seconds_since(t0);
+}
+
+void Episode::notify_frame(double t) {
+  if (!options_.on_frame) return;
+  FrameInfo frame;
+  frame.time_s = t;
+  frame.world_from_camera = view_.world_from_camera;
+  frame.intrinsics = view_.intrinsics;
+  frame.ball_position = world_->ball().position;
+  frame.keeper_position = keeper_->pose().translation();
+  frame.image = &image_;
+  if (overview_) {
+    DynamicScene dyn;
+    dyn.ball_position = frame.ball_position;
+    dyn.model = &model_.kicker;
+    dyn.kicker_links = &links_;
+    dyn.keeper_links = &keeper_->links();
+    const CameraView view = overview_camera(
+        model_.scenario, options_.overview_width, options_.overview_height,
+        gait_->world_from_root().translation().head<2>(), dyn.ball_position.head<2>());
+    overview_->render(build_draw_list(model_.scenario, field_items_, dyn), view, overview_image_);
+    frame.overview = &overview_image_;
+  }
+  frame.vision = &seen_;
+  frame.trace = &trace_;
+  options_.on_frame(frame);
+}
+
+// ---------------------------------------------------------------------------------------
+// Episode: one physics step (gait, keeper, physics, referee)
+
+bool Episode::physics_step(double t) {
+  const Scenario& s = model_.scenario;
+  Clock::time_point t0 = Clock::now();
+  gait_->step(dt_, request_, head_);
+  links_ =
+      robot::forward_kinematics(model_.kicker, gait_->joint_angles(), gait_->world_from_root());
+  world_->set_kicker_links(links_);
+  result_.profile.gait_s += seconds_since(t0);
+
+  t0 = Clock::now();
+  const BallState before = world_->ball();
+  keeper_->step(t, dt_, before.position, before.velocity,
+                gait_->world_from_root().translation().head<2>());
+  world_->set_keeper_links(keeper_->links());
+  result_.profile.keeper_s += seconds_since(t0);
+
+  t0 = Clock::now();
+  world_->step(dt_);
+  if (s.fault_corrupt_ball_at_s >= 0 && t < s.fault_corrupt_ball_at_s &&
+      t + dt_ >= s.fault_corrupt_ball_at_s)
+    world_->set_ball(Eigen::Vector3d::Constant(NAN), Eigen::Vector3d::Constant(NAN));
+  result_.profile.physics_s += seconds_since(t0);
+
+  t0 = Clock::now();
+  const BallState ball = world_->ball();
+  // Numerical trouble ends the episode with its reason instead of poisoning the result.
+  const std::string trouble = numerical_trouble(ball, gait_->world_from_root());
+  if (!trouble.empty()) {
+    ++result_.warnings;
+    result_.error = trouble + " at t=" + std::to_string(t + dt_) + " s";
+    result_.outcome = Outcome::error;
+    result_.ball_end = ball.position;
+    result_.sim_time_s = t + dt_;
+    result_.shot = referee_.record();
+    return false;
+  }
+  BallObservation obs;
+  obs.time_s = t + dt_;
+  obs.position = ball.position;
+  obs.velocity = ball.velocity;
+  obs.keeper_contact = world_->ball_touched_keeper();
+  if (keeper_->present()) obs.keeper_xy = keeper_->pose().translation().head<2>();
+  referee_.observe(obs);
+  result_.profile.referee_s += seconds_since(t0);
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------
+// Episode: step, finish
+
+void Episode::step() {
+  if (done_) return;
+  if (n_ >= max_steps_) return finish();
+  // A control tick at step n_.
+  const double t = n_ * dt_;
+  last_tick_ = tick_of(n_);
+  render_phase(t);
+  vision_phase(t);
+  const bool signalled = referee_.outcome().has_value();  // this tick shows the decision
+  behavior_phase(t);
+  notify_frame(t);
+  if (signalled) return finish();
+  if (options_.max_ticks >= 0 && static_cast<long long>(result_.trace_len) >= options_.max_ticks) {
+    // Stopped by the caller: its own outcome at the time it stopped, not a timeout.
+    result_.outcome = referee_.outcome().value_or(Outcome::stopped);
+    result_.ball_end = world_->ball().position;
+    result_.sim_time_s = referee_.decided_at().value_or(t);
+    result_.shot = referee_.record();
+    done_ = true;
+    return;
+  }
+  // The physics steps up to the next tick; once decided, time runs on to the next tick
+  // without physics so the behaviour is shown the decision.
+  do {
+    if (!referee_.outcome() && !physics_step(n_ * dt_)) {
+      done_ = true;
+      return;
+    }
+    ++n_;
+  } while (n_ < max_steps_ && tick_of(n_) == last_tick_);
+  if (n_ >= max_steps_) finish();
+}
+
+void Episode::finish() {
+  const Scenario& s = model_.scenario;
+  result_.outcome = referee_.outcome().value_or(Outcome::timeout);
+  result_.ball_end = world_->ball().position;
+  result_.sim_time_s = referee_.decided_at().value_or(s.time_limit_s);
+  result_.shot = referee_.record();
+  done_ = true;
+}
+
+EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglContext& context,
+                          const EpisodeOptions& options) {
+  Episode episode(model, seed, &context, options);
+  while (!episode.done()) episode.step();
+  return episode.result();
+}
+
+}  // namespace spotkick::sim

@@ -1,0 +1,193 @@
+// One penalty episode: the one place where time advances, with named phases in a fixed order.
+// Each control tick (the camera rate) runs render, vision and behaviour; each physics step
+// after it (until the next tick) runs gait, keeper, physics (one Bullet substep) and referee.
+//
+// EpisodeModel is what is built once from assets and shared read-only by any number of
+// episodes and threads; Episode owns everything that changes in one episode, and step()
+// advances it by one control tick, so a caller can look at it between ticks:
+//   spotkick::sim::Episode ep(model, seed);   // renders only when its percept source needs it
+//   while (!ep.done()) ep.step();
+//   EpisodeResult r = ep.result();
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "behavior/automaton.hpp"
+#include "behavior/behavior_types.hpp"
+#include "common/rng.hpp"
+#include "robot/gait_player.hpp"
+#include "robot/motion_library.hpp"
+#include "robot/robot_model.hpp"
+#include "sim/episode/referee.hpp"
+#include "sim/render/render_egl.hpp"
+#include "sim/render/render_scene.hpp"
+#include "sim/episode/scenario.hpp"
+#include "vision/pipeline.hpp"
+
+namespace spotkick::sim {
+
+/// Immutable inputs of an episode.
+struct EpisodeModel {
+  std::string scenario_file;  ///< the file the scenario was loaded from
+  Scenario scenario;
+  robot::RobotModel kicker;
+  robot::MotionLibrary motions;  ///< the kicker's keyframe motions, checked against its URDF
+  behavior::Automaton automaton;
+  vision::Pipeline pipeline;
+
+  /// Loads the scenario and everything it names (BEHAVIOR_TABLE, when not empty, replaces
+  /// the scenario's behaviour table); throws InputError.
+  static EpisodeModel load(const std::string& scenario_path,
+                           const std::string& behavior_table = "");
+};
+
+/// Wall time spent per phase, s (not deterministic; never part of a golden result).
+struct PhaseProfile {
+  double render_s = 0, vision_s = 0, behavior_s = 0, gait_s = 0, keeper_s = 0, physics_s = 0,
+         referee_s = 0;
+  double total_s() const {
+    return render_s + vision_s + behavior_s + gait_s + keeper_s + physics_s + referee_s;
+  }
+  int frames_rendered = 0;    ///< head-camera frames drawn
+  int frames_classified = 0;  ///< of those, run through vision
+};
+
+/// What a control tick saw and decided (for recording and tests).
+struct FrameInfo {
+  double time_s = 0.0;
+  Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();  ///< optical frame
+  vision::CameraIntrinsics intrinsics;
+  Eigen::Vector3d ball_position = Eigen::Vector3d::Zero();    ///< ground truth, field frame
+  Eigen::Vector3d keeper_position = Eigen::Vector3d::Zero();  ///< ground truth, field frame
+  const cv::Mat* image = nullptr;                             ///< RGB head-camera frame
+  const cv::Mat* overview =
+      nullptr;  ///< RGB frame of the overview camera following the play (when asked)
+  const vision::VisionResult* vision = nullptr;
+  const behavior::TraceEntry* trace = nullptr;
+};
+
+struct EpisodeOptions {
+  bool keep_trace = false;                         ///< fill EpisodeResult::trace
+  std::function<void(const FrameInfo&)> on_frame;  ///< called every control tick
+  long long max_ticks = -1;                        ///< stop after this many ticks (-1: no limit)
+  int overview_width = 0;  ///< > 0: also render the overview camera at this size per tick
+  int overview_height = 0;
+};
+
+struct EpisodeResult {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  Outcome outcome = Outcome::timeout;
+  double sim_time_s = 0.0;
+  ShotRecord shot;
+  Eigen::Vector3d ball_end = Eigen::Vector3d::Zero();  ///< ball position when the episode ended, m
+  size_t trace_len = 0;
+  std::string final_state;  ///< the automaton's state path at the end, e.g. "q5/wait"
+  int warnings = 0;         ///< numerical trouble detected (the episode then ends in error)
+  std::string error;        ///< why the outcome is `error`
+  std::vector<behavior::TraceEntry> trace;
+  PhaseProfile profile;
+};
+
+class PerceptSource;
+class KickerPolicy;
+class World;
+class KeeperAgent;
+class Renderer;
+
+/// The ground truth of the world between two ticks (for callers and tests, never for
+/// policies).
+struct EpisodeTruth {
+  Eigen::Vector3d ball_position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d ball_velocity = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d kicker_root =
+      Eigen::Isometry3d::Identity();  ///< world from the kicker's root link
+  Eigen::Isometry3d keeper_pose = Eigen::Isometry3d::Identity();  ///< keeper ground pose
+  bool keeper_present = false;
+};
+
+class Episode {
+ public:
+  /// An episode of MODEL (which must outlive it) with SEED. CONTEXT is the EGL context to
+  /// render on (this thread's); when it is null and something needs frames (the percept
+  /// source, OPTIONS.on_frame or the overview), the episode creates its own.
+  Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* context = nullptr,
+          EpisodeOptions options = {});
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  /// Advances one control tick: render, vision, behaviour, then the physics steps up to the
+  /// next tick (gait, keeper, physics, referee each). Does nothing once done().
+  void step();
+  bool done() const { return done_; }
+  /// The result so far; final once done().
+  const EpisodeResult& result() const { return result_; }
+
+  double time_s() const;  ///< simulated time of the next step
+  const cv::Mat& camera_frame() const {
+    return image_;
+  }  ///< last head-camera frame (RGB; empty if none)
+  const vision::VisionResult& percepts() const { return seen_; }  ///< last tick's vision result
+  const behavior::TraceEntry& last_trace() const {
+    return trace_;
+  }  ///< state path, letter, requests
+  const Referee& referee() const { return referee_; }
+  EpisodeTruth truth() const;
+
+ private:
+  void render_phase(double t);
+  void vision_phase(double t);
+  void behavior_phase(double t);
+  void notify_frame(double t);
+  bool physics_step(double t);  // gait, keeper, physics, referee; false: numerical trouble
+  void finish();
+  long long tick_of(long long n) const;
+
+  const EpisodeModel& model_;
+  EpisodeOptions options_;
+  EpisodeResult result_;
+  std::unique_ptr<EglContext> own_context_;
+  std::unique_ptr<Renderer> renderer_, overview_;
+  std::unique_ptr<PerceptSource> source_;
+  std::unique_ptr<KickerPolicy> policy_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<KeeperAgent> keeper_;
+  std::unique_ptr<robot::GaitPlayer> gait_;
+  Referee referee_;
+  Rng noise_rng_;
+  bool render_ = false;
+  std::vector<DrawItem> field_items_;
+  CameraView view_;
+  std::vector<Eigen::Isometry3d> links_;
+  cv::Mat image_, overview_image_;
+  vision::VisionResult seen_;
+  behavior::TraceEntry trace_;
+  robot::MotionRequest request_;
+  robot::HeadRequest head_;
+  int camera_link_ = -1, head_link_ = -1;
+  double dt_ = 0.002;
+  long long n_ = 0, max_steps_ = 0, last_tick_ = -1;
+  bool done_ = false;
+};
+
+/// Runs one episode on CONTEXT (this thread's EGL context) with SEED: a loop over Episode.
+EpisodeResult run_episode(const EpisodeModel& model, std::uint64_t seed, EglContext& context,
+                          const EpisodeOptions& options = {});
+
+/// A camera behind and beside the play, looking at the centroid of the kicker (KICKER),
+/// the ball (BALL) and the goal mouth (ground positions, field frame).
+CameraView overview_camera(const Scenario& scenario, int width, int height,
+                           const Eigen::Vector2d& kicker, const Eigen::Vector2d& ball);
+
+/// The head camera's optical frame (OpenCV axes) from the camera link's pose.
+Eigen::Isometry3d optical_from_link_pose(const Eigen::Isometry3d& world_from_camera_link);
+
+}  // namespace spotkick::sim

@@ -1,0 +1,155 @@
+#include "sim/episode/keeper_agent.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "robot/figure_bounds.hpp"
+#include "robot/kinematics.hpp"
+
+namespace spotkick::sim {
+
+namespace {
+
+double approach(double x, double target, double max_step) {
+  return x + std::clamp(target - x, -max_step, max_step);
+}
+
+// Seconds in which the side-step speed command would close the distance to the target
+// (a proportional command, capped by the speed limit; the gait adds its acceleration limit).
+constexpr double kResponseS = 0.15;
+constexpr double kDiveTiltRad = 1.2;      // how far a dive tips the body over
+constexpr double kDiveTiltRateRadps = 4.0;
+
+}  // namespace
+
+robot::GaitParams keeper_gait_params(const robot::GaitParams& kicker) {
+  robot::GaitParams g = kicker;
+  g.max_vy_mps = 0.30;  // 5.4 cm a step: within the hip roll limits of the kicker's legs
+  g.step_period_s = 0.18;
+  g.accel_mps2 = 2.0;
+  g.slip_sigma = 0.0;  // it must stay on its line
+  g.slip_yaw_sigma_rad = 0.0;
+  return g;
+}
+
+KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
+                         const robot::MotionLibrary& motions, Rng rng)
+    : def_(s.keeper), model_(model), goal_x_(s.goal_line_x()), spot_(s.ball.spot) {
+  if (!present()) return;
+  // The factory exists: the scenario loader checked the name.
+  policy_ = find_keeper_policy(def_.policy)(def_, rng);
+  const robot::GaitParams gait = keeper_gait_params(s.kicker.gait);
+  {
+    // The standing figure's size, in its own ground frame (x forward, y left).
+    const robot::GaitPlayer standing(model, gait, {}, Rng(0), &motions);
+    const Eigen::AlignedBox3d box = robot::visual_bounds(
+        model, robot::forward_kinematics(model, standing.joint_angles(),
+                                         standing.world_from_root()));
+    if (box.isEmpty()) throw InputError(model.name() + ": the keeper model has no visual shapes");
+    half_width_ = std::max(-box.min().y(), box.max().y());
+    height_ = box.max().z();
+    // Facing -x, its back (own -x) is toward the goal: heels on the goal line.
+    line_x_ = goal_x_ + box.min().x();
+  }
+  ankle_height_ = robot::LegGeometry::from_model(model, 'l').ankle_height_m;
+  for (const char* foot : {"l_foot", "r_foot"})
+    if (model.link_index(foot) < 0)
+      throw InputError(model.name() + ": the keeper needs a link named '" + foot + "'");
+  left_foot_ = model.link_index("l_foot");
+  right_foot_ = model.link_index("r_foot");
+  half_goal_ = std::max(0.0, 0.5 * s.goal.width_m - half_width_);
+  const double y = policy_->start_y_m();
+  speed_limit_ = gait.max_vy_mps;
+  gait_.emplace(model, gait, robot::Pose2{line_x_, y, M_PI}, Rng(0), &motions);
+  update_links();
+}
+
+void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
+                       const Eigen::Vector3d& ball_v, const Eigen::Vector2d& kicker_xy) {
+  if (!present()) return;
+  const robot::HeadRequest head;
+  robot::MotionRequest request;
+  if (!dive_target_) {
+    KeeperObservation obs;
+    obs.time_s = t + dt;
+    obs.ball_position = ball_p;
+    obs.ball_velocity = ball_v;
+    obs.kicker_xy = kicker_xy;
+    obs.keeper_y_m = gait_->pose().y;
+    obs.reach_y_m = half_goal_;
+    obs.goal_line_x_m = goal_x_;
+    obs.spot = spot_;
+    const KeeperCommand cmd = policy_->decide(obs);
+    if (cmd.dive_to_y_m) {
+      start_dive(dt, std::clamp(*cmd.dive_to_y_m, -half_goal_, half_goal_));
+    } else {
+      const double error = cmd.target_y_m - gait_->pose().y;
+      const double limit = std::min(speed_limit_, cmd.max_speed_mps);
+      request.kind = robot::MotionRequest::Kind::walk;
+      // The keeper's own left is the field's -y.
+      request.walk.vy_mps = -std::clamp(error / kResponseS, -limit, limit);
+      gait_->step(dt, request, head);
+    }
+  } else if (gait_->motion_time() + dt <= dive_hold_end_s_) {
+    gait_->step(dt, request, head);
+  } else if (dive_y_ == *dive_target_ && std::abs(tilt_) == kDiveTiltRad) {
+    return;  // at rest on the ground: nothing moves any more
+  }
+  if (dive_target_) {
+    dive_y_ = approach(dive_y_, *dive_target_, def_.dive_speed_mps * dt);
+    const double side = dive_toward_plus_y_ ? 1.0 : -1.0;
+    // A positive roll about the keeper's own x axis (facing -x) tips it toward field +y.
+    tilt_ = approach(tilt_, side * kDiveTiltRad, kDiveTiltRateRadps * dt);
+  } else {
+    // Standing still (no step, no speed) the joint angles and pose repeat: skip the FK.
+    const bool still = !gait_->stepping() && gait_->velocity().isZero(0.0);
+    const bool unchanged = still && was_still_;
+    was_still_ = still;
+    if (unchanged) return;
+  }
+  update_links();
+}
+
+void KeeperAgent::start_dive(double dt, double target_y) {
+  dive_target_ = target_y;
+  dive_y_ = gait_->pose().y;
+  dive_toward_plus_y_ = *dive_target_ >= dive_y_;
+  // Facing -x, the keeper's own right is the field's +y.
+  robot::MotionRequest request;
+  request.kind = robot::MotionRequest::Kind::dive;
+  request.dive.side = dive_toward_plus_y_ ? robot::Foot::right : robot::Foot::left;
+  gait_->step(dt, request, robot::HeadRequest{});
+  // The file's last key stands the robot up again; a fallen keeper stays in the held pose.
+  const robot::Motion& dive = *gait_->motion();
+  dive_hold_end_s_ = dive.duration_s() - dive.keys.back().duration_s;
+}
+
+void KeeperAgent::update_links() {
+  Eigen::Isometry3d world_from_root;
+  if (!dive_target_) {
+    pose_ = gait_->pose().to_isometry();
+    world_from_root = gait_->world_from_root();
+  } else {
+    pose_ = robot::Pose2{line_x_, dive_y_, M_PI}.to_isometry() *
+            Eigen::AngleAxisd(tilt_, Eigen::Vector3d::UnitX());
+    // The pelvis stands as high above the ground as the file's bent support leg (the one
+    // away from the dive) holds it; the body tips about the ground line under the feet, and
+    // where the outstretched leg and arm would go through the carpet it rests on its lowest
+    // point instead.
+    const std::vector<Eigen::Isometry3d> in_root = robot::forward_kinematics(
+        model_, gait_->joint_angles(), Eigen::Isometry3d::Identity());
+    const int support = dive_toward_plus_y_ ? left_foot_ : right_foot_;
+    const double sole_z = (in_root[support] * Eigen::Vector3d(0, 0, -ankle_height_)).z();
+    world_from_root = pose_ * Eigen::Translation3d(0, 0, -sole_z);
+    links_.resize(in_root.size());
+    for (size_t i = 0; i < in_root.size(); ++i) links_[i] = world_from_root * in_root[i];
+    const double lowest = robot::visual_bounds(model_, links_).min().z();
+    if (lowest < 0)
+      for (Eigen::Isometry3d& link : links_) link.translation().z() -= lowest;
+    return;
+  }
+  links_ = robot::forward_kinematics(model_, gait_->joint_angles(), world_from_root);
+}
+
+}  // namespace spotkick::sim

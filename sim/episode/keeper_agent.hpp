@@ -1,0 +1,91 @@
+// The scripted goalkeeper: the kicker's own humanoid model (drawn in the keeper colour),
+// moved by a GaitPlayer of its own. A script picks where along the goal line the keeper
+// wants to be; the gait side-steps it there (limits in keeper_gait_params(): 0.30 m/s, so a
+// script asking for more lags behind it). Until the kick only the lateral position changes:
+// no slip, no forward or turning steps, so the keeper stays on its goal line as the rules
+// require. Scripts, each seeded:
+//   static       at y_m
+//   sway         toward y = y_m + amplitude_m * sin(2 pi t / period_s + phase)
+//   random_walk  toward a new uniform target in y_m +- amplitude_m every period_s, at speed_mps
+//   track_ball   toward the ball's y seen reaction_delay_s ago with noise_m Gaussian noise,
+//                at most max_speed_mps
+//   dive         at y_m until the ball is in play, then after reaction_delay_s (drawn per
+//                episode with std-dev reaction_jitter_s) plays dive_left / dive_right toward
+//                the predicted crossing point; the body slides there at dive_speed_mps and
+//                tips over sideways about its feet (the base motion of a fall is not in the
+//                motion file, so this agent supplies it), then lies in the file's held pose
+//                (the file's last key, standing up again, is not played).
+// The figure's width, height and depth come from the model's visuals (figure_bounds.hpp);
+// it stands with its heels on the goal line.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "common/rng.hpp"
+#include "robot/gait_player.hpp"
+#include "robot/motion_library.hpp"
+#include "robot/robot_model.hpp"
+#include "sim/episode/keeper_policy.hpp"
+#include "sim/episode/scenario.hpp"
+
+namespace spotkick::sim {
+
+/// The keeper's gait: the kicker's, with quicker, wider side steps and no slip.
+robot::GaitParams keeper_gait_params(const robot::GaitParams& kicker);
+
+class KeeperAgent {
+ public:
+  /// MODEL and MOTIONS must outlive the agent (the episode model keeps them).
+  KeeperAgent(const Scenario& scenario, const robot::RobotModel& model,
+              const robot::MotionLibrary& motions, Rng rng);
+
+  /// Advances to time T_S + DT given the ball's true state and the kicker's ground position
+  /// (its policy applies its own delay and noise).
+  void step(double t_s, double dt, const Eigen::Vector3d& ball_position,
+            const Eigen::Vector3d& ball_velocity,
+            const Eigen::Vector2d& kicker_xy = Eigen::Vector2d::Zero());
+
+  bool present() const { return def_.script != KeeperScript::none; }
+  const KeeperPolicy* policy() const { return policy_.get(); }
+  const KeeperDef& def() const { return def_; }
+  /// Ground pose of the figure: between its feet, facing the field (-x), tipped during a dive.
+  const Eigen::Isometry3d& pose() const { return pose_; }
+  /// World pose of every link (indexed like the model's links); empty without a keeper.
+  const std::vector<Eigen::Isometry3d>& links() const { return links_; }
+  /// Half the standing figure's lateral extent and its height, m.
+  double half_width_m() const { return half_width_; }
+  double height_m() const { return height_; }
+  bool diving() const { return dive_target_.has_value(); }
+  /// The keeper's joint angles now (for tests); empty without a keeper.
+  const robot::JointAngles& joint_angles() const {
+    static const robot::JointAngles none;
+    return gait_ ? gait_->joint_angles() : none;
+  }
+
+ private:
+  void start_dive(double dt, double target_y);
+  void update_links();
+
+  KeeperDef def_;
+  const robot::RobotModel& model_;
+  int left_foot_ = -1, right_foot_ = -1;  // link indices
+  double line_x_ = 0, goal_x_ = 0, half_goal_ = 0, half_width_ = 0, height_ = 0;
+  double ankle_height_ = 0;  // ankle axis above the sole
+  Eigen::Vector2d spot_;
+  std::unique_ptr<KeeperPolicy> policy_;
+  std::optional<robot::GaitPlayer> gait_;
+  double speed_limit_ = 0.0;   // the gait's lateral speed limit, m/s
+  std::optional<double> dive_target_;  // world y the dive aims at
+  bool dive_toward_plus_y_ = false;
+  double dive_hold_end_s_ = 0.0;  // the dive file's time when its held pose ends
+  double dive_y_ = 0.0;  // the diving body's lateral position
+  double tilt_ = 0.0;    // rad about the keeper's forward axis (dive)
+  bool was_still_ = false;  // standing still last step too: links_ is current
+  Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Isometry3d> links_;
+};
+
+}  // namespace spotkick::sim

@@ -1,0 +1,242 @@
+#include "sim/episode/scenario.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "common/error.hpp"
+#include "common/yaml_reader.hpp"
+#include "sim/episode/asset_dir.hpp"
+#include "sim/episode/keeper_policy.hpp"
+#include "sim/episode/kicker_policy.hpp"
+#include "sim/episode/percept_source.hpp"
+
+namespace spotkick::sim {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+std::string resolve(const std::string& base_dir, const std::string& path) {
+  if (path.empty() || path[0] == '/') return path;
+  return base_dir + "/" + path;
+}
+
+std::string dir_of(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+std::string stem_of(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = name.find_last_of('.');
+  return dot == std::string::npos ? name : name.substr(0, dot);
+}
+
+// Reads an optional sub-mapping KEY with READ, then rejects its unknown keys.
+template <typename F>
+void section(YamlMap& top, const std::string& key, F read) {
+  if (std::optional<YamlValue> v = top.maybe(key)) {
+    YamlMap m = v->as_map();
+    read(m);
+    m.finish();
+  }
+}
+
+void read_field(YamlMap& m, FieldDef& f) {
+  f.length_m = m.get_double("length_m", f.length_m, 1.0, 100.0);
+  f.width_m = m.get_double("width_m", f.width_m, 1.0, 100.0);
+  f.border_m = m.get_double("border_m", f.border_m, 0.0, 20.0);
+  f.line_width_m = m.get_double("line_width_m", f.line_width_m, 0.005, 0.5);
+  f.penalty_mark_m = m.get_double("penalty_mark_m", f.penalty_mark_m, 0.2, 50.0);
+  f.centre_circle_diameter_m =
+      m.get_double("centre_circle_diameter_m", f.centre_circle_diameter_m, 0.0, 50.0);
+  f.goal_area_depth_m = m.get_double("goal_area_depth_m", f.goal_area_depth_m, 0.0, 50.0);
+  f.goal_area_width_m = m.get_double("goal_area_width_m", f.goal_area_width_m, 0.0, 100.0);
+}
+
+void read_goal(YamlMap& m, GoalDef& g) {
+  g.width_m = m.get_double("width_m", g.width_m, 0.3, 50.0);
+  g.height_m = m.get_double("height_m", g.height_m, 0.2, 10.0);
+  g.depth_m = m.get_double("depth_m", g.depth_m, 0.1, 10.0);
+  g.post_diameter_m = m.get_double("post_diameter_m", g.post_diameter_m, 0.01, 1.0);
+}
+
+void read_ball(YamlMap& m, BallDef& b, bool& spot_given) {
+  b.radius_m = m.get_double("radius_m", b.radius_m, 0.01, 1.0);
+  b.mass_kg = m.get_double("mass_kg", b.mass_kg, 0.01, 10.0);
+  b.friction = m.get_double("friction", b.friction, 0.0, 10.0);
+  b.rolling_friction = m.get_double("rolling_friction", b.rolling_friction, 0.0, 1.0);
+  b.spinning_friction = m.get_double("spinning_friction", b.spinning_friction, 0.0, 1.0);
+  b.restitution = m.get_double("restitution", b.restitution, 0.0, 1.0);
+  if (std::optional<YamlValue> v = m.maybe("spot")) {
+    const std::vector<double> xy = v->as_doubles(2);
+    b.spot = {xy[0], xy[1]};
+    spot_given = true;
+  }
+}
+
+void read_keeper(YamlMap& m, KeeperDef& k) {
+  // `policy:` names any registered keeper policy; `script:` is its older name.
+  std::optional<YamlValue> v = m.maybe("policy");
+  const char* word = "policy";
+  if (std::optional<YamlValue> script = m.maybe("script")) {
+    if (v) script->fail("give keeper.policy or keeper.script, not both");
+    v = script;
+    word = "script";
+  }
+  if (v) {
+    static const std::map<std::string, KeeperScript> shipped = {
+        {"none", KeeperScript::none},           {"static", KeeperScript::static_pose},
+        {"sway", KeeperScript::sway},           {"random_walk", KeeperScript::random_walk},
+        {"track_ball", KeeperScript::track_ball}, {"dive", KeeperScript::dive}};
+    k.policy = v->as_string();
+    const auto it = shipped.find(k.policy);
+    if (it != shipped.end()) {
+      k.script = it->second;
+    } else if (find_keeper_policy(k.policy)) {
+      k.script = KeeperScript::custom;
+    } else {
+      std::string known = "none";
+      for (const std::string& n : keeper_policy_names()) known += ", " + n;
+      v->fail(std::string("unknown keeper ") + word + " '" + k.policy + "' (" + known + ")");
+    }
+  }
+  k.y_m = m.get_double("y_m", k.y_m);
+  k.amplitude_m = m.get_double("amplitude_m", k.amplitude_m, 0.0, 10.0);
+  k.period_s = m.get_double("period_s", k.period_s, 0.1, 1000.0);
+  k.phase_rad = m.get_double("phase_deg", k.phase_rad / kDeg) * kDeg;
+  k.speed_mps = m.get_double("speed_mps", k.speed_mps, 0.0, 5.0);
+  k.reaction_delay_s = m.get_double("reaction_delay_s", k.reaction_delay_s, 0.0, 10.0);
+  k.max_speed_mps = m.get_double("max_speed_mps", k.max_speed_mps, 0.0, 5.0);
+  k.noise_m = m.get_double("noise_m", k.noise_m, 0.0, 5.0);
+  k.dive_speed_mps = m.get_double("dive_speed_mps", k.dive_speed_mps, 0.0, 10.0);
+  k.reaction_jitter_s = m.get_double("reaction_jitter_s", k.reaction_jitter_s, 0.0, 5.0);
+  // The box figure's size keys went when the keeper became the humanoid model.
+  for (const char* key : {"width_m", "height_m", "depth_m"})
+    if (std::optional<YamlValue> v = m.maybe(key))
+      v->fail("not a keeper key: the keeper is the kicker's model (kicker.urdf), its size "
+              "comes from the model");
+}
+
+void read_camera(YamlMap& m, CameraDef& c) {
+  c.width = static_cast<int>(m.get_int("width", c.width, 16, 4096));
+  c.height = static_cast<int>(m.get_int("height", c.height, 16, 4096));
+  c.hfov_rad = m.get_double("hfov_deg", c.hfov_rad / kDeg, 10.0, 170.0) * kDeg;
+  c.rate_hz = m.get_double("rate_hz", c.rate_hz, 1.0, 240.0);
+  c.noise_sigma = m.get_double("noise_sigma", c.noise_sigma, 0.0, 100.0);
+}
+
+void read_lighting(YamlMap& m, LightingDef& l) {
+  if (std::optional<YamlValue> v = m.maybe("profile")) {
+    l.profile = v->as_string();
+    if (l.profile != "uniform" && l.profile != "bright" && l.profile != "dim" &&
+        l.profile != "spot")
+      v->fail("unknown lighting profile '" + l.profile + "' (uniform, bright, dim, spot)");
+  }
+  l.color_temperature_k = m.get_double("color_temperature_k", l.color_temperature_k, 1500, 15000);
+}
+
+// Cross-field checks: things that are each fine alone but impossible together.
+void validate(Scenario& s, YamlMap& top) {
+  const double hx = 0.5 * s.field.length_m, hy = 0.5 * s.field.width_m;
+  const auto fail = [&](const std::string& key, const std::string& msg) {
+    const std::string section = key.substr(0, key.find('.'));
+    const int line = top.has(section) ? top.at(section).line() : 0;
+    throw_input_error(s.file, line, key, msg);
+  };
+  if (s.goal.width_m >= s.field.width_m) fail("goal.width_m", "goal wider than the field");
+  if (s.field.penalty_mark_m >= hx) fail("field.penalty_mark_m", "penalty mark beyond halfway");
+  if (std::abs(s.ball.spot.x()) > hx || std::abs(s.ball.spot.y()) > hy)
+    fail("ball.spot", "ball spot is off the field");
+  const robot::Pose2& k = s.kicker.start;
+  if (std::abs(k.x) > hx + s.field.border_m || std::abs(k.y) > hy + s.field.border_m)
+    fail("kicker.start", "kicker starts off the carpet");
+  const double reach = std::abs(s.keeper.y_m) +
+                       (s.keeper.script == KeeperScript::sway ||
+                                s.keeper.script == KeeperScript::random_walk
+                            ? s.keeper.amplitude_m
+                            : 0.0);
+  if (s.keeper.script != KeeperScript::none && reach > 0.5 * s.goal.width_m)
+    fail("keeper.y_m", "keeper would leave the goal (|y_m| + amplitude_m > goal width / 2)");
+  if (s.physics_rate_hz < s.camera.rate_hz)
+    fail("physics.rate_hz", "physics rate below the camera rate");
+}
+
+Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
+  const std::string& file_name = doc.file();
+  YamlMap top = doc.root_map();
+  Scenario s;
+  s.file = file_name;
+  s.name = top.get_string("name", stem_of(file_name));
+  if (s.name.empty()) top.at("name").fail("an empty name (results are keyed by it)");
+  section(top, "field", [&](YamlMap& m) { read_field(m, s.field); });
+  section(top, "goal", [&](YamlMap& m) { read_goal(m, s.goal); });
+  bool spot_given = false;
+  section(top, "ball", [&](YamlMap& m) { read_ball(m, s.ball, spot_given); });
+  if (!spot_given) s.ball.spot = {s.goal_line_x() - s.field.penalty_mark_m, 0.0};
+  s.kicker.start = {s.ball.spot.x() - 1.0, s.ball.spot.y(), 0.0};
+  s.kicker.urdf = asset_dir() + "/robot/kicker.urdf";
+  s.kicker.motions_dir = asset_dir() + "/motions";
+  section(top, "kicker", [&](YamlMap& m) {
+    s.kicker.urdf = resolve(base_dir, m.get_string("urdf", s.kicker.urdf));
+    s.kicker.motions_dir = resolve(base_dir, m.get_string("motions", s.kicker.motions_dir));
+    if (std::optional<YamlValue> v = m.maybe("start")) {
+      const std::vector<double> p = v->as_doubles(3);
+      s.kicker.start = {p[0], p[1], p[2] * kDeg};
+    }
+    s.kicker.gait.slip_sigma = m.get_double("slip_sigma", s.kicker.gait.slip_sigma, 0.0, 0.5);
+    if (std::optional<YamlValue> v = m.maybe("policy")) {
+      s.kicker.policy = v->as_string();
+      if (!find_kicker_policy(s.kicker.policy)) {
+        std::string known;
+        for (const std::string& n : kicker_policy_names()) known += (known.empty() ? "" : ", ") + n;
+        v->fail("unknown kicker policy '" + s.kicker.policy + "' (" + known + ")");
+      }
+    }
+  });
+  section(top, "keeper", [&](YamlMap& m) { read_keeper(m, s.keeper); });
+  section(top, "camera", [&](YamlMap& m) { read_camera(m, s.camera); });
+  section(top, "lighting", [&](YamlMap& m) { read_lighting(m, s.lighting); });
+  section(top, "perception", [&](YamlMap& m) {
+    if (std::optional<YamlValue> v = m.maybe("source")) {
+      const std::string src = v->as_string();
+      if (!find_percept_source(src)) {
+        std::string known;
+        for (const std::string& n : percept_source_names()) known += (known.empty() ? "" : ", ") + n;
+        v->fail("unknown source '" + src + "' (" + known + ")");
+      }
+      s.perception.source = src;
+      s.perception.oracle = src == "oracle";
+    }
+    s.perception.oracle_noise_rel = m.get_double("oracle_noise_rel", s.perception.oracle_noise_rel, 0.0, 1.0);
+    s.perception.oracle_miss_rate = m.get_double("oracle_miss_rate", s.perception.oracle_miss_rate, 0.0, 1.0);
+  });
+  section(top, "fault", [&](YamlMap& m) {
+    s.fault_corrupt_ball_at_s = m.get_double("corrupt_ball_at_s", -1.0, -1.0, 3600.0);
+  });
+  section(top, "physics",
+          [&](YamlMap& m) { s.physics_rate_hz = m.get_double("rate_hz", 500.0, 60.0, 5000.0); });
+  s.time_limit_s = top.get_double("time_limit_s", s.time_limit_s, 1.0, 3600.0);
+  s.colors_file = resolve(base_dir, top.get_string("colors", asset_dir() +
+                                                                 "/colors/default.yaml"));
+  s.behavior_file = resolve(base_dir, top.get_string("behavior", asset_dir() +
+                                                                     "/behavior/paper.yaml"));
+  top.finish();
+  for (const std::string& key : top.keys()) s.section_lines[key] = top.at(key).line();
+  validate(s, top);
+  return s;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name,
+                        const std::string& base_dir) {
+  return from_document(YamlDocument::parse(yaml_text, file_name), base_dir);
+}
+
+Scenario load_scenario(const std::string& path) {
+  return from_document(YamlDocument::load(path), dir_of(path));
+}
+
+}  // namespace spotkick::sim

@@ -1,0 +1,97 @@
+// A scenario: everything one episode is built from, read from a YAML file (keys documented
+// in assets/scenarios/README.md). Immutable once loaded; SI units inside (degrees in the
+// file are converted at load). Defaults follow the RoboCup Humanoid KidSize laws (2025).
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+
+#include "robot/gait_player.hpp"
+#include "sim/world/pitch.hpp"
+
+namespace spotkick::sim {
+
+struct KickerDef {
+  std::string urdf;                 ///< path, resolved against the scenario's folder
+  std::string motions_dir;          ///< keyframe motion files (assets/motions by default)
+  robot::Pose2 start{2.0, 0.0, 0.0};
+  robot::GaitParams gait;
+  std::string policy = "automaton";  ///< a registered KickerPolicy (sim/episode/kicker_policy.hpp)
+};
+
+/// The shipped keeper policies, and `custom` for one registered by a program.
+enum class KeeperScript { none, static_pose, sway, random_walk, track_ball, dive, custom };
+
+struct KeeperDef {
+  KeeperScript script = KeeperScript::static_pose;
+  std::string policy = "static";  ///< a registered KeeperPolicy (sim/episode/keeper_policy.hpp) or "none"
+  double y_m = 0.0;            ///< static position / sway centre on the goal line
+  double amplitude_m = 0.6;    ///< sway
+  double period_s = 4.0;       ///< sway
+  double phase_rad = 0.0;      ///< sway
+  double speed_mps = 0.2;      ///< random_walk
+  double reaction_delay_s = 0.3;  ///< track_ball, dive
+  double max_speed_mps = 0.3;  ///< track_ball
+  double noise_m = 0.05;       ///< track_ball: std-dev of the seen ball y
+  double dive_speed_mps = 1.5; ///< dive
+  double reaction_jitter_s = 0.0;  ///< dive: std-dev of the seeded per-episode reaction delay
+};
+
+struct CameraDef {
+  int width = 320;                 ///< px
+  int height = 240;                ///< px
+  double hfov_rad = 1.0471975511965976;  ///< 60 degrees
+  double rate_hz = 30.0;
+  double noise_sigma = 0.0;        ///< Gaussian pixel noise, 8-bit levels
+};
+
+/// Where percepts come from: a registered PerceptSource by name (sim/episode/percept_source.hpp):
+/// "vision" (the rendered camera through the paper's vision) or "oracle" (ground truth).
+struct PerceptionDef {
+  std::string source = "vision";
+  bool oracle = false;  ///< source == "oracle"
+  double oracle_noise_rel = 0.02;  ///< position std-dev / distance
+  double oracle_miss_rate = 0.0;
+};
+
+struct LightingDef {
+  std::string profile = "uniform";  ///< uniform, bright, dim, spot
+  double color_temperature_k = 6500.0;
+};
+
+struct Scenario {
+  std::string name;       ///< file stem unless the file says otherwise
+  std::string file;       ///< where it was read from
+  FieldDef field;
+  GoalDef goal;
+  BallDef ball;
+  KickerDef kicker;
+  KeeperDef keeper;
+  CameraDef camera;
+  LightingDef lighting;
+  PerceptionDef perception;
+  double physics_rate_hz = 500.0;
+  double time_limit_s = 60.0;
+  /// Fault injection for testing error handling: the ball's state becomes NaN at this time
+  /// (key fault.corrupt_ball_at_s; negative: never).
+  double fault_corrupt_ball_at_s = -1.0;
+  /// Line of each top-level section in the file (for errors found after loading).
+  std::map<std::string, int> section_lines;
+  int section_line(const std::string& section) const {
+    const auto it = section_lines.find(section);
+    return it == section_lines.end() ? 0 : it->second;
+  }
+  std::string colors_file;    ///< resolved path
+  std::string behavior_file;  ///< resolved path
+
+  double goal_line_x() const { return sim::goal_line_x(field); }
+};
+
+/// Reads and validates PATH; throws InputError naming file, line and key.
+Scenario load_scenario(const std::string& path);
+/// Same from text; relative asset paths resolve against BASE_DIR.
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name,
+                        const std::string& base_dir);
+
+}  // namespace spotkick::sim

@@ -1,0 +1,43 @@
+// Builds the GL-free draw list of the world: the static field (carpet, lines, goal) once
+// per episode, and each frame the ball, the kicker's link visuals and the keeper's (the same
+// model, every visual in the keeper colour).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "robot/robot_model.hpp"
+#include "sim/render/render_scene.hpp"
+#include "sim/episode/scenario.hpp"
+
+namespace spotkick::sim {
+
+/// Albedos of the scene (the colour files in assets/colors/ are tuned to these).
+struct SceneColors {
+  Eigen::Vector3f field{0.02f, 0.50f, 0.06f};
+  Eigen::Vector3f line{0.95f, 0.95f, 0.95f};
+  Eigen::Vector3f ball{1.0f, 0.45f, 0.05f};
+  Eigen::Vector3f goal{0.95f, 0.85f, 0.10f};
+  Eigen::Vector3f keeper{0.05f, 0.20f, 0.90f};
+};
+
+/// The light of a lighting profile and colour temperature.
+Lighting make_lighting(const Scenario& scenario);
+
+/// Carpet, lines and goal of SCENARIO (built once per episode).
+std::vector<DrawItem> static_scene(const Scenario& scenario, const SceneColors& colors = {});
+
+/// What moves, appended to a copy of the static items.
+struct DynamicScene {
+  Eigen::Vector3d ball_position = Eigen::Vector3d::Zero();
+  const robot::RobotModel* model = nullptr;  ///< the humanoid both robots are
+  const std::vector<Eigen::Isometry3d>* kicker_links = nullptr;
+  int skip_link = -1;  ///< a kicker link not to draw (its own head, for the head camera)
+  const std::vector<Eigen::Isometry3d>* keeper_links = nullptr;  ///< null or empty: no keeper
+};
+
+/// The full draw list for one frame.
+DrawList build_draw_list(const Scenario& scenario, const std::vector<DrawItem>& static_items,
+                         const DynamicScene& dynamic, const SceneColors& colors = {});
+
+}  // namespace spotkick::sim

@@ -1,0 +1,36 @@
+// Draws a DrawList through a CameraView into an offscreen framebuffer and reads it back.
+// The only file that speaks GL (besides render_egl.cpp for the context).
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+
+#include "sim/render/render_egl.hpp"
+#include "sim/render/render_scene.hpp"
+
+namespace spotkick::sim {
+
+class Renderer {
+ public:
+  /// A renderer on CONTEXT (made current here) for images of WIDTH x HEIGHT.
+  Renderer(EglContext& context, int width, int height);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Draws SCENE seen by CAMERA (whose intrinsics must match the renderer's size) and
+  /// returns an 8-bit RGB image, row 0 at the top, in OUT (reallocated when needed).
+  void render(const DrawList& scene, const CameraView& camera, cv::Mat& out);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  struct Gl;  // GL object names, kept out of this header
+  EglContext& context_;
+  int width_;
+  int height_;
+  std::unique_ptr<Gl> gl_;
+};
+
+}  // namespace spotkick::sim

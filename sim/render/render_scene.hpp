@@ -1,0 +1,50 @@
+// GL-free description of what to draw: primitive shapes with poses and colours, the light
+// and the camera. Built from the world each control tick (sim/episode/scene_draw.cpp), drawn by
+// sim/render/render_gl.cpp. Field frame, SI units.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "vision/camera_model.hpp"
+
+namespace spotkick::sim {
+
+enum class ShapeKind { box, sphere, cylinder };
+
+/// One primitive. Box: full extents (x, y, z). Sphere: radius in size.x(). Cylinder: radius
+/// in size.x(), length in size.z(), axis along the shape's local z.
+struct DrawItem {
+  ShapeKind kind = ShapeKind::box;
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();  ///< m
+  Eigen::Isometry3d world_from_shape = Eigen::Isometry3d::Identity();
+  Eigen::Vector3f rgb = Eigen::Vector3f::Ones();  ///< albedo, 0..1
+};
+
+/// Lighting of the scene. Colour = albedo * tint * (ambient + diffuse * max(0, n.l)) * spot,
+/// where spot = 1 - spot_strength * min(1, |p.xy - spot_center| / spot_radius_m)^2.
+struct Lighting {
+  Eigen::Vector3d to_sun = Eigen::Vector3d(-0.4, 0.3, 1.0).normalized();  ///< unit, toward the light (behind the kicker)
+  float ambient = 0.45f;
+  float diffuse = 0.55f;
+  Eigen::Vector3f tint = Eigen::Vector3f::Ones();  ///< colour temperature as an RGB gain
+  Eigen::Vector2d spot_center = Eigen::Vector2d::Zero();  ///< m, field frame
+  double spot_radius_m = 1.0;
+  float spot_strength = 0.0f;  ///< 0 = uniform light
+};
+
+struct DrawList {
+  std::vector<DrawItem> items;
+  Lighting light;
+  Eigen::Vector3f background_rgb = Eigen::Vector3f(0.55f, 0.6f, 0.65f);  ///< walls / sky
+};
+
+/// A camera to render through: intrinsics plus its optical frame (OpenCV axes) in the field.
+struct CameraView {
+  vision::CameraIntrinsics intrinsics;
+  Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
+  double near_m = 0.02;
+  double far_m = 30.0;
+};
+
+}  // namespace spotkick::sim

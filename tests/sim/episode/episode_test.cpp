@@ -1,0 +1,180 @@
+#include "sim/episode/episode.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "common/error.hpp"
+#include "sim/episode/kicker_policy.hpp"
+#include "sim/episode/percept_source.hpp"
+
+namespace spotkick::sim {
+namespace {
+
+// Writes a scenario next to the shipped ones so its relative defaults still resolve.
+std::string scenario_file(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Episode, NumericalTroubleEndsInErrorWithTheReason) {
+  const EpisodeModel model =
+      EpisodeModel::load(scenario_file("fault", "fault: {corrupt_ball_at_s: 1.0}\n"));
+  auto context = EglContext::create();
+  const EpisodeResult r = run_episode(model, 1, *context);
+  EXPECT_EQ(r.outcome, Outcome::error);
+  EXPECT_EQ(r.warnings, 1);
+  EXPECT_NE(r.error.find("ball state is not finite"), std::string::npos) << r.error;
+  EXPECT_NEAR(r.sim_time_s, 1.0, 0.003);
+}
+
+TEST(Episode, OracleEpisodeScoresOnAnEmptyGoalWithoutRendering) {
+  const EpisodeModel model = EpisodeModel::load(
+      scenario_file("oracle", "keeper: {script: none}\nperception: {source: oracle}\n"));
+  auto context = EglContext::create();
+  const EpisodeResult r = run_episode(model, 3, *context);
+  EXPECT_EQ(r.outcome, Outcome::goal);
+  EXPECT_EQ(r.profile.frames_rendered, 0);
+  EXPECT_EQ(r.profile.frames_classified, 0);
+  EXPECT_GT(r.trace_len, 100u);  // while behaviour ran every tick
+  // The same with vision: every tick renders and classifies one frame.
+  const EpisodeModel seeing = EpisodeModel::load(scenario_file("seeing", "keeper: {script: none}\n"));
+  EpisodeOptions options;
+  options.max_ticks = 20;
+  const EpisodeResult v = run_episode(seeing, 3, *context, options);
+  EXPECT_EQ(v.trace_len, 20u);
+  EXPECT_EQ(v.profile.frames_rendered, 20);
+  EXPECT_EQ(v.profile.frames_classified, 20);
+  // Stopped by the caller: its own outcome at the time of the last tick, not a timeout at
+  // the limit. Tick 19 (30 Hz) runs at the first 500 Hz physics step at or after 19/30 s.
+  EXPECT_EQ(v.outcome, Outcome::stopped);
+  EXPECT_EQ(to_string(v.outcome), "stopped");
+  EXPECT_NEAR(v.sim_time_s, std::ceil(19.0 / 30.0 * 500.0) / 500.0, 1e-9);
+  EXPECT_EQ(r.final_state, "q5/wait");
+}
+
+TEST(Episode, SteppingByHandGivesTheSameResultAsRunEpisode) {
+  const EpisodeModel model = EpisodeModel::load(scenario_file("stepped", "keeper: {script: sway}\n"));
+  auto context = EglContext::create();
+  const EpisodeResult whole = run_episode(model, 4, *context);
+  Episode ep(model, 4, context.get());
+  int ticks = 0;
+  double last_t = -1.0;
+  while (!ep.done()) {
+    ep.step();
+    ++ticks;
+    // Between ticks: the frame, the percepts, the state path and the truth are there.
+    ASSERT_EQ(ep.camera_frame().cols, model.scenario.camera.width);
+    ASSERT_FALSE(ep.last_trace().state_path.empty());
+    if (!ep.done()) ASSERT_GT(ep.time_s(), last_t);  // the deciding tick shows the outcome only
+    last_t = ep.time_s();
+    EXPECT_TRUE(ep.truth().ball_position.allFinite());
+  }
+  const EpisodeResult& r = ep.result();
+  EXPECT_EQ(static_cast<size_t>(ticks), r.trace_len);
+  EXPECT_EQ(r.outcome, whole.outcome);
+  EXPECT_EQ(r.sim_time_s, whole.sim_time_s);
+  EXPECT_EQ(r.shot.crossing, whole.shot.crossing);
+  EXPECT_EQ(r.shot.shot_speed_mps, whole.shot.shot_speed_mps);
+  EXPECT_EQ(r.final_state, whole.final_state);
+  EXPECT_EQ(r.trace_len, whole.trace_len);
+  // The referee's view: decided, and what the result reports.
+  ASSERT_TRUE(ep.referee().outcome().has_value());
+  EXPECT_EQ(*ep.referee().outcome(), r.outcome);
+  ep.step();  // done: nothing more happens
+  EXPECT_EQ(ep.result().trace_len, r.trace_len);
+  // Seven buckets, each used.
+  const PhaseProfile& p = r.profile;
+  for (double sec : {p.render_s, p.vision_s, p.behavior_s, p.gait_s, p.keeper_s, p.physics_s, p.referee_s})
+    EXPECT_GT(sec, 0.0);
+}
+
+// What the episode gives its behaviour and its referee, checked against the truth: vision's
+// ball percept in the robot frame, and the keeper's position at the shot.
+TEST(Episode, PerceptsAreInTheRobotFrameAndTheKeeperIsWhereTheRefereeSaysAtTheShot) {
+  const EpisodeModel model =
+      EpisodeModel::load(scenario_file("frames", "keeper: {script: static, y_m: 0.3}\nkicker: {start: [2.2, 0.4, -20]}\n"));
+  Episode ep(model, 2);
+  ep.step();
+  const vision::BallPercept& ball = ep.percepts().percepts.ball;
+  ASSERT_EQ(ball.status, vision::SeenStatus::seen);
+  // The ball in the robot frame from the truth: the robot stands at (2.2, 0.4), yaw -20 deg.
+  const Eigen::Isometry3d world_from_robot = robot::Pose2{2.2, 0.4, -20.0 * M_PI / 180}.to_isometry();
+  const Eigen::Vector3d truth = world_from_robot.inverse() * ep.truth().ball_position;
+  EXPECT_NEAR(ball.position_m.x(), truth.x(), 0.03 * truth.head<2>().norm());
+  EXPECT_NEAR(ball.position_m.y(), truth.y(), 0.03 * truth.head<2>().norm());
+  while (!ep.done()) ep.step();
+  ASSERT_TRUE(ep.result().shot.keeper_at_shot.has_value());
+  EXPECT_NEAR(ep.result().shot.keeper_at_shot->y(), 0.3, 0.02);
+  EXPECT_NEAR(ep.result().shot.keeper_at_shot->x(), model.scenario.goal_line_x(), 0.2);
+}
+
+// An oracle episode needs no EGL at all: run in a fresh process whose Mesa has no driver, it
+// still plays to the end.
+TEST(EpisodeDeathTest, OracleEpisodesNeedNoEglContext) {
+  const EpisodeModel model =
+      EpisodeModel::load(scenario_file("no_egl", "keeper: {script: none}\nperception: {source: oracle}\n"));
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        setenv("LIBGL_DRIVERS_PATH", "/nonexistent", 1);
+        Episode ep(model, 3);
+        while (!ep.done()) ep.step();
+        std::exit(ep.result().outcome == Outcome::goal && ep.camera_frame().empty() ? 7 : 1);
+      },
+      ::testing::ExitedWithCode(7), "");
+}
+
+// A kicker policy registered by name: it never moves, so the episode times out with no shot.
+class StandStill : public KickerPolicy {
+ public:
+  behavior::BehaviorOutput tick(const behavior::BehaviorInput& in) override {
+    ++ticks;
+    last_seen_ball = in.percepts.ball.status == vision::SeenStatus::seen;
+    behavior::BehaviorOutput out;
+    out.trace.state_path = "still";
+    return out;
+  }
+  int ticks = 0;
+  bool last_seen_ball = false;
+};
+
+// A percept source registered by name: sees nothing, ever.
+class Blind : public PerceptSource {
+ public:
+  bool needs_image() const override { return false; }
+  vision::VisionResult perceive(const PerceptInput&) override { return {}; }
+};
+
+TEST(Episode, KickerPoliciesAndPerceptSourcesArePluggedInByName) {
+  register_kicker_policy("test_still", [](const EpisodeModel&, std::uint64_t) { return std::make_unique<StandStill>(); });
+  register_percept_source("test_blind", [](const EpisodeModel&, std::uint64_t) { return std::make_unique<Blind>(); });
+  const EpisodeModel model = EpisodeModel::load(scenario_file(
+      "plugged", "time_limit_s: 3\nkeeper: {script: none}\nkicker: {policy: test_still}\nperception: {source: test_blind}\n"));
+  Episode ep(model, 1);
+  while (!ep.done()) ep.step();
+  EXPECT_EQ(ep.result().outcome, Outcome::timeout);
+  EXPECT_EQ(ep.result().final_state, "still");
+  EXPECT_FALSE(ep.result().shot.time_to_shot_s.has_value());
+  EXPECT_EQ(ep.result().profile.frames_rendered, 0);  // the blind source needs no frames
+  // Unknown names are refused at load, naming what is known.
+  try {
+    EpisodeModel::load(scenario_file("unknown", "kicker: {policy: nobody}\n"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown kicker policy 'nobody' (automaton, test_still)"), std::string::npos)
+        << e.what();
+  }
+  try {
+    EpisodeModel::load(scenario_file("unknown_src", "perception: {source: sonar}\n"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown source 'sonar' (oracle, test_blind, vision)"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace spotkick::sim

@@ -1,0 +1,259 @@
+#include "sim/episode/keeper_agent.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "robot/figure_bounds.hpp"
+
+namespace spotkick::sim {
+namespace {
+
+const robot::RobotModel& model() {
+  static const robot::RobotModel m =
+      robot::RobotModel::load(std::string(SPOTKICK_SOURCE_DIR) + "/assets/robot/kicker.urdf");
+  return m;
+}
+const robot::MotionLibrary& motions() {
+  static const robot::MotionLibrary l = robot::MotionLibrary::generated(model());
+  return l;
+}
+
+Scenario with_keeper(const std::string& keeper_yaml) {
+  return parse_scenario("keeper: " + keeper_yaml + "\n", "k.yaml", ".");
+}
+
+KeeperAgent make(const Scenario& s, std::uint64_t seed = 1) {
+  return KeeperAgent(s, model(), motions(), Rng(seed));
+}
+
+struct KeeperRun {
+  std::vector<double> y;          // ground pose y each step
+  std::vector<double> left_foot;  // the left foot link's world z each step
+  double min_joint_change = 1e9, max_joint_change = 0;
+};
+
+// Runs the agent for SECONDS with the ball resting on the spot, or rolling at BALL_V from it;
+// checks on every step that the keeper stays on its goal line, facing the field.
+KeeperRun run(const Scenario& s, double seconds, Eigen::Vector3d ball_v = {0, 0, 0},
+        std::uint64_t seed = 1) {
+  KeeperAgent k = make(s, seed);
+  const int foot = model().link_index("l_foot");
+  const double line_x = k.pose().translation().x();
+  KeeperRun out;
+  Eigen::Vector3d p(s.ball.spot.x(), s.ball.spot.y(), 0.07);
+  for (int i = 0; i < seconds * 500; ++i) {
+    p += ball_v * 0.002;
+    k.step(i * 0.002, 0.002, p, ball_v);
+    out.y.push_back(k.pose().translation().y());
+    out.left_foot.push_back(k.links()[foot].translation().z());
+    EXPECT_NEAR(k.pose().translation().x(), line_x, 1e-9);           // on its line
+    EXPECT_NEAR((k.pose().linear() * Eigen::Vector3d::UnitX()).x(), -1.0, 1e-9);  // facing -x
+  }
+  return out;
+}
+
+double max_speed(const std::vector<double>& y) {
+  double v = 0;
+  for (size_t i = 1; i < y.size(); ++i) v = std::max(v, std::abs(y[i] - y[i - 1]) / 0.002);
+  return v;
+}
+
+TEST(KeeperAgent, IsTheKickerModelStandingWithItsHeelsOnTheGoalLine) {
+  const Scenario s = with_keeper("{script: static, y_m: 0.2}");
+  const KeeperAgent k = make(s);
+  ASSERT_EQ(k.links().size(), model().links().size());
+  const Eigen::AlignedBox3d box = robot::visual_bounds(model(), k.links());
+  EXPECT_NEAR(box.max().x(), s.goal_line_x(), 1e-9);  // its back touches the line
+  EXPECT_NEAR(box.min().z(), 0.0, 1e-6);              // soles on the ground
+  EXPECT_NEAR(0.5 * (box.min().y() + box.max().y()), 0.2, 1e-6);
+  EXPECT_NEAR(k.half_width_m(), 0.5 * box.sizes().y(), 1e-9);
+  EXPECT_GT(k.height_m(), 0.45);  // the kid-size humanoid, about half a metre
+  EXPECT_LT(k.height_m(), 0.6);
+}
+
+TEST(KeeperAgent, NoneHasNoBody) {
+  const KeeperAgent k = make(with_keeper("{script: none}"));
+  EXPECT_FALSE(k.present());
+  EXPECT_TRUE(k.links().empty());
+}
+
+TEST(KeeperAgent, StaticStaysPutAndDoesNotStep) {
+  const KeeperRun r = run(with_keeper("{script: static, y_m: 0.4}"), 2.0);
+  for (double y : r.y) EXPECT_DOUBLE_EQ(y, 0.4);
+  for (double z : r.left_foot) EXPECT_DOUBLE_EQ(z, r.left_foot.front());
+}
+
+TEST(KeeperAgent, SwayFollowsASlowSineBySideSteps) {
+  // Peak speed 0.3 * 2 pi / 8 = 0.24 m/s: within the keeper's side-step limit.
+  const KeeperRun r = run(with_keeper("{script: sway, amplitude_m: 0.3, period_s: 8}"), 8);
+  for (double t : {2.0, 4.0, 6.0, 7.9}) {
+    const double want = 0.3 * std::sin(2 * M_PI * t / 8);
+    // The proportional side-step command lags by about its response time (0.15 s).
+    EXPECT_NEAR(r.y[static_cast<size_t>(t * 500) - 1], want, 0.05) << t;
+  }
+  // It walks: the left foot leaves the ground in steps of at most the gait's step height.
+  const auto [lo, hi] = std::minmax_element(r.left_foot.begin(), r.left_foot.end());
+  EXPECT_GT(*hi - *lo, 0.02);
+  EXPECT_LT(*hi - *lo, keeper_gait_params({}).step_height_m + 1e-6);
+}
+
+TEST(KeeperAgent, SwayFasterThanTheGaitLagsAtTheSideStepLimit) {
+  // Peak 0.5 * 2 pi / 2 = 1.6 m/s asked; the gait side-steps at most 0.30 m/s.
+  const KeeperRun r = run(with_keeper("{script: sway, amplitude_m: 0.5, period_s: 2}"), 4);
+  EXPECT_LE(max_speed(r.y), keeper_gait_params({}).max_vy_mps + 1e-9);
+  EXPECT_GT(max_speed(r.y), 0.9 * keeper_gait_params({}).max_vy_mps);
+}
+
+TEST(KeeperAgent, RandomWalkStaysInRangeAtItsSpeedAndIsSeeded) {
+  const Scenario s = with_keeper("{script: random_walk, amplitude_m: 0.6, speed_mps: 0.25}");
+  const KeeperRun a = run(s, 20, {0, 0, 0}, 3), b = run(s, 20, {0, 0, 0}, 3), c = run(s, 20, {0, 0, 0}, 4);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_NE(a.y, c.y);
+  EXPECT_LE(max_speed(a.y), 0.25 + 1e-9);
+  double travelled = 0;
+  for (size_t i = 1; i < a.y.size(); ++i) {
+    EXPECT_LE(std::abs(a.y[i]), 0.6 + 1e-9);
+    travelled += std::abs(a.y[i] - a.y[i - 1]);
+  }
+  EXPECT_GT(travelled, 1.0);  // it really walks
+}
+
+TEST(KeeperAgent, TrackBallFollowsTheBallLateAndSpeedLimited) {
+  Scenario s = with_keeper("{script: track_ball, reaction_delay_s: 0.3, max_speed_mps: 0.3, noise_m: 0}");
+  s.ball.spot = {3.0, 0.0};
+  // The ball rolls sideways at 0.2 m/s (slower than the keeper's limit).
+  const KeeperRun r = run(s, 3.0, {0.0, 0.2, 0.0});
+  // 0.3 s behind the ball, and about 0.15 s more for the side-step command.
+  EXPECT_NEAR(r.y.back(), 0.2 * (3.0 - 0.3 - 0.15), 0.03);
+  EXPECT_NEAR(r.y[100], 0.0, 1e-3);  // before the delay it only sees the first sample
+  EXPECT_LE(max_speed(r.y), 0.3 + 1e-9);
+}
+
+// Kicks at t = 0.4 s so the ball crosses x = 4.5 at CROSS_Y, runs the dive keeper until
+// END_S, and checks what every dive must show: it waits for the kick, then plays DIVE_FILE
+// toward the crossing point, tips toward it and lies in the file's held pose.
+void expect_dive(double cross_y, const char* dive_file, double end_s) {
+  const Scenario s = with_keeper("{script: dive, reaction_delay_s: 0.2, dive_speed_mps: 1.5}");
+  KeeperAgent k = make(s);
+  const robot::JointAngles standing = k.joint_angles();
+  Eigen::Vector3d p(3.0, 0.0, 0.07);
+  const Eigen::Vector3d v(3.0, 2.0 * cross_y, 0.0);  // 1.5 m to the line in 0.5 s
+  for (int i = 0; i < 200; ++i) k.step(i * 0.002, 0.002, p, Eigen::Vector3d::Zero());
+  EXPECT_DOUBLE_EQ(k.pose().translation().y(), 0.0);  // no kick yet: stays
+  EXPECT_EQ(k.joint_angles(), standing);
+  EXPECT_FALSE(k.diving());
+  int dive_steps = 0;
+  for (int i = 200; i < end_s * 500; ++i) {
+    p += v * 0.002;
+    k.step(i * 0.002, 0.002, p, v);
+    dive_steps += k.diving();
+  }
+  EXPECT_TRUE(k.diving());
+  const double reach = 0.5 * s.goal.width_m - k.half_width_m();
+  EXPECT_NEAR(k.pose().translation().y(), std::clamp(cross_y, -reach, reach), 1e-9);
+  // Tipped toward the ball: its up axis leans to the crossing side.
+  EXPECT_GT((k.pose().linear() * Eigen::Vector3d::UnitZ()).y() * (cross_y > 0 ? 1 : -1), 0.5);
+  // The legs and arms are the dive file's at this time into it, held after the hold key.
+  const robot::Motion& dive = motions().get(dive_file);
+  const double hold_end = dive.duration_s() - dive.keys.back().duration_s;
+  robot::JointAngles want = standing;
+  dive.sample(std::min(dive_steps * 0.002 - 0.002, hold_end), 1.0, want);
+  for (size_t j = 0; j < want.size(); ++j) EXPECT_NEAR(k.joint_angles()[j], want[j], 1e-9) << j;
+  // The raised arm reaches past the target: the body covers the ball's path.
+  const Eigen::AlignedBox3d box = robot::visual_bounds(model(), k.links());
+  if (cross_y > 0) EXPECT_GT(box.max().y(), cross_y + 0.2);
+  else EXPECT_LT(box.min().y(), cross_y - 0.2);
+  EXPECT_NEAR(box.min().z(), 0.0, 1e-6);  // lying on the ground, not through it
+}
+
+TEST(KeeperAgent, DiveTowardPlusYPlaysDiveRightItsOwnRight) { expect_dive(0.45, "dive_right", 1.4); }
+
+TEST(KeeperAgent, DiveTowardMinusYPlaysDiveLeftAndLiesInTheHeldPose) {
+  expect_dive(-0.6, "dive_left", 3.0);  // long after the file's end: still lying, arm out
+}
+
+// Time at which the dive keeper first moves after a kick at t = 0.4 s, for SEED.
+double dive_start(const Scenario& s, std::uint64_t seed) {
+  KeeperAgent k = make(s, seed);
+  Eigen::Vector3d p(3.0, 0.0, 0.07);
+  const Eigen::Vector3d v(3.0, 0.9, 0.0);
+  for (int i = 0; i < 1000; ++i) {
+    const bool kicked = i >= 200;
+    if (kicked) p += v * 0.002;
+    k.step(i * 0.002, 0.002, p, kicked ? v : Eigen::Vector3d::Zero());
+    if (k.pose().translation().y() != 0.0) return i * 0.002;
+  }
+  return -1;
+}
+
+TEST(KeeperAgent, DiveReactionDelayIsDrawnPerEpisodeWithItsJitter) {
+  const Scenario s = parse_scenario(
+      "keeper: {script: dive, reaction_delay_s: 0.4, reaction_jitter_s: 0.05}\n", "k.yaml", ".");
+  double sum = 0, sum2 = 0;
+  const int n = 200;
+  for (int seed = 0; seed < n; ++seed) {
+    // In play once the ball has moved 5 cm: 8 steps of 3.13 m/s * 2 ms after the kick.
+    const double delay = dive_start(s, seed) - (0.4 + 8 * 0.002);
+    sum += delay;
+    sum2 += delay * delay;
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.4, 0.012);  // standard error 0.05 / sqrt(200) = 0.0035, plus 2 ms steps
+  EXPECT_NEAR(sd, 0.05, 0.012);
+  EXPECT_EQ(dive_start(s, 7), dive_start(s, 7));
+}
+
+// A keeper policy registered by name mirrors the kicker's y (and tells what it was given).
+class MirrorKicker : public KeeperPolicy {
+ public:
+  double start_y_m() const override { return 0.0; }
+  KeeperCommand decide(const KeeperObservation& o) override {
+    last = o;
+    return {-o.kicker_xy.y()};
+  }
+  static inline KeeperObservation last;
+};
+
+TEST(KeeperPolicy, ARegisteredPolicyDrivesTheKeeperAndSeesWhatItIsGiven) {
+  register_keeper_policy("test_mirror", [](const KeeperDef&, Rng) { return std::make_unique<MirrorKicker>(); });
+  const Scenario s = with_keeper("{policy: test_mirror}");
+  EXPECT_EQ(s.keeper.script, KeeperScript::custom);
+  KeeperAgent k = make(s);
+  ASSERT_TRUE(k.present());
+  const Eigen::Vector3d ball(s.ball.spot.x(), s.ball.spot.y(), s.ball.radius_m);
+  for (int i = 0; i < 1500; ++i) k.step(i * 0.002, 0.002, ball, Eigen::Vector3d::Zero(), {2.0, 0.3});
+  // 3 s at up to 0.30 m/s: it has side-stepped to the mirrored y = -0.3.
+  EXPECT_NEAR(k.pose().translation().y(), -0.3, 0.01);
+  EXPECT_NEAR(MirrorKicker::last.time_s, 1500 * 0.002, 1e-9);
+  EXPECT_EQ(MirrorKicker::last.kicker_xy, Eigen::Vector2d(2.0, 0.3));
+  EXPECT_NEAR(MirrorKicker::last.goal_line_x_m, s.goal_line_x(), 1e-12);
+  EXPECT_GT(MirrorKicker::last.reach_y_m, 0.5);
+  // The older key and the new one name the same shipped policies; both together are refused.
+  EXPECT_EQ(with_keeper("{policy: sway}").keeper.script, KeeperScript::sway);
+  EXPECT_THROW(with_keeper("{policy: sway, script: sway}"), InputError);
+  EXPECT_THROW(with_keeper("{policy: juggle}"), InputError);
+}
+
+TEST(KeeperPolicy, ACustomDiveIsClampedToTheGoal) {
+  struct DiveFar : KeeperPolicy {
+    double start_y_m() const override { return 0.0; }
+    KeeperCommand decide(const KeeperObservation&) override {
+      KeeperCommand c;
+      c.dive_to_y_m = 5.0;  // far outside the goal
+      return c;
+    }
+  };
+  register_keeper_policy("test_dive_far", [](const KeeperDef&, Rng) { return std::make_unique<DiveFar>(); });
+  KeeperAgent k = make(with_keeper("{policy: test_dive_far}"));
+  const Eigen::Vector3d ball(3.0, 0.0, 0.07);
+  for (int i = 0; i < 1000; ++i) k.step(i * 0.002, 0.002, ball, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(k.diving());
+  EXPECT_LE(k.pose().translation().y(), 1.3 + 1e-9);  // within the 2.6 m goal
+  EXPECT_GT(k.pose().translation().y(), 0.5);
+}
+
+}  // namespace
+}  // namespace spotkick::sim

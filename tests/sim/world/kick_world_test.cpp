@@ -1,0 +1,187 @@
+// The kick in the Bullet world: the robot stands with a resting ball at a foot's kick spot
+// (0.15 m ahead of the robot origin, y = -/+0.045 for the right / left foot), the GaitPlayer
+// plays the kick motion file, forward kinematics feeds the kinematic link bodies every
+// physics step (as sim/episode/episode.cpp does), and contact alone moves the ball. The figures are
+// printed for the record; the bounds are what those measurements meet with a margin.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <numeric>
+
+#include "common/rng.hpp"
+#include "robot/gait_player.hpp"
+#include "robot/kinematics.hpp"
+#include "robot/motion_library.hpp"
+#include "sim/episode/scenario.hpp"
+#include "sim/world/world.hpp"
+
+namespace spotkick::sim {
+namespace {
+
+const std::string kSource = SPOTKICK_SOURCE_DIR;
+
+struct KickResult {
+  double speed_mps = 0.0;      ///< peak horizontal ball speed within 0.15 s of first contact
+  double direction_rad = 0.0;  ///< ball heading minus the kicking foot's heading
+  double roll_m = 0.0;         ///< ball travel until it stops (open field) or the time limit
+  bool touched = false;
+  bool crossed_goal_line = false;  ///< the ball entered the goal (only with a goal ahead)
+};
+
+struct Rig {
+  robot::RobotModel model = robot::RobotModel::load(kSource + "/assets/robot/kicker.urdf");
+  robot::MotionLibrary motions = robot::MotionLibrary::load(kSource + "/assets/motions", model);
+};
+
+// Seeded set-up noise: the ball's offset from the kick spot (robot frame) and the robot's yaw.
+struct Jitter {
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  ///< m
+  double yaw_rad = 0.0;
+};
+
+// Kicks with FOOT a ball resting at BALL_XY, the robot placed so the ball is at the kick spot
+// plus the jitter, at RATE_HZ physics; simulates ROLL_S seconds after the kick.
+KickResult kick(const Rig& rig, robot::Foot foot, const Eigen::Vector2d& ball_xy,
+                const Jitter& jitter, double rate_hz, double roll_s) {
+  Scenario s = parse_scenario("keeper: {script: none}\n", "kick.yaml", ".");
+  s.ball.spot = ball_xy;
+  const double side = foot == robot::Foot::right ? -1.0 : 1.0;
+  // The ball at (0.15, side * 0.045) + offset in the robot frame.
+  const Eigen::Vector2d in_robot = Eigen::Vector2d(0.15, side * 0.045) + jitter.offset;
+  const Eigen::Vector2d origin = ball_xy - Eigen::Rotation2Dd(jitter.yaw_rad) * in_robot;
+  const robot::Pose2 start{origin.x(), origin.y(), jitter.yaw_rad};
+  robot::GaitPlayer gait(rig.model, robot::GaitParams{}, start, Rng::split(1, "gait_slip"),
+                         &rig.motions);
+  std::vector<Eigen::Isometry3d> links =
+      robot::forward_kinematics(rig.model, gait.joint_angles(), gait.world_from_root());
+  World world(s.field, s.goal, s.ball, rig.model, links, {});
+  const double dt = 1.0 / rate_hz;
+  for (int i = 0; i < static_cast<int>(0.2 * rate_hz); ++i) world.step(dt);  // ball settles
+  robot::MotionRequest request;
+  request.kind = robot::MotionRequest::Kind::kick;
+  request.kick.foot = foot;
+  KickResult r;
+  double first_touch = -1.0, t = 0.0, stopped_for = 0.0;
+  const Eigen::Vector3d ball0 = world.ball().position;
+  const double end = gait.motions().kick(foot).duration_s() + roll_s;
+  for (; t < end; t += dt) {
+    gait.step(dt, request, robot::HeadRequest{});
+    request.kind = robot::MotionRequest::Kind::stand;
+    links = robot::forward_kinematics(rig.model, gait.joint_angles(), gait.world_from_root());
+    world.set_kicker_links(links);
+    world.step(dt);
+    const BallState b = world.ball();
+    if (world.ball_touched_kicker() && first_touch < 0) first_touch = t;
+    if (first_touch >= 0 && t - first_touch <= 0.15) {
+      const double v = b.velocity.head<2>().norm();
+      if (v > r.speed_mps) {
+        r.speed_mps = v;
+        // The kicking foot points along the robot's x axis (hip yaw 0 in the kick).
+        r.direction_rad = std::remainder(std::atan2(b.velocity.y(), b.velocity.x()) - start.yaw,
+                                         2.0 * M_PI);
+      }
+    }
+    if (b.position.x() > s.goal_line_x() + s.ball.radius_m &&
+        std::abs(b.position.y()) < 0.5 * s.goal.width_m)
+      r.crossed_goal_line = true;
+    stopped_for = (first_touch >= 0 && b.velocity.norm() < 0.01) ? stopped_for + dt : 0.0;
+    if (stopped_for > 0.2) break;
+  }
+  r.touched = first_touch >= 0;
+  r.roll_m = (world.ball().position - ball0).head<2>().norm();
+  return r;
+}
+
+struct Stats {
+  double mean = 0.0, sd = 0.0, min = 0.0, max = 0.0;
+};
+
+Stats stats(const std::vector<double>& x) {
+  Stats s;
+  s.mean = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
+  for (double v : x) s.sd += (v - s.mean) * (v - s.mean);
+  s.sd = std::sqrt(s.sd / (x.size() - 1));
+  s.min = *std::min_element(x.begin(), x.end());
+  s.max = *std::max_element(x.begin(), x.end());
+  return s;
+}
+
+// Seed N's set-up: ball offset uniform in +-1 cm on both axes, robot yaw in +-5 degrees.
+Jitter jitter_of(std::uint64_t seed) {
+  Rng rng = Rng::split(seed, "kick_world_test");
+  Jitter j;
+  j.offset.x() = rng.uniform(-0.01, 0.01);
+  j.offset.y() = rng.uniform(-0.01, 0.01);
+  j.yaw_rad = rng.uniform(-5.0, 5.0) * M_PI / 180.0;
+  return j;
+}
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr int kSeeds = 20;
+
+TEST(KickWorld, DefaultKickSpeedAndDirectionOver20Seeds) {
+  const Rig rig;
+  for (robot::Foot foot : {robot::Foot::right, robot::Foot::left}) {
+    std::vector<double> speed, dir;
+    for (int seed = 1; seed <= kSeeds; ++seed) {
+      const KickResult r = kick(rig, foot, {3.0, 0.0}, jitter_of(seed), 500.0, 0.3);
+      ASSERT_TRUE(r.touched) << "seed " << seed;
+      speed.push_back(r.speed_mps);
+      dir.push_back(r.direction_rad / kDeg);
+    }
+    const Stats v = stats(speed), d = stats(dir);
+    std::cout << "[kick_world] " << (foot == robot::Foot::right ? "right" : "left")
+              << " foot, 500 Hz, ball +-1 cm, yaw +-5 deg, " << kSeeds << " seeds: speed mean " << v.mean
+              << " m/s, sd " << v.sd << " (min " << v.min << ", max " << v.max
+              << "); direction error mean " << d.mean << " deg, sd " << d.sd << " (min " << d.min
+              << ", max " << d.max << ")\n";
+    // Measured (Release build, both feet alike: the ball leaves along the flat toe face's
+    // normal, so a lateral offset does not change it): speed mean 3.360 m/s, sd 0.051 (min
+    // 3.295, max 3.454); direction error mean +0.078 deg, sd 0.77 (min -1.57, max +1.57).
+    // Bounds: every seed within the measured mean +- 4 sd, the 20-seed mean within +- 4 sd /
+    // sqrt(20) (a 5 % weaker kick, -0.17 m/s, fails both), the spread under twice measured.
+    constexpr double kSpeedMean = 3.360, kSpeedSd = 0.051, kDirMean = 0.078, kDirSd = 0.77;
+    EXPECT_GT(v.min, kSpeedMean - 4 * kSpeedSd);
+    EXPECT_LT(v.max, kSpeedMean + 4 * kSpeedSd);
+    EXPECT_NEAR(v.mean, kSpeedMean, 4 * kSpeedSd / std::sqrt(kSeeds));
+    EXPECT_LT(v.sd, 2 * kSpeedSd);
+    EXPECT_GT(d.min, kDirMean - 4 * kDirSd);
+    EXPECT_LT(d.max, kDirMean + 4 * kDirSd);
+    EXPECT_NEAR(d.mean, kDirMean, 4 * kDirSd / std::sqrt(kSeeds));
+    EXPECT_LT(d.sd, 2 * kDirSd);
+  }
+}
+
+TEST(KickWorld, BallCarriesFromThePenaltyMarkIntoTheGoalAndRollsPast1500mm) {
+  const Rig rig;
+  for (robot::Foot foot : {robot::Foot::right, robot::Foot::left}) {
+    const KickResult into_goal = kick(rig, foot, {3.0, 0.0}, Jitter{}, 500.0, 3.0);
+    EXPECT_TRUE(into_goal.crossed_goal_line);
+    const KickResult open = kick(rig, foot, {-2.0, 0.0}, Jitter{}, 500.0, 15.0);
+    std::cout << "[kick_world] " << (foot == robot::Foot::right ? "right" : "left")
+              << " foot: roll distance on the open field " << open.roll_m << " m\n";
+    EXPECT_GT(open.roll_m, 1.5);
+  }
+}
+
+TEST(KickWorld, BallSpeedChangesAtMost10PercentBetween240And480Hz) {
+  const Rig rig;
+  for (robot::Foot foot : {robot::Foot::right, robot::Foot::left}) {
+    std::vector<double> v240, v480;
+    for (int seed = 1; seed <= kSeeds; ++seed) {
+      v240.push_back(kick(rig, foot, {3.0, 0.0}, jitter_of(seed), 240.0, 0.3).speed_mps);
+      v480.push_back(kick(rig, foot, {3.0, 0.0}, jitter_of(seed), 480.0, 0.3).speed_mps);
+    }
+    const double a = stats(v240).mean, b = stats(v480).mean;
+    std::cout << "[kick_world] " << (foot == robot::Foot::right ? "right" : "left")
+              << " foot, " << kSeeds << " seeds: mean speed " << a << " m/s at 240 Hz, " << b
+              << " m/s at 480 Hz (" << 100.0 * (a - b) / b << " %)\n";
+    EXPECT_LT(std::abs(a - b) / b, 0.10);
+    for (int i = 0; i < kSeeds; ++i) EXPECT_LT(std::abs(v240[i] - v480[i]) / v480[i], 0.10) << i;
+  }
+}
+
+}  // namespace
+}  // namespace spotkick::sim
