@@ -1,4 +1,5 @@
 #include "behavior/approach_planner.hpp"
+#include "common/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,6 @@ namespace spotkick::behavior {
 
 namespace {
 
-double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 Eigen::Vector2d unit_to(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
   const Eigen::Vector2d d = to - from;
@@ -57,7 +57,7 @@ robot::WalkRequest walk_command(const robot::Pose2& robot, const robot::Pose2& g
   const double dist = e.norm();
   // Far away: face the way point and walk; close: hold the goal heading and side-step.
   const double face = dist > 0.4 ? std::atan2(d.y(), d.x()) : goal.yaw;
-  const double yaw_err = wrap(face - robot.yaw);
+  const double yaw_err = wrap_angle(face - robot.yaw);
   robot::WalkRequest w;
   w.omega_radps = gain * 2.0 * yaw_err;
   const double forward_ok = std::max(0.0, std::cos(yaw_err));

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "robot/gait_player.hpp"
+#include "robot/pose2.hpp"
 #include "robot/motion_request.hpp"
 #include "vision/percepts.hpp"
 

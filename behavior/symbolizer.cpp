@@ -1,4 +1,5 @@
 #include "behavior/symbolizer.hpp"
+#include "common/angles.hpp"
 
 #include <cmath>
 
@@ -38,7 +39,7 @@ std::vector<bool> Symbolizer::conditions(const WorldBelief& b, const BehaviorInp
   const bool has_line = to_target.norm() > 1e-3;
   const Eigen::Vector2d u = has_line ? Eigen::Vector2d(to_target / to_target.norm()) : Eigen::Vector2d(1.0, 0.0);
   const double line_yaw = std::atan2(u.y(), u.x());
-  const double yaw_err = std::abs(std::remainder(b.robot.yaw - line_yaw, 2 * M_PI));
+  const double yaw_err = std::abs(wrap_angle(b.robot.yaw - line_yaw));
   const Eigen::Vector2d from_ball = Eigen::Vector2d(b.robot.x, b.robot.y) - *b.ball;
   const double offset = std::abs(from_ball.dot(Eigen::Vector2d(-u.y(), u.x())));
   const bool behind = from_ball.dot(u) < 0;

@@ -9,6 +9,7 @@ add_custom_target(spotkick_version_file
 add_library(spotkick_common
   error.cpp
   input_file.cpp
+  outcome.cpp
   rng.cpp
   sha256.cpp
   yaml_reader.cpp

@@ -8,6 +8,7 @@ add_library(spotkick_robot
   kinematics.cpp
   motion_file.cpp
   motion_library.cpp
+  pose2.cpp
   robot_model.cpp
 )
 add_library(spotkick::robot ALIAS spotkick_robot)

@@ -1,4 +1,6 @@
 #include "robot/gait_generator.hpp"
+#include "common/angles.hpp"
+#include "robot/pose2.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -111,7 +113,7 @@ Motion walk(const RobotModel& model, const Legs& l, const GaitGenParams& p,
     const Pose2 fixed = nominal(p0, stance);
     for (int k = swing == 0 ? 0 : 1; k <= n; ++k) {
       const double s = static_cast<double>(k) / n;
-      const double e = 0.5 - 0.5 * std::cos(M_PI * s);
+      const double e = cosine_ease(s);
       const Pose2 robot = p0.moved(vx * s * T, vy * s * T, w * s * T);
       Pose2 feet[2];
       feet[stance] = fixed;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/gait_player.hpp"
+#include "robot/gait_params.hpp"
 #include "robot/kick_motion.hpp"
 #include "robot/motion_file.hpp"
 

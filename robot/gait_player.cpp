@@ -1,4 +1,5 @@
 #include "robot/gait_player.hpp"
+#include "common/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,25 +14,12 @@ constexpr int kLeft = 0, kRight = 1;
 int index_of(Foot f) { return f == Foot::left ? kLeft : kRight; }
 Foot other(Foot f) { return f == Foot::left ? Foot::right : Foot::left; }
 
-double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 double approach(double x, double target, double max_delta) {
   return x + std::clamp(target - x, -max_delta, max_delta);
 }
 
 }  // namespace
-
-Eigen::Isometry3d Pose2::to_isometry(double z) const {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(x, y, z);
-  t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return t;
-}
-
-Pose2 Pose2::moved(double dx, double dy, double dyaw) const {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  return {x + c * dx - s * dy, y + s * dx + c * dy, wrap_angle(yaw + dyaw)};
-}
 
 GaitPlayer::GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, Rng slip_rng,
                        const MotionLibrary* motions)
@@ -122,7 +110,7 @@ void GaitPlayer::advance_walk(double dt) {
   odometry_ = odometry_.moved(velocity_.x() * dt, velocity_.y() * dt, velocity_.z() * dt);
   step_time_ += dt;
   const double s = std::min(1.0, step_time_ / params_.step_period_s);
-  const double e = 0.5 - 0.5 * std::cos(M_PI * s);
+  const double e = cosine_ease(s);
   Pose2& swing = foot_[index_of(swing_)];
   swing.x = swing_from_.x + e * (swing_to_.x - swing_from_.x);
   swing.y = swing_from_.y + e * (swing_to_.y - swing_from_.y);

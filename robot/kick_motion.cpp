@@ -1,4 +1,5 @@
 #include "robot/kick_motion.hpp"
+#include "common/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +10,6 @@ namespace spotkick::robot {
 
 namespace {
 
-// Smooth 0..1 ease, zero velocity at both ends.
-double ease(double s) { return 0.5 - 0.5 * std::cos(M_PI * std::clamp(s, 0.0, 1.0)); }
 
 struct Waypoint {
   double duration_s;
@@ -53,7 +52,7 @@ KickMotion KickMotion::make(const RobotModel& model, const LegGeometry& leg, Foo
     const int n = std::max(1, static_cast<int>(std::ceil(w.duration_s / shape.key_spacing_s)));
     for (int i = 1; i <= n; ++i) {
       const double s = static_cast<double>(i) / n;
-      add_key(t0 + s * w.duration_s, from + ease(s) * (w.ankle - from), p == 1);
+      add_key(t0 + s * w.duration_s, from + cosine_ease(s) * (w.ankle - from), p == 1);
     }
     t0 += w.duration_s;
     from = w.ankle;

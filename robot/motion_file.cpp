@@ -1,4 +1,5 @@
 #include "robot/motion_file.hpp"
+#include "common/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,8 +18,6 @@ constexpr double kMaxKeyMs = 60000.0;
 // Angles are written with 3 decimals; a key solved exactly at a limit may round past it.
 constexpr double kLimitSlackDeg = 1e-3;
 
-// Smooth 0..1 ease with zero velocity at both ends.
-double ease(double s) { return 0.5 - 0.5 * std::cos(M_PI * s); }
 
 // Fixed-point text of X with DECIMALS digits; never "-0.000".
 std::string fixed(double x, int decimals) {
@@ -114,7 +113,7 @@ void Motion::sample(double t, double swing_stretch, JointAngles& q) const {
     if (t < start + d) {
       double s = (t - start) / d;
       s = std::clamp(s, 0.0, 1.0);
-      if (interpolation == Interpolation::smooth) s = ease(s);
+      if (interpolation == Interpolation::smooth) s = cosine_ease(s);
       for (size_t j = 0; j < joints.size(); ++j)
         q[joints[j]] = from->angles_rad[j] + s * (to.angles_rad[j] - from->angles_rad[j]);
       return;

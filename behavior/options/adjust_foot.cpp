@@ -1,4 +1,5 @@
 #include "behavior/options/adjust_foot.hpp"
+#include "common/angles.hpp"
 
 #include "behavior/approach_planner.hpp"
 
@@ -19,7 +20,7 @@ OptionOutput AdjustFoot::tick(OptionContext& ctx) {
   const Eigen::Vector2d rel = b.to_robot(Eigen::Vector2d(goal.x, goal.y));
   if (std::abs(rel.x()) < 0.5 * ctx.params.kick_tol_x_m &&
       std::abs(rel.y()) < 0.5 * ctx.params.kick_tol_y_m &&
-      std::abs(std::remainder(goal.yaw - b.robot.yaw, 2 * M_PI)) < 0.5 * ctx.params.kick_tol_yaw_rad) {
+      std::abs(wrap_angle(goal.yaw - b.robot.yaw)) < 0.5 * ctx.params.kick_tol_yaw_rad) {
     out.motion = stand();
     return out;
   }

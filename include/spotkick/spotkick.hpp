@@ -31,7 +31,6 @@ using sim::KeeperCommand;
 using sim::KeeperObservation;
 using sim::KeeperPolicy;
 using sim::KickerPolicy;
-using sim::Outcome;
 using sim::PerceptSource;
 using sim::find_kicker_policy;
 using sim::find_percept_source;

@@ -11,10 +11,6 @@
 
 namespace spotkick::sim {
 
-const std::vector<std::string>& outcome_names() {
-  static const std::vector<std::string> names = {"goal", "save", "miss", "out", "timeout", "error"};
-  return names;
-}
 
 EpisodeRecord parse_record(const std::string& text, const std::string& source, int line_no) {
   EpisodeRecord r;

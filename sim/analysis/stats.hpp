@@ -10,10 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/outcome.hpp"
+
 namespace spotkick::sim {
 
-/// The outcomes counted, in report order ("error": the episode could not run).
-const std::vector<std::string>& outcome_names();
+/// The outcomes counted, in report order: spotkick::outcome_names() (common/outcome.hpp).
+using spotkick::outcome_names;
 
 /// One episode as read back from episodes.jsonl.
 struct EpisodeRecord {

@@ -5,6 +5,7 @@
 #include <deque>
 
 #include "sim/episode/named_registry.hpp"
+#include "sim/episode/referee.hpp"
 
 namespace spotkick::sim {
 
@@ -78,7 +79,7 @@ class DivePolicy : public StaticPolicy {
   }
   KeeperCommand decide(const KeeperObservation& o) override {
     KeeperCommand c{def_.y_m};
-    if (!in_play_since_ && (o.ball_position.head<2>() - o.spot).norm() > 0.05)
+    if (!in_play_since_ && ball_in_play(o.ball_position.head<2>(), o.spot))
       in_play_since_ = o.time_s;
     if (dived_ || !in_play_since_ || o.time_s - *in_play_since_ < delay_s_) return c;
     const Eigen::Vector3d& p = o.ball_position;

@@ -4,19 +4,6 @@
 
 namespace spotkick::sim {
 
-std::string to_string(Outcome o) {
-  switch (o) {
-    case Outcome::goal: return "goal";
-    case Outcome::save: return "save";
-    case Outcome::miss: return "miss";
-    case Outcome::out: return "out";
-    case Outcome::timeout: return "timeout";
-    case Outcome::error: return "error";
-    case Outcome::stopped: return "stopped";
-  }
-  return "?";
-}
-
 Referee::Referee(const Scenario& s, RefereeParams params)
     : goal_x_(s.goal_line_x()),
       goal_half_width_(0.5 * s.goal.width_m),

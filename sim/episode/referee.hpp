@@ -11,18 +11,23 @@
 #include <optional>
 #include <string>
 
+#include "common/outcome.hpp"
 #include "sim/episode/scenario.hpp"
 
 namespace spotkick::sim {
 
-/// `error`: the episode stopped on numerical trouble (never decided by the referee).
-/// `stopped`: the caller ended it before a decision (EpisodeOptions::max_ticks); never in a
-/// batch's results.
-enum class Outcome { goal, save, miss, out, timeout, error, stopped };
-std::string to_string(Outcome o);
+using spotkick::Outcome;  // common/outcome.hpp
+using spotkick::to_string;
+
+/// The ball is in play once it has moved this far from its spot (HL laws: "kicked and
+/// clearly moves"); the referee and every keeper policy that waits for the kick use it.
+inline constexpr double kBallInPlayM = 0.05;
+inline bool ball_in_play(const Eigen::Vector2d& ball_xy, const Eigen::Vector2d& spot) {
+  return (ball_xy - spot).norm() > kBallInPlayM;
+}
 
 struct RefereeParams {
-  double in_play_m = 0.05;       ///< ball displacement that puts it in play
+  double in_play_m = kBallInPlayM;  ///< ball displacement that puts it in play
   double stop_speed_mps = 0.03;  ///< below this the ball counts as stopped...
   double stop_time_s = 1.0;      ///< ...for this long
   double shot_speed_window_s = 0.3;  ///< shot speed = peak speed in this window after in play

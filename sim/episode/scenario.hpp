@@ -7,7 +7,8 @@
 #include <map>
 #include <string>
 
-#include "robot/gait_player.hpp"
+#include "robot/gait_params.hpp"
+#include "robot/pose2.hpp"
 #include "sim/world/pitch.hpp"
 
 namespace spotkick::sim {

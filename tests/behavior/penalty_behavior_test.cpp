@@ -1,4 +1,5 @@
 #include "behavior/penalty_behavior.hpp"
+#include "robot/gait_player.hpp"
 
 #include <gtest/gtest.h>
 

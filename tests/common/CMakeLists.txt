@@ -1,4 +1,6 @@
 add_executable(common_tests
+  angles_test.cpp
+  outcome_test.cpp
   rng_test.cpp
   sha256_test.cpp
   yaml_reader_test.cpp

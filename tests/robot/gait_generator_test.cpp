@@ -1,4 +1,5 @@
 #include "robot/gait_generator.hpp"
+#include "robot/gait_player.hpp"
 
 #include <gtest/gtest.h>
 
