@@ -48,9 +48,13 @@ PenaltyBehavior::PenaltyBehavior(const Automaton& automaton, FieldInfo field,
                         "letter '" + letters[i].id + "' is never emitted (the symboliser emits w1..w7)");
   }
   belief_.target = {field.goal_line_x_m, 0.0};
+  // The posts' axes: one radius behind the line and outside the inner width (as the world
+  // builds them, sim/world/pitch.hpp).
+  const double post_x = field.goal_line_x_m + field.post_radius_m;
   const double post_y = field.goal_half_width_m + field.post_radius_m;
-  belief_.left_post = {field.goal_line_x_m, post_y};
-  belief_.right_post = {field.goal_line_x_m, -post_y};
+  belief_.left_post = {post_x, post_y};
+  belief_.right_post = {post_x, -post_y};
+  belief_.post_radius_m = field.post_radius_m;
 }
 
 BehaviorOutput PenaltyBehavior::tick(const BehaviorInput& in) {

@@ -25,8 +25,11 @@ void WorldBelief::update(const BehaviorInput& in, bool head_on_ball) {
   }
   if (collect_posts) {
     const vision::GoalPercept& g = in.percepts.goal;
-    const auto add = [&](int side, const Eigen::Vector2d& robot_frame) {
-      const Eigen::Vector2d p = to_field(robot_frame);
+    // Percepts give the post's foot; the belief keeps its axis. The viewer is the robot
+    // origin: the camera is within 5 cm of it, which moves the axis by < 0.1 mm at 2 m.
+    const auto add = [&](int side, const Eigen::Vector2d& foot) {
+      const Eigen::Vector2d p =
+          to_field(vision::post_axis_from_foot(foot, post_radius_m, Eigen::Vector2d::Zero()));
       const Eigen::Vector2d& believed = side == 0 ? left_post : right_post;
       if ((p - believed).norm() > 0.6) return;  // not the post we expect: a false sighting
       post_sum[side] += p;
@@ -36,7 +39,8 @@ void WorldBelief::update(const BehaviorInput& in, bool head_on_ball) {
     if (g.right_post == vision::SeenStatus::seen) add(1, g.right_post_m);
     if (g.unknown_post == vision::SeenStatus::seen) {
       // A lone post is the believed post nearest to it.
-      const Eigen::Vector2d p = to_field(g.unknown_post_m);
+      const Eigen::Vector2d p = to_field(
+          vision::post_axis_from_foot(g.unknown_post_m, post_radius_m, Eigen::Vector2d::Zero()));
       add((p - left_post).norm() <= (p - right_post).norm() ? 0 : 1, g.unknown_post_m);
     }
   }

@@ -29,10 +29,12 @@ struct WorldBelief {
   /// The interval the keeper's body covered in the window, as offsets along the goal line
   /// from the goal's mid point toward the left post (nullopt: never seen).
   std::optional<std::pair<double, double>> keeper_swept() const;
-  /// Goal posts (post centre at the goal line) in the odometry frame: where the field says
-  /// until q2 sees them, then where vision saw them, so the aim survives odometry drift.
-  Eigen::Vector2d left_post = Eigen::Vector2d(4.5, 1.35);
-  Eigen::Vector2d right_post = Eigen::Vector2d(4.5, -1.35);
+  /// Goal posts (their axes, as the field defines them) in the odometry frame: where the
+  /// field says until q2 sees them, then where vision saw them, so the aim survives odometry
+  /// drift.
+  Eigen::Vector2d left_post = Eigen::Vector2d(4.55, 1.35);
+  Eigen::Vector2d right_post = Eigen::Vector2d(4.55, -1.35);
+  double post_radius_m = 0.05;  ///< turns a post percept's foot into the axis
   Eigen::Vector2d post_sum[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  ///< L, R
   int post_count[2] = {0, 0};
   bool collect_posts = false;  ///< q2 is looking at the goal: accumulate post sightings
@@ -46,6 +48,12 @@ struct WorldBelief {
   /// Mid point of the goal and unit vector from the right to the left post.
   Eigen::Vector2d goal_mid() const { return 0.5 * (left_post + right_post); }
   Eigen::Vector2d goal_axis() const { return (left_post - right_post).normalized(); }
+  /// Mid point of the goal line: one post radius in front of goal_mid (toward the field).
+  /// Aim points lie on this line.
+  Eigen::Vector2d goal_line_mid() const {
+    const Eigen::Vector2d a = goal_axis();
+    return goal_mid() + post_radius_m * Eigen::Vector2d(-a.y(), a.x());
+  }
   /// Replaces the believed posts by the average of the sightings collected (either post
   /// alone corrects the goal's position; both also its direction).
   void adopt_seen_posts();

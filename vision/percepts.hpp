@@ -21,7 +21,9 @@ struct BallPercept {
 struct GoalPercept {
   SeenStatus left_post = SeenStatus::not_seen;
   SeenStatus right_post = SeenStatus::not_seen;
-  Eigen::Vector2d left_post_m = Eigen::Vector2d::Zero();   ///< post foot, robot frame
+  /// Post foot, robot frame: the point of the post's base nearest the camera, which is what
+  /// the lowest post pixel sees (post_axis_from_foot gives the axis the field defines).
+  Eigen::Vector2d left_post_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d right_post_m = Eigen::Vector2d::Zero();
   /// One post seen alone whose side could not be told (no crossbar in view); never set
   /// together with left_post or right_post.
@@ -29,6 +31,22 @@ struct GoalPercept {
   Eigen::Vector2d unknown_post_m = Eigen::Vector2d::Zero();
   bool verify() const;
 };
+
+/// The one conversion between the two post conventions: a post percept is its foot (nearest
+/// base point as seen from VIEWER), the field, the oracle and the behaviour's belief use the
+/// post's axis. RADIUS is the post's; the three points lie on one line.
+inline Eigen::Vector2d post_foot_from_axis(const Eigen::Vector2d& axis, double radius,
+                                           const Eigen::Vector2d& viewer) {
+  const Eigen::Vector2d d = viewer - axis;
+  const double n = d.norm();
+  return n > radius ? Eigen::Vector2d(axis + radius / n * d) : axis;
+}
+inline Eigen::Vector2d post_axis_from_foot(const Eigen::Vector2d& foot, double radius,
+                                           const Eigen::Vector2d& viewer) {
+  const Eigen::Vector2d d = foot - viewer;
+  const double n = d.norm();
+  return n > 0.0 ? Eigen::Vector2d(foot + radius / n * d) : foot;
+}
 
 struct KeeperPercept {
   SeenStatus status = SeenStatus::not_seen;

@@ -51,9 +51,14 @@ vision::Percepts oracle_percepts(const Scenario& s, const OracleTruth& truth,
     out.keeper.position_m = noisy_robot_xy(robot_from_world, truth.keeper, params, rng);
     out.keeper.half_width_m = truth.keeper_half_width_m;
   }
-  const double px = s.goal_line_x() + 0.5 * s.goal.post_diameter_m;
-  const double py = 0.5 * (s.goal.width_m + s.goal.post_diameter_m);
-  const Eigen::Vector3d left(px, py, 0.0), right(px, -py, 0.0);
+  // A post is reported by its foot, as the vision sees it (vision/percepts.hpp).
+  const Eigen::Vector2d camera_xy = cam.parent_from_camera.translation().head<2>();
+  const auto foot = [&](int side) {
+    const Eigen::Vector2d f = vision::post_foot_from_axis(post_axis_xy(s.field, s.goal, side),
+                                                          0.5 * s.goal.post_diameter_m, camera_xy);
+    return Eigen::Vector3d(f.x(), f.y(), 0.0);
+  };
+  const Eigen::Vector3d left = foot(1), right = foot(-1);
   const Eigen::Vector3d up(0, 0, 0.3);  // a post counts as seen when its lower part is in view
   if (!miss_left && in_image(cam, left + up)) {
     out.goal.left_post = vision::SeenStatus::seen;

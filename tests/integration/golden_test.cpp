@@ -26,7 +26,7 @@ namespace {
 #if defined(__clang__)
 const char* kGolden = "b3b7d0e9f42246eaf1ce9bf109e5f52c79a903c271364c93998b9d6f6ca45a9f";  // clang 14, asan preset
 #else
-const char* kGolden = "13e0026d2dbf97558e7520eec991f8b92b914eb83c5e6cabdef1e8cb68693a2a";  // gcc 12, release
+const char* kGolden = "b6b578373195a22b2f4cc4c9b58182d9bcf84b2de06502ce269d958e524b3570";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {

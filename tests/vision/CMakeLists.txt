@@ -4,6 +4,7 @@ add_executable(vision_tests
   color_spec_test.cpp
   color_table_test.cpp
   hsi_test.cpp
+  percepts_test.cpp
   pipeline_test.cpp
   rendered_frames_test.cpp
   seed_fill_test.cpp

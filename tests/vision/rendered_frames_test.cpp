@@ -254,7 +254,7 @@ TEST(RenderedFrames, KeeperIsSeenWhereItIsInView) {
 }
 
 // Each post whose foot and lowest 0.2 m are in view is reported within 5 cm + 3% of the
-// distance of its foot (the bottom of its near face, at the goal line): as the left or
+// distance of its foot (the point of its base nearest the camera): as the left or
 // right post, or as a post of unknown side when the crossbar is not in view to tell.
 TEST(RenderedFrames, PostsAreSeenWhereTheyAreInView) {
   int checked = 0;
@@ -264,9 +264,11 @@ TEST(RenderedFrames, PostsAreSeenWhereTheyAreInView) {
     const GoalPercept goal = pipeline.process(f.rgb, f.camera, 0).percepts.goal;
     EXPECT_TRUE(goal.verify()) << f.name;
     const double radius = 0.05;                   // post_diameter_m / 2 of the default scenario
-    const auto foot_of = [&](const char* side) {  // the post's axis, moved to its near face
+    const auto foot_of = [&](const char* side) {  // the base point nearest the camera
       const nlohmann::json& a = f.truth.at("goal").at(side);
-      return Eigen::Vector2d(a.at(0).get<double>() - radius, a.at(1).get<double>());
+      const Eigen::Vector2d axis(a.at(0).get<double>(), a.at(1).get<double>());
+      const Eigen::Vector2d d = f.camera.parent_from_camera.translation().head<2>() - axis;
+      return Eigen::Vector2d(axis + radius * d.normalized());  // written out, not the helper
     };
     const auto visible = [&](const Eigen::Vector2d& foot) {
       return in_view(

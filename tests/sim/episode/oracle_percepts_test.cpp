@@ -64,5 +64,32 @@ TEST(OraclePercepts, BehindOrOutsideTheImageIsNotSeenAndNoiseScalesWithDistance)
             vision::SeenStatus::not_seen);
 }
 
+// Posts are reported by their foot, the base point nearest the camera, as the vision
+// reports them (vision/percepts.hpp): one radius from the axis, toward the camera.
+TEST(OraclePercepts, PostsAreReportedByTheFootTheCameraSees) {
+  const Scenario s = parse_scenario("name: t\n", "t.yaml", ".");
+  OracleParams p;
+  p.noise_rel = 0.0;
+  Rng rng(3);
+  const vision::Percepts out =
+      oracle_percepts(s, OracleTruth{}, camera(), robot_at(2.0, 0.0), p, rng, 0.0);
+  ASSERT_EQ(out.goal.left_post, vision::SeenStatus::seen);
+  ASSERT_EQ(out.goal.right_post, vision::SeenStatus::seen);
+  const double r = 0.5 * s.goal.post_diameter_m;
+  for (const int side : {1, -1}) {
+    const Eigen::Vector2d axis(s.goal_line_x() + r, side * (0.5 * s.goal.width_m + r));
+    const Eigen::Vector2d seen =
+        (side > 0 ? out.goal.left_post_m : out.goal.right_post_m) + Eigen::Vector2d(2.0, 0.0);
+    EXPECT_NEAR((seen - axis).norm(), r, 1e-12) << side;
+    // On the segment from the axis to the camera at (2, 0).
+    const Eigen::Vector2d to_cam = Eigen::Vector2d(2.0, 0.0) - axis;
+    EXPECT_NEAR(to_cam.x() * (seen - axis).y() - to_cam.y() * (seen - axis).x(), 0.0, 1e-12);
+    EXPECT_GT(to_cam.dot(seen - axis), 0.0);
+    // Seen at an angle, the nearest point lies between the goal line and the axis.
+    EXPECT_GT(seen.x(), s.goal_line_x());
+    EXPECT_LT(seen.x(), axis.x());
+  }
+}
+
 }  // namespace
 }  // namespace spotkick::sim
