@@ -3,6 +3,7 @@
 add_library(spotkick_behavior
   approach_planner.cpp
   automaton.cpp
+  behavior_params.cpp
   option.cpp
   options/adjust_direction.cpp
   options/adjust_foot.cpp

@@ -20,7 +20,7 @@ robot::Pose2 kick_pose(const Eigen::Vector2d& ball, const Eigen::Vector2d& targe
                        robot::Foot foot, const BehaviorParams& params) {
   const Eigen::Vector2d u = unit_to(ball, target);
   const double yaw = std::atan2(u.y(), u.x());
-  const double foot_y = foot == robot::Foot::left ? 0.045 : -0.045;
+  const double foot_y = foot == robot::Foot::left ? params.foot_y_m : -params.foot_y_m;
   // ball = pose + R(yaw) * (kick_spot_x, foot_y)
   const Eigen::Vector2d left(-u.y(), u.x());
   const Eigen::Vector2d p = ball - params.kick_spot_x_m * u - foot_y * left;

@@ -21,7 +21,25 @@ struct FieldInfo {
   double ball_radius_m = 0.07;
 };
 
-/// Thresholds of the symboliser and the options, with their units.
+/// The shoot-direction planner's margins (behavior/shot_planner.hpp).
+struct ShotPlannerParams {
+  /// Margin for the kick's lateral error at the goal line (measured sd ~0.09 m before post
+  /// sightings).
+  double aim_error_m = 0.15;
+};
+
+/// How the belief tracks the keeper and filters sightings (behavior/world_belief.hpp).
+struct BeliefParams {
+  double keeper_window_s = 6.0;           ///< keeper sightings kept this long
+  double keeper_velocity_window_s = 1.0;  ///< keeper velocity fitted over this window
+  double keeper_lead_s = 1.5;             ///< the keeper's interval is led this far ahead
+  double ball_jump_m = 0.5;    ///< a ball seen this far from the believed one while looking away is false
+  double post_match_m = 0.6;   ///< a post sighting this far from the believed post is false
+};
+
+/// Thresholds of the symboliser and the options, with their units. Read from
+/// assets/behavior/params.yaml (behavior/behavior_params.hpp); the defaults here equal that
+/// file (a test holds them together).
 struct BehaviorParams {
   int lost_frames = 10;            ///< w2 after this many frames without the ball
   double near_m = 0.55;            ///< w3 when the ball is closer than this
@@ -37,6 +55,11 @@ struct BehaviorParams {
   double look_goal_s = 1.8;        ///< q2 looks at the left post, right post and keeper this long
   double scan_turn_after_s = 4.0;  ///< q0 turns after scanning this long
   double kick_strength = 1.0;      ///< 0.3..1
+  ShotPlannerParams shot;
+  BeliefParams belief;
+  /// Not a threshold: each sole's lateral offset from the robot origin (the hips' y offset),
+  /// which sim sets from the robot model; never read from the params file.
+  double foot_y_m = 0.045;
 };
 
 struct BehaviorInput {

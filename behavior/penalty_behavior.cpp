@@ -55,6 +55,7 @@ PenaltyBehavior::PenaltyBehavior(const Automaton& automaton, FieldInfo field,
   belief_.left_post = {post_x, post_y};
   belief_.right_post = {post_x, -post_y};
   belief_.post_radius_m = field.post_radius_m;
+  belief_.configure(params_.belief);
 }
 
 BehaviorOutput PenaltyBehavior::tick(const BehaviorInput& in) {

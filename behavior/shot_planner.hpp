@@ -9,10 +9,6 @@
 
 namespace spotkick::behavior {
 
-struct ShotPlannerParams {
-  double aim_error_m = 0.15;  ///< margin for the kick's lateral error at the goal line (measured sd ~0.09 m before post sightings)
-};
-
 /// Aim offset along the goal line from its mid point (+ toward the left post), given the
 /// keeper's centre offset and half width on that line (nullopt: no keeper -> 0, the centre).
 double choose_target(const FieldInfo& field, std::optional<double> keeper_y,

@@ -46,7 +46,7 @@ std::vector<bool> Symbolizer::conditions(const WorldBelief& b, const BehaviorInp
   set(4, has_line && b.target_chosen && near_ && behind && yaw_err < params_.aligned_rad &&
              offset < params_.aligned_offset_m);
 
-  const double foot_y = b.foot == robot::Foot::left ? 0.045 : -0.045;
+  const double foot_y = b.foot == robot::Foot::left ? params_.foot_y_m : -params_.foot_y_m;
   const bool at_spot = std::abs(rel.x() - params_.kick_spot_x_m) < params_.kick_tol_x_m &&
                        std::abs(rel.y() - foot_y) < params_.kick_tol_y_m &&
                        yaw_err < params_.kick_tol_yaw_rad;

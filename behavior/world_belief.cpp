@@ -5,13 +5,21 @@
 
 namespace spotkick::behavior {
 
+void WorldBelief::configure(const BeliefParams& p) {
+  keeper_window_s = p.keeper_window_s;
+  keeper_velocity_window_s = p.keeper_velocity_window_s;
+  keeper_lead_s = p.keeper_lead_s;
+  ball_jump_m = p.ball_jump_m;
+  post_match_m = p.post_match_m;
+}
+
 void WorldBelief::update(const BehaviorInput& in, bool head_on_ball) {
   robot = in.odometry;
   // While the head looks elsewhere (at the goal), a "ball" far from the believed one is a
   // false detection (camera noise on the far field), not the ball having jumped.
   const bool plausible =
       head_on_ball || !ball ||
-      (to_field(in.percepts.ball.position_m) - *ball).norm() < 0.5;
+      (to_field(in.percepts.ball.position_m) - *ball).norm() < ball_jump_m;
   if (in.percepts.ball.status == vision::SeenStatus::seen && plausible) {
     ball = to_field(in.percepts.ball.position_m);
     frames_since_ball = 0;
@@ -31,7 +39,7 @@ void WorldBelief::update(const BehaviorInput& in, bool head_on_ball) {
       const Eigen::Vector2d p =
           to_field(vision::post_axis_from_foot(foot, post_radius_m, Eigen::Vector2d::Zero()));
       const Eigen::Vector2d& believed = side == 0 ? left_post : right_post;
-      if ((p - believed).norm() > 0.6) return;  // not the post we expect: a false sighting
+      if ((p - believed).norm() > post_match_m) return;  // not the post we expect: false
       post_sum[side] += p;
       ++post_count[side];
     };

@@ -26,6 +26,10 @@ struct WorldBelief {
   /// the last keeper_velocity_window_s of sightings) takes it in keeper_lead_s: lead it.
   double keeper_velocity_window_s = 1.0;
   double keeper_lead_s = 1.5;
+  double ball_jump_m = 0.5;   ///< see BeliefParams
+  double post_match_m = 0.6;
+  /// Takes the tracking and filtering numbers of P.
+  void configure(const BeliefParams& p);
   /// The interval the keeper's body covered in the window, as offsets along the goal line
   /// from the goal's mid point toward the left post (nullopt: never seen).
   std::optional<std::pair<double, double>> keeper_swept() const;

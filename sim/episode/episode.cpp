@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "behavior/behavior_params.hpp"
 #include "behavior/penalty_behavior.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
@@ -105,15 +106,18 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   robot::MotionLibrary motions = robot::MotionLibrary::load(scenario.kicker.motions_dir, kicker);
   check_penalty_layout(scenario, kicker, motions);
   behavior::Automaton automaton = behavior::Automaton::load(scenario.behavior_file);
+  behavior::BehaviorParams params = behavior::load_behavior_params(scenario.kicker.params_file);
+  params.foot_y_m = robot::LegGeometry::from_model(kicker, 'l').hip_in_root.y();
   // Every state needs its option: found now, not as an error outcome of every episode.
-  const behavior::PenaltyBehavior check(automaton, field_info_of(scenario));
+  const behavior::PenaltyBehavior check(automaton, field_info_of(scenario), params);
   vision::SceneGeometry geometry;
   geometry.ball_radius_m = scenario.ball.radius_m;
   vision::ColorSpec colors = vision::load_color_spec(scenario.colors_file);
   if (!scenario.perception.oracle) require_percept_classes(colors, scenario);
   vision::Pipeline pipeline(std::move(colors), geometry);
-  return EpisodeModel{scenario_path,      std::move(scenario),  std::move(kicker),
-                      std::move(motions), std::move(automaton), std::move(pipeline)};
+  return EpisodeModel{scenario_path,        std::move(scenario),  std::move(kicker),
+                      std::move(motions),   std::move(automaton), params,
+                      std::move(pipeline)};
 }
 
 // ---------------------------------------------------------------------------------------

@@ -40,6 +40,8 @@ struct EpisodeModel {
   robot::RobotModel kicker;
   robot::MotionLibrary motions;  ///< the kicker's keyframe motions, checked against its URDF
   behavior::Automaton automaton;
+  /// The behaviour's thresholds (kicker.params) and the kicker's foot offset (from the model).
+  behavior::BehaviorParams behavior_params;
   vision::Pipeline pipeline;
 
   /// Loads the scenario and everything it names (BEHAVIOR_TABLE, when not empty, replaces

@@ -12,7 +12,7 @@ namespace {
 class AutomatonPolicy : public KickerPolicy {
  public:
   explicit AutomatonPolicy(const EpisodeModel& m)
-      : behavior_(m.automaton, field_info_of(m.scenario)) {}
+      : behavior_(m.automaton, field_info_of(m.scenario), m.behavior_params) {}
   behavior::BehaviorOutput tick(const behavior::BehaviorInput& in) override {
     return behavior_.tick(in);
   }

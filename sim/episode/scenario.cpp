@@ -178,9 +178,11 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   s.kicker.start = {s.ball.spot.x() - 1.0, s.ball.spot.y(), 0.0};
   s.kicker.urdf = asset_dir() + "/robot/kicker.urdf";
   s.kicker.motions_dir = asset_dir() + "/motions";
+  s.kicker.params_file = asset_dir() + "/behavior/params.yaml";
   section(top, "kicker", [&](YamlMap& m) {
     s.kicker.urdf = resolve(base_dir, m.get_string("urdf", s.kicker.urdf));
     s.kicker.motions_dir = resolve(base_dir, m.get_string("motions", s.kicker.motions_dir));
+    s.kicker.params_file = resolve(base_dir, m.get_string("params", s.kicker.params_file));
     if (std::optional<YamlValue> v = m.maybe("start")) {
       const std::vector<double> p = v->as_doubles(3);
       s.kicker.start = {p[0], p[1], p[2] * kDeg};

@@ -16,6 +16,7 @@ namespace spotkick::sim {
 struct KickerDef {
   std::string urdf;                 ///< path, resolved against the scenario's folder
   std::string motions_dir;          ///< keyframe motion files (assets/motions by default)
+  std::string params_file;          ///< behaviour thresholds (assets/behavior/params.yaml)
   robot::Pose2 start{2.0, 0.0, 0.0};
   robot::GaitParams gait;
   std::string policy = "automaton";  ///< a registered KickerPolicy (sim/episode/kicker_policy.hpp)

@@ -1,6 +1,7 @@
 add_executable(behavior_tests
   approach_planner_test.cpp
   automaton_test.cpp
+  behavior_params_test.cpp
   penalty_behavior_test.cpp
   shot_planner_test.cpp
   symbolizer_test.cpp

@@ -178,3 +178,29 @@ TEST(Episode, KickerPoliciesAndPerceptSourcesArePluggedInByName) {
 
 }  // namespace
 }  // namespace spotkick::sim
+
+namespace spotkick::sim {
+namespace {
+
+// The behaviour's foot offset comes from the robot model, not from a literal: a kicker with
+// wider hips kicks with its feet 6 cm out, and the shipped one with 4.5 cm.
+TEST(Episode, TheFootOffsetOfTheBehaviourComesFromTheRobotModel) {
+  const std::string assets = std::string(SPOTKICK_SOURCE_DIR) + "/assets";
+  EXPECT_EQ(EpisodeModel::load(assets + "/scenarios/default.yaml").behavior_params.foot_y_m, 0.045);
+  std::ifstream in(assets + "/robot/kicker.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"0 0.045 0", "0 0.06 0"},
+                                 std::pair<std::string, std::string>{"0 -0.045 0", "0 -0.06 0"}}) {
+    const size_t at = urdf.find("<origin xyz=\"" + from + "\"/>");
+    ASSERT_NE(at, std::string::npos) << from;
+    urdf.replace(at + 13, from.size(), to);
+  }
+  const std::string wide = ::testing::TempDir() + "/wide_hips.urdf";
+  std::ofstream(wide) << urdf;
+  const std::string scenario = scenario_file(
+      "wide_hips", "kicker:\n  urdf: " + wide + "\n  motions: " + assets + "/motions\n");
+  EXPECT_EQ(EpisodeModel::load(scenario).behavior_params.foot_y_m, 0.06);
+}
+
+}  // namespace
+}  // namespace spotkick::sim

@@ -1,0 +1,36 @@
+# Thresholds of the penalty kicker's behaviour (the paper's automaton and its options).
+# Units are in the key names: _m metres, _rad radians, _s seconds. Every key is optional
+# (the built-in default is the value written here); unknown keys are errors. A scenario
+# picks another file with kicker.params. Where each number comes from: README.md here.
+
+symbolizer:
+  lost_frames: 10          # w2 (ball lost) after this many frames without the ball
+  near_m: 0.55             # w3 (ball near) when the ball is closer than this
+  near_exit_m: 0.70        # w3 stays true until the ball is farther than this
+  aligned_rad: 0.10        # w4: heading error to the target line (5.7 deg)
+  aligned_offset_m: 0.05   # w4: lateral offset from the target line
+
+kick:
+  spot_x_m: 0.15           # ball centre ahead of the robot origin for a kick
+  tol_x_m: 0.025           # w5 tolerances around the kick spot
+  tol_y_m: 0.018
+  tol_yaw_rad: 0.08        # 4.6 deg
+  strength: 1.0            # 0.3..1: the kick motion's swing keys stretched by 1 / strength
+
+approach:
+  standoff_m: 0.30         # q1/q2 stop this far behind the ball
+  ball_clearance_m: 0.25   # keep the body this far from the ball while circling it
+
+timing:
+  look_goal_s: 1.8         # q2 looks at the left post, the right post and the keeper this long each
+  scan_turn_after_s: 4.0   # q0 turns on the spot after scanning this long
+
+shot_planner:
+  aim_error_m: 0.15        # margin for the kick's lateral error at the goal line
+
+belief:
+  keeper_window_s: 6.0           # keeper sightings kept this long
+  keeper_velocity_window_s: 1.0  # the keeper's velocity is fitted over this window
+  keeper_lead_s: 1.5             # the keeper's swept interval is led this far ahead
+  ball_jump_m: 0.5               # looking away, a ball this far from the believed one is false
+  post_match_m: 0.6              # a post sighting this far from the believed post is false

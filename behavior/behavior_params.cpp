@@ -1,0 +1,92 @@
+#include "behavior/behavior_params.hpp"
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "common/yaml_reader.hpp"
+
+namespace spotkick::behavior {
+
+namespace {
+
+std::string text_of(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// Reads the mapping at KEY of TOP, if present, with READ; refuses keys READ did not take.
+template <typename F>
+void section(YamlMap& top, const std::string& key, F read) {
+  if (std::optional<YamlValue> v = top.maybe(key)) {
+    YamlMap m = v->as_map();
+    read(m);
+    m.finish();
+  }
+}
+
+void read_symbolizer(YamlMap& m, BehaviorParams& p) {
+  p.lost_frames = static_cast<int>(m.get_int("lost_frames", p.lost_frames, 1, 1000));
+  p.near_m = m.get_double("near_m", p.near_m, 0.05, 5.0);
+  p.near_exit_m = m.get_double("near_exit_m", p.near_exit_m, 0.05, 5.0);
+  if (p.near_exit_m < p.near_m)
+    m.at("near_exit_m").fail("value '" + text_of(p.near_exit_m) + "' is below near_m (" +
+                             text_of(p.near_m) + "): it is the hysteresis exit of w3");
+  p.aligned_rad = m.get_double("aligned_rad", p.aligned_rad, 0.001, M_PI);
+  p.aligned_offset_m = m.get_double("aligned_offset_m", p.aligned_offset_m, 0.001, 1.0);
+}
+
+void read_kick(YamlMap& m, BehaviorParams& p) {
+  p.kick_spot_x_m = m.get_double("spot_x_m", p.kick_spot_x_m, 0.0, 0.5);
+  p.kick_tol_x_m = m.get_double("tol_x_m", p.kick_tol_x_m, 0.001, 0.2);
+  p.kick_tol_y_m = m.get_double("tol_y_m", p.kick_tol_y_m, 0.001, 0.2);
+  p.kick_tol_yaw_rad = m.get_double("tol_yaw_rad", p.kick_tol_yaw_rad, 0.001, 0.5 * M_PI);
+  p.kick_strength = m.get_double("strength", p.kick_strength, 0.3, 1.0);
+}
+
+void read_belief(YamlMap& m, BeliefParams& b) {
+  b.keeper_window_s = m.get_double("keeper_window_s", b.keeper_window_s, 0.1, 60.0);
+  b.keeper_velocity_window_s =
+      m.get_double("keeper_velocity_window_s", b.keeper_velocity_window_s, 0.05, 60.0);
+  if (b.keeper_velocity_window_s > b.keeper_window_s)
+    m.at("keeper_velocity_window_s")
+        .fail("value '" + text_of(b.keeper_velocity_window_s) + "' exceeds keeper_window_s (" +
+              text_of(b.keeper_window_s) + "): the velocity is fitted to the sightings kept");
+  b.keeper_lead_s = m.get_double("keeper_lead_s", b.keeper_lead_s, 0.0, 10.0);
+  b.ball_jump_m = m.get_double("ball_jump_m", b.ball_jump_m, 0.01, 10.0);
+  b.post_match_m = m.get_double("post_match_m", b.post_match_m, 0.01, 10.0);
+}
+
+BehaviorParams from_document(const YamlDocument& doc) {
+  BehaviorParams p;
+  YamlMap top = doc.root_map();
+  section(top, "symbolizer", [&](YamlMap& m) { read_symbolizer(m, p); });
+  section(top, "kick", [&](YamlMap& m) { read_kick(m, p); });
+  section(top, "approach", [&](YamlMap& m) {
+    p.approach_standoff_m = m.get_double("standoff_m", p.approach_standoff_m, 0.05, 2.0);
+    p.ball_clearance_m = m.get_double("ball_clearance_m", p.ball_clearance_m, 0.05, 2.0);
+  });
+  section(top, "timing", [&](YamlMap& m) {
+    p.look_goal_s = m.get_double("look_goal_s", p.look_goal_s, 0.1, 30.0);
+    p.scan_turn_after_s = m.get_double("scan_turn_after_s", p.scan_turn_after_s, 0.1, 60.0);
+  });
+  section(top, "shot_planner", [&](YamlMap& m) {
+    p.shot.aim_error_m = m.get_double("aim_error_m", p.shot.aim_error_m, 0.0, 1.0);
+  });
+  section(top, "belief", [&](YamlMap& m) { read_belief(m, p.belief); });
+  top.finish();
+  return p;
+}
+
+}  // namespace
+
+BehaviorParams load_behavior_params(const std::string& path) {
+  return from_document(YamlDocument::load(path));
+}
+
+BehaviorParams parse_behavior_params(const std::string& text, const std::string& file_name) {
+  return from_document(YamlDocument::parse(text, file_name));
+}
+
+}  // namespace spotkick::behavior

@@ -1,0 +1,2 @@
+symbolizer:
+  lost_frames: 2.5

@@ -1,0 +1,2 @@
+kick:
+  strength: 1.5

@@ -1,0 +1,3 @@
+symbolizer:
+  near_m: 0.55
+  far_m: 2.0

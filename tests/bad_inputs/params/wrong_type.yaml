@@ -1,0 +1,2 @@
+belief:
+  keeper_lead_s: soon

@@ -1,0 +1,3 @@
+name: params_empty
+kicker:
+  params: ../params/empty.yaml

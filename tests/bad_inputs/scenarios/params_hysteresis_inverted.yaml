@@ -1,0 +1,3 @@
+name: params_hysteresis_inverted
+kicker:
+  params: ../params/hysteresis_inverted.yaml

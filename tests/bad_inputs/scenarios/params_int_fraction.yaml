@@ -1,0 +1,3 @@
+name: params_int_fraction
+kicker:
+  params: ../params/int_fraction.yaml

@@ -1,0 +1,3 @@
+name: params_section_not_map
+kicker:
+  params: ../params/section_not_map.yaml

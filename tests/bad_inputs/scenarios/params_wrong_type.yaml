@@ -1,0 +1,3 @@
+name: params_wrong_type
+kicker:
+  params: ../params/wrong_type.yaml
