@@ -50,7 +50,9 @@ void Recorder::add(const sim::FrameInfo& f) {
   if (!camera_.isOpened()) open_video(camera_, dir_ + "/camera.mp4", fps_, camera);
   camera_.write(camera);
 
-  const bool still = !still_written_ && f.trace->state_path.rfind("q4", 0) == 0;
+  // The still: the first frame in which the behaviour asks for the kick (whatever its
+  // table calls that state).
+  const bool still = !still_written_ && f.trace->motion.kind == robot::MotionRequest::Kind::kick;
   if (still) {
     cv::imwrite(dir_ + "/camera_kick.png", camera);
     still_written_ = true;

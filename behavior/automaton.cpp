@@ -25,10 +25,12 @@ std::vector<T> read_symbols(YamlMap& top, const std::string& key, const std::str
     T symbol;
     symbol.line = item.line();
     symbol.id = m.get_string("id");
-    if constexpr (std::is_same_v<T, AutomatonState>)
+    if constexpr (std::is_same_v<T, AutomatonState>) {
       symbol.name = m.get_string(text_key, "");
-    else
+      symbol.option = m.get_string("option", "");
+    } else {
       symbol.meaning = m.get_string(text_key, "");
+    }
     m.finish();
     if (symbol.id.empty()) item.fail("empty id");
     if (find_id(out, symbol.id) >= 0) item.fail("duplicate id '" + symbol.id + "'");

@@ -17,6 +17,7 @@ namespace spotkick::behavior {
 struct AutomatonState {
   std::string id;    ///< e.g. "q0"
   std::string name;  ///< e.g. "find ball"
+  std::string option;  ///< the child machine that runs in it, e.g. "find_ball" (may be empty)
   int line = 0;      ///< where it is declared in the file (0: unknown)
 };
 

@@ -11,15 +11,28 @@ namespace spotkick::behavior {
 
 namespace {
 
-// The option that runs in each of the paper's states.
-std::unique_ptr<Option> make_option(const std::string& state_id) {
-  if (state_id == "q0") return std::make_unique<FindBall>();
-  if (state_id == "q1") return std::make_unique<ApproachBall>();
-  if (state_id == "q2") return std::make_unique<AdjustDirection>();
-  if (state_id == "q3") return std::make_unique<AdjustFoot>();
-  if (state_id == "q4") return std::make_unique<Shoot>();
-  if (state_id == "q5") return std::make_unique<Done>();
+// The options (child machines) by the name a table's `option:` gives.
+std::unique_ptr<Option> make_option(const std::string& name) {
+  if (name == "find_ball") return std::make_unique<FindBall>();
+  if (name == "approach_ball") return std::make_unique<ApproachBall>();
+  if (name == "adjust_direction") return std::make_unique<AdjustDirection>();
+  if (name == "adjust_foot") return std::make_unique<AdjustFoot>();
+  if (name == "shoot") return std::make_unique<Shoot>();
+  if (name == "done") return std::make_unique<Done>();
   return nullptr;
+}
+
+// A state without `option:` runs the option of the paper's state of that id (q0..q5).
+std::string default_option(const std::string& state_id) {
+  static const char* const paper[] = {"find_ball", "approach_ball", "adjust_direction",
+                                      "adjust_foot", "shoot",       "done"};
+  for (int i = 0; i < 6; ++i)
+    if (state_id == "q" + std::to_string(i)) return paper[i];
+  return "";
+}
+
+std::string option_names_list() {
+  return "options: find_ball, approach_ball, adjust_direction, adjust_foot, shoot, done";
 }
 
 }  // namespace
@@ -33,10 +46,16 @@ PenaltyBehavior::PenaltyBehavior(const Automaton& automaton, FieldInfo field,
       state_(automaton.initial()) {
   const std::vector<AutomatonState>& states = automaton.states();
   for (size_t i = 0; i < states.size(); ++i) {
-    options_.push_back(make_option(states[i].id));
-    if (!options_.back())
-      throw_input_error(automaton.source(), states[i].line, "states[" + std::to_string(i) + "].id",
-                        "state '" + states[i].id + "' has no option (the options are q0..q5)");
+    const bool named = !states[i].option.empty();
+    const std::string option = named ? states[i].option : default_option(states[i].id);
+    options_.push_back(make_option(option));
+    if (!options_.back()) {
+      const std::string key = "states[" + std::to_string(i) + "]." + (named ? "option" : "id");
+      throw_input_error(automaton.source(), states[i].line, key,
+                        (named ? "unknown option '" + option + "'"
+                               : "state '" + states[i].id + "' names no option") +
+                            " (" + option_names_list() + ")");
+    }
   }
   // A letter the symboliser never emits would make its transitions dead code.
   const std::vector<AutomatonLetter>& letters = automaton.letters();

@@ -14,7 +14,9 @@ namespace spotkick::behavior {
 
 class PenaltyBehavior {
  public:
-  /// AUTOMATON must outlive the behaviour; its states must be q0..q5 (each has an option).
+  /// AUTOMATON must outlive the behaviour. Each state runs the option its `option:` names
+  /// (find_ball, approach_ball, adjust_direction, adjust_foot, shoot, done); a state without
+  /// one runs the paper's option for its id (q0..q5). Throws InputError for any other.
   PenaltyBehavior(const Automaton& automaton, FieldInfo field, BehaviorParams params = {});
 
   /// One control tick.

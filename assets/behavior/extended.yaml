@@ -3,12 +3,12 @@
 #   q2 --w1--> q1  the ball is far again (it rolled away) while adjusting the direction
 #   q3 --w1--> q1  the ball is far again while adjusting the foot
 states:
-  - {id: q0, name: find ball}
-  - {id: q1, name: approach ball}
-  - {id: q2, name: adjust shoot direction}
-  - {id: q3, name: adjust foot}
-  - {id: q4, name: shoot}
-  - {id: q5, name: goal}
+  - {id: q0, name: find ball, option: find_ball}
+  - {id: q1, name: approach ball, option: approach_ball}
+  - {id: q2, name: adjust shoot direction, option: adjust_direction}
+  - {id: q3, name: adjust foot, option: adjust_foot}
+  - {id: q4, name: shoot, option: shoot}
+  - {id: q5, name: goal, option: done}
 letters:
   - {id: w1, meaning: the robot found the ball but the distance is longer}
   - {id: w2, meaning: the ball is out of the vision of the robot}

@@ -22,7 +22,7 @@ approach:
   ball_clearance_m: 0.25   # keep the body this far from the ball while circling it
 
 timing:
-  look_goal_s: 1.8         # q2 looks at the left post, the right post and the keeper this long each
+  look_goal_s: 1.8         # q2 looks at the left post, the right post and the keeper: a third each
   scan_turn_after_s: 4.0   # q0 turns on the spot after scanning this long
 
 shot_planner:

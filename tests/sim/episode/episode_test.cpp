@@ -204,3 +204,31 @@ TEST(Episode, TheFootOffsetOfTheBehaviourComesFromTheRobotModel) {
 
 }  // namespace
 }  // namespace spotkick::sim
+
+namespace spotkick::sim {
+namespace {
+
+// A table is not tied to q0..q5: the paper's automaton with other state ids, each naming its
+// option, plays the same episode (same outcome, crossing, time and trace length), and only
+// the final state's name differs.
+TEST(Episode, ATableWithItsOwnStateNamesPlaysTheSameEpisode) {
+  const std::string scenario = scenario_file("named_states", "perception: {source: oracle}\n");
+  const EpisodeModel paper = EpisodeModel::load(scenario);
+  const EpisodeModel named = EpisodeModel::load(
+      scenario, std::string(SPOTKICK_SOURCE_DIR) + "/tests/bad_inputs/fsm/named_states.yaml");
+  ASSERT_EQ(named.automaton.states()[0].id, "search");
+  Episode a(paper, 5), b(named, 5);
+  while (!a.done()) a.step();
+  while (!b.done()) b.step();
+  EXPECT_EQ(a.result().outcome, b.result().outcome);
+  EXPECT_EQ(a.result().sim_time_s, b.result().sim_time_s);
+  EXPECT_EQ(a.result().trace_len, b.result().trace_len);
+  ASSERT_TRUE(a.result().shot.crossing.has_value());
+  ASSERT_TRUE(b.result().shot.crossing.has_value());
+  EXPECT_EQ(*a.result().shot.crossing, *b.result().shot.crossing);
+  EXPECT_EQ(a.result().final_state, "q5/wait");
+  EXPECT_EQ(b.result().final_state, "end/wait");
+}
+
+}  // namespace
+}  // namespace spotkick::sim
