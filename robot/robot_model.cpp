@@ -87,9 +87,8 @@ class ScopedLogCapture {
   std::lock_guard<std::mutex> lock_;
 };
 
-}  // namespace
-
-RobotModel RobotModel::load(const std::string& path) {
+// urdfdom's model of PATH; anything urdfdom logs as a warning or error is an InputError.
+urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::string& path) {
   check_input_file(path);
   std::ifstream in(path);
   std::stringstream text;
@@ -103,11 +102,51 @@ RobotModel RobotModel::load(const std::string& path) {
   if (!urdf_model || !log.first.empty())
     throw_input_error(path, 0, "", "not a valid URDF: " +
                                        (log.first.empty() ? "urdfdom could not parse it" : log.first));
+  if (!urdf_model->getRoot()) throw_input_error(path, 0, "", "URDF has no root link");
+  return urdf_model;
+}
 
+// The joint that moves link LINK_INDEX (revolute or continuous); limits default to +-pi.
+Joint read_joint(const urdf::Joint& uj, const std::string& path, int link_index) {
+  Joint joint;
+  joint.name = uj.name;
+  joint.link = link_index;
+  if (uj.limits && uj.type == urdf::Joint::REVOLUTE) {
+    joint.lower_rad = uj.limits->lower;
+    joint.upper_rad = uj.limits->upper;
+  } else {
+    joint.lower_rad = -M_PI;
+    joint.upper_rad = M_PI;
+  }
+  if (joint.lower_rad > joint.upper_rad)
+    throw_input_error(path, 0, uj.name, "joint limit lower > upper");
+  return joint;
+}
+
+// Mass, visual and collision shapes of ULINK into LINK.
+void read_body(const urdf::Link& ulink, const std::string& path, Link& link) {
+  if (ulink.inertial) {
+    link.mass_kg = ulink.inertial->mass;
+    if (!(link.mass_kg >= 0) || !std::isfinite(link.mass_kg))
+      throw_input_error(path, 0, ulink.name,
+                        "mass must be finite and not negative, got " + std::to_string(link.mass_kg));
+  }
+  for (const urdf::VisualSharedPtr& v : ulink.visual_array) {
+    Shape s = to_shape(v->geometry, v->origin, path, ulink.name);
+    if (v->material)
+      s.rgb = Eigen::Vector3f(v->material->color.r, v->material->color.g, v->material->color.b);
+    link.visuals.push_back(s);
+  }
+  for (const urdf::CollisionSharedPtr& c : ulink.collision_array)
+    link.collisions.push_back(to_shape(c->geometry, c->origin, path, ulink.name));
+}
+
+}  // namespace
+
+RobotModel RobotModel::load(const std::string& path) {
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse_urdf_file(path);
   RobotModel model;
   model.name_ = urdf_model->getName();
-  const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
-  if (!root) throw_input_error(path, 0, "", "URDF has no root link");
 
   // Depth-first walk from the root, so a parent always precedes its children.
   std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
@@ -122,40 +161,13 @@ RobotModel RobotModel::load(const std::string& path) {
             if (!(axis.norm() > 1e-9) || !axis.allFinite())
               throw_input_error(path, 0, uj->name, "joint axis must be a non-zero vector");
             link.axis = axis.normalized();
-            Joint joint;
-            joint.name = uj->name;
-            joint.link = static_cast<int>(model.links_.size());
-            if (uj->limits && uj->type == urdf::Joint::REVOLUTE) {
-              joint.lower_rad = uj->limits->lower;
-              joint.upper_rad = uj->limits->upper;
-            } else {
-              joint.lower_rad = -M_PI;
-              joint.upper_rad = M_PI;
-            }
-            if (joint.lower_rad > joint.upper_rad)
-              throw_input_error(path, 0, uj->name, "joint limit lower > upper");
             link.joint = static_cast<int>(model.joints_.size());
-            model.joints_.push_back(joint);
+            model.joints_.push_back(read_joint(*uj, path, static_cast<int>(model.links_.size())));
           } else if (uj->type != urdf::Joint::FIXED) {
             throw_input_error(path, 0, uj->name, "only revolute, continuous and fixed joints");
           }
         }
-        if (ulink->inertial) {
-          link.mass_kg = ulink->inertial->mass;
-          if (!(link.mass_kg >= 0) || !std::isfinite(link.mass_kg))
-            throw_input_error(path, 0, ulink->name,
-                              "mass must be finite and not negative, got " +
-                                  std::to_string(link.mass_kg));
-        }
-        for (const urdf::VisualSharedPtr& v : ulink->visual_array) {
-          Shape s = to_shape(v->geometry, v->origin, path, ulink->name);
-          if (v->material)
-            s.rgb = Eigen::Vector3f(v->material->color.r, v->material->color.g,
-                                    v->material->color.b);
-          link.visuals.push_back(s);
-        }
-        for (const urdf::CollisionSharedPtr& c : ulink->collision_array)
-          link.collisions.push_back(to_shape(c->geometry, c->origin, path, ulink->name));
+        read_body(*ulink, path, link);
         const int index = static_cast<int>(model.links_.size());
         model.links_.push_back(link);
         for (const urdf::JointSharedPtr& cj : ulink->child_joints) {
@@ -169,7 +181,7 @@ RobotModel RobotModel::load(const std::string& path) {
           visit(urdf_model->getLink(cj->child_link_name), index);
         }
       };
-  visit(root, -1);
+  visit(urdf_model->getRoot(), -1);
   return model;
 }
 

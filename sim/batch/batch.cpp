@@ -287,9 +287,7 @@ void write_summary(const BatchOptions& opt, const std::vector<BatchModel>& model
                  "spotkick shot map: " + std::to_string(records.size()) + " episodes");
 }
 
-}  // namespace
-
-BatchReport run_batch(const BatchOptions& opt) {
+void check_options(const BatchOptions& opt) {
   if (opt.shard_count < 1 || opt.shard_index < 0 || opt.shard_index >= opt.shard_count)
     throw InputError("--shard: need 0 <= K < N, got " + std::to_string(opt.shard_index) + "/" +
                      std::to_string(opt.shard_count));
@@ -299,36 +297,54 @@ BatchReport run_batch(const BatchOptions& opt) {
                      std::to_string(kMaxEpisodes) + " per scenario in one batch (split it into shards)");
   if (opt.jobs < 1) throw InputError("--jobs must be at least 1");
   if (opt.scenario_files.empty()) throw InputError("batch: no scenario files given");
-  const std::vector<BatchModel> models = load_models(opt);
-  make_output_dir(opt.out_dir);
-  const std::string jsonl = opt.out_dir + "/episodes.jsonl";
-  const std::set<std::pair<std::string, long long>> done = resume(jsonl, models);
+}
 
+TaskSpace task_space(const BatchOptions& opt, size_t scenarios) {
   TaskSpace space;
   space.shard_index = opt.shard_index;
   space.shard_count = opt.shard_count;
   space.per_scenario = opt.episodes > opt.shard_index
                            ? (opt.episodes - opt.shard_index + opt.shard_count - 1) / opt.shard_count
                            : 0;
-  space.total = space.per_scenario * static_cast<long long>(models.size());
-  BatchReport report;
+  space.total = space.per_scenario * static_cast<long long>(scenarios);
+  return space;
+}
+
+// Episodes of this shard that an earlier run already wrote.
+long long count_done(const std::set<std::pair<std::string, long long>>& done,
+                     const std::vector<BatchModel>& models, const BatchOptions& opt) {
+  long long n = 0;
   for (const auto& [name, index] : done)
     for (const BatchModel& m : models)
-      if (m.model->scenario.name == name && index < opt.episodes && index % opt.shard_count == opt.shard_index)
-        ++report.skipped;
+      if (m.model->scenario.name == name && index < opt.episodes &&
+          index % opt.shard_count == opt.shard_index)
+        ++n;
+  return n;
+}
 
-  const int fd = ::open(jsonl.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  if (fd < 0) throw InputError(jsonl + ": cannot open for writing: " + std::strerror(errno));
+// The worker threads: each takes the next task, runs it on its own EGL context and appends
+// its line to the open results file FD.
+struct WorkerPool {
+  WorkerPool(const BatchOptions& o, const std::vector<BatchModel>& m, const TaskSpace& s,
+             const std::set<std::pair<std::string, long long>>& d, const std::string& file,
+             int out_fd, Progress& p)
+      : opt(o), models(m), space(s), done(d), jsonl(file), fd(out_fd), progress(p) {}
+  const BatchOptions& opt;
+  const std::vector<BatchModel>& models;
+  const TaskSpace& space;
+  const std::set<std::pair<std::string, long long>>& done;
+  const std::string& jsonl;
+  int fd;
+  Progress& progress;
   std::mutex write_mutex;
   std::atomic<long long> next{0}, errors{0}, ran{0};
-  Progress progress(space.total - report.skipped, opt.progress_bar);
   std::string write_error;
   std::vector<std::string> worker_errors;
   // Test hook: SPOTKICK_FAULT_EGL_WORKER=J makes worker J fail to create its context, so
   // the tests can show what a batch does when one worker cannot render.
   const char* fault = std::getenv("SPOTKICK_FAULT_EGL_WORKER");
 
-  const auto worker = [&](int id) {
+  void work(int id) {
     std::unique_ptr<EglContext> context;
     try {
       if (fault && std::to_string(id) == fault) throw RenderError("injected by SPOTKICK_FAULT_EGL_WORKER");
@@ -353,21 +369,44 @@ BatchReport run_batch(const BatchOptions& opt) {
       }
       progress.done(line["outcome"].get<std::string>());
     }
-  };
-  std::vector<std::thread> threads;
+  }
+
+  void run(long long to_run) {
+    std::vector<std::thread> threads;
+    const int n_threads = static_cast<int>(std::max(1LL, std::min<long long>(opt.jobs, to_run)));
+    for (int j = 0; j < n_threads && to_run > 0; ++j) threads.emplace_back([this, j] { work(j); });
+    for (std::thread& th : threads) th.join();
+  }
+};
+
+}  // namespace
+
+BatchReport run_batch(const BatchOptions& opt) {
+  check_options(opt);
+  const std::vector<BatchModel> models = load_models(opt);
+  make_output_dir(opt.out_dir);
+  const std::string jsonl = opt.out_dir + "/episodes.jsonl";
+  const std::set<std::pair<std::string, long long>> done = resume(jsonl, models);
+  const TaskSpace space = task_space(opt, models.size());
+  BatchReport report;
+  report.skipped = count_done(done, models, opt);
   const long long to_run = space.total - report.skipped;
-  const int n_threads = static_cast<int>(std::max(1LL, std::min<long long>(opt.jobs, to_run)));
-  for (int j = 0; j < n_threads && to_run > 0; ++j) threads.emplace_back(worker, j);
-  for (std::thread& th : threads) th.join();
+
+  const int fd = ::open(jsonl.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd < 0) throw InputError(jsonl + ": cannot open for writing: " + std::strerror(errno));
+  Progress progress(to_run, opt.progress_bar);
+  WorkerPool pool(opt, models, space, done, jsonl, fd, progress);
+  pool.run(to_run);
   ::close(fd);
-  if (!write_error.empty()) throw InputError(write_error);
-  report.ran = ran;
-  report.errors = errors;
+  if (!pool.write_error.empty()) throw InputError(pool.write_error);
+  report.ran = pool.ran;
+  report.errors = pool.errors;
   // The summary holds whatever ran, also when a worker failed.
   write_summary(opt, models, jsonl);
-  for (const std::string& e : worker_errors) std::cerr << "batch: " << e << "\n";
-  if (ran < to_run)
-    throw RenderError(join(worker_errors) + "; " + std::to_string(ran) + " of " + std::to_string(to_run) +
+  for (const std::string& e : pool.worker_errors) std::cerr << "batch: " << e << "\n";
+  if (report.ran < to_run)
+    throw RenderError(join(pool.worker_errors) + "; " + std::to_string(report.ran) + " of " +
+                      std::to_string(to_run) +
                       " episodes ran (summary written), rerun the same command to finish");
   return report;
 }

@@ -334,24 +334,12 @@ Renderer::~Renderer() {
   }
 }
 
-// Sets the fixed state, draws every item and reads the image back.
-void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& out) {
-  const vision::CameraIntrinsics& k = camera.intrinsics;
-  if (k.width != width_ || k.height != height_) {
-    throw RenderError("render: camera intrinsics are " + std::to_string(k.width) + "x" +
-                      std::to_string(k.height) + " but the renderer is " +
-                      std::to_string(width_) + "x" + std::to_string(height_));
-  }
-  if (!(camera.near_m > 0.0 && camera.far_m > camera.near_m)) {
-    throw RenderError("render: need 0 < near_m < far_m, got near_m " +
-                      std::to_string(camera.near_m) + ", far_m " + std::to_string(camera.far_m));
-  }
-  context_.make_current();
-  Gl& g = *gl_;
+namespace {
 
-  // State is set every frame: another renderer may share this context.
+// State is set every frame: another renderer may share this context.
+void set_frame_state(const Renderer::Gl& g, int width, int height, const Eigen::Vector3f& bg) {
   glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
-  glViewport(0, 0, width_, height_);
+  glViewport(0, 0, width, height);
   glDisable(GL_DITHER);
   glDisable(GL_BLEND);
   // Meshes are counter-clockwise seen from outside; the projection mirrors the image
@@ -363,13 +351,12 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  const Eigen::Vector3f& bg = scene.background_rgb;
   glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
   glClearDepthf(1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
 
-  glUseProgram(g.program);
-  const Lighting& light = scene.light;
+void set_lighting(const Renderer::Gl& g, const Lighting& light) {
   const Eigen::Vector3f to_sun = light.to_sun.normalized().cast<float>();
   glUniform3fv(g.uniform[kToSun], 1, to_sun.data());
   glUniform1f(g.uniform[kAmbient], light.ambient);
@@ -380,10 +367,11 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
   glUniform1f(g.uniform[kInvSpotRadius],
               light.spot_radius_m > 0.0 ? static_cast<float>(1.0 / light.spot_radius_m) : 1e30f);
   glUniform1f(g.uniform[kSpotStrength], light.spot_strength);
+}
 
-  // Matrices are composed in double and rounded to float once.
-  const Eigen::Matrix4d clip_from_world =
-      projection(k, camera.near_m, camera.far_m) * camera.world_from_camera.inverse().matrix();
+// One draw call per item; matrices are composed in double and rounded to float once.
+void draw_items(const Renderer::Gl& g, const DrawList& scene,
+                const Eigen::Matrix4d& clip_from_world) {
   int bound = -1;
   for (const DrawItem& item : scene.items) {
     const Eigen::Vector3d& s = item.size;
@@ -399,7 +387,7 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
     const Eigen::Matrix4f clip_f = (clip_from_world * world_from_shape).cast<float>();
     const Eigen::Matrix4f world_f = world_from_shape.cast<float>();
     const Eigen::Matrix3f normal_f = normal_to_world.cast<float>();
-    const Eigen::Vector3f color = item.rgb.cwiseProduct(light.tint);
+    const Eigen::Vector3f color = item.rgb.cwiseProduct(scene.light.tint);
     // Eigen is column-major, as GL expects.
     glUniformMatrix4fv(g.uniform[kClipFromShape], 1, GL_FALSE, clip_f.data());
     glUniformMatrix4fv(g.uniform[kWorldFromShape], 1, GL_FALSE, world_f.data());
@@ -414,6 +402,29 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
                    nullptr);
   }
   glBindVertexArray(0);
+}
+
+}  // namespace
+
+// Sets the fixed state, draws every item and reads the image back.
+void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& out) {
+  const vision::CameraIntrinsics& k = camera.intrinsics;
+  if (k.width != width_ || k.height != height_) {
+    throw RenderError("render: camera intrinsics are " + std::to_string(k.width) + "x" +
+                      std::to_string(k.height) + " but the renderer is " +
+                      std::to_string(width_) + "x" + std::to_string(height_));
+  }
+  if (!(camera.near_m > 0.0 && camera.far_m > camera.near_m)) {
+    throw RenderError("render: need 0 < near_m < far_m, got near_m " +
+                      std::to_string(camera.near_m) + ", far_m " + std::to_string(camera.far_m));
+  }
+  context_.make_current();
+  Gl& g = *gl_;
+  set_frame_state(g, width_, height_, scene.background_rgb);
+  glUseProgram(g.program);
+  set_lighting(g, scene.light);
+  draw_items(g, scene,
+             projection(k, camera.near_m, camera.far_m) * camera.world_from_camera.inverse().matrix());
 
   // RGBA/UNSIGNED_BYTE is the one read format ES guarantees and llvmpipe's fast path; the
   // alpha is dropped with OpenCV's SIMD conversion.

@@ -25,8 +25,9 @@ class Renderer {
   int width() const { return width_; }
   int height() const { return height_; }
 
+  struct Gl;  // GL object names, defined in render_gl.cpp only (no GL header here)
+
  private:
-  struct Gl;  // GL object names, kept out of this header
   EglContext& context_;
   int width_;
   int height_;

@@ -77,7 +77,7 @@ TEST(PenaltyBehavior, TableWithAStateWithoutAnOptionIsRejected) {
     PenaltyBehavior b(a, FieldInfo{});
     FAIL() << "accepted a state without an option";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "t.yaml:1: key 'states[1].id': state 'q9' has no option (the options are q0..q5)");
+    EXPECT_STREQ(e.what(), "t.yaml:1: key 'states[1].id': state 'q9' names no option (options: find_ball, approach_ball, adjust_direction, adjust_foot, shoot, done)");
   }
 }
 
@@ -93,7 +93,7 @@ TEST(PenaltyBehavior, TableWithALetterTheSymboliserNeverEmitsIsRejected) {
     EXPECT_STREQ(e.what(), "t.yaml:4: key 'letters[1].id': letter 'w9' is never emitted (the "
                            "symboliser emits w1..w7)");
   }
-  // Every shipped table passes (they use w1..w7 and the options q0..q5).
+  // Every shipped table passes (they use w1..w7 and name their options).
   for (const char* table : {"paper.yaml", "extended.yaml"})
     EXPECT_NO_THROW(PenaltyBehavior(Automaton::load(std::string(SPOTKICK_SOURCE_DIR) +
                                                     "/assets/behavior/" + table),

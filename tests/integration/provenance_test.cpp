@@ -129,7 +129,7 @@ TEST(InputErrors, ATableStateWithoutAnOptionFailsBeforeTheFirstEpisode) {
   const std::string s = write_scenario(d, "behavior: q9.yaml\n");
   const CliResult r = run_cli("batch " + s + " --episodes 2 --out " + d + "/out");
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("q9.yaml:9: key 'states[5].id': state 'q9' has no option"), std::string::npos)
+  EXPECT_NE(r.err.find("q9.yaml:9: key 'states[5].id': state 'q9' names no option"), std::string::npos)
       << r.err;
   EXPECT_TRUE(lines_of(d + "/out/episodes.jsonl").empty());
   EXPECT_EQ(run_cli("run " + s).status, 2);
