@@ -290,13 +290,69 @@ double welch_p_value(const SampleMoments& a, const SampleMoments& b) {
   return std::erfc(diff / std::sqrt(var) / std::sqrt(2.0));
 }
 
+namespace {
+
+// One scenario's row: goal rate (Fisher exact), means (Welch) and what each test can detect.
+GateRow compare_scenario(const GateSample& s, const GateSample& b, const GateReport& report,
+                         const GateLevels& levels) {
+  GateRow row;
+  row.scenario = s.scenario;
+  row.episodes = s.episodes;
+  row.baseline_episodes = b.episodes;
+  row.goal_rate = rate(s, "goal");
+  row.baseline_goal_rate = rate(b, "goal");
+  const FisherTails tails = fisher_tails(count(b, "goal"), b.episodes, count(s, "goal"), s.episodes);
+  row.goal_p = std::min(1.0, 2.0 * std::min(tails.low, tails.high));
+  const double detectable =
+      detectable_rate_below(count(b, "goal"), b.episodes, s.episodes, report.rate_level, levels.power);
+  row.detectable_drop = detectable < 0 ? -1.0 : row.baseline_goal_rate - detectable;
+  row.speed = s.shot_speed_mps;
+  row.baseline_speed = b.shot_speed_mps;
+  row.time = s.time_to_shot_s;
+  row.baseline_time = b.time_to_shot_s;
+  row.speed_shift = detectable_shift(b.shot_speed_mps, s.shot_speed_mps.n, report.mean_level, levels.power);
+  row.time_shift = detectable_shift(b.time_to_shot_s, s.time_to_shot_s.n, report.mean_level, levels.power);
+  row.speed_p = welch_p_value(row.speed, row.baseline_speed);
+  row.time_p = welch_p_value(row.time, row.baseline_time);
+  return row;
+}
+
+// The failures ROW shows at the report's levels, one message each.
+void add_failures(const GateRow& row, GateReport& report) {
+  char buf[320];
+  const char* name = row.scenario.c_str();
+  if (row.goal_p <= report.rate_level) {
+    std::snprintf(buf, sizeof buf,
+                  "%s goal rate %.3f differs from the baseline's %.3f (Fisher exact p = %.2g <= %.2g)",
+                  name, row.goal_rate, row.baseline_goal_rate, row.goal_p, report.rate_level);
+    report.failures.push_back(buf);
+  }
+  if (row.speed_p <= report.mean_level) {
+    std::snprintf(buf, sizeof buf,
+                  "%s mean shot speed %.3f m/s differs from the baseline's %.3f (sd %.3f / %.3f, "
+                  "Welch p = %.2g <= %.2g)",
+                  name, row.speed.mean, row.baseline_speed.mean, row.speed.sd,
+                  row.baseline_speed.sd, row.speed_p, report.mean_level);
+    report.failures.push_back(buf);
+  }
+  if (row.time_p <= report.mean_level) {
+    std::snprintf(buf, sizeof buf,
+                  "%s mean time to shot %.2f s differs from the baseline's %.2f (sd %.2f / %.2f, "
+                  "Welch p = %.2g <= %.2g)",
+                  name, row.time.mean, row.baseline_time.mean, row.time.sd,
+                  row.baseline_time.sd, row.time_p, report.mean_level);
+    report.failures.push_back(buf);
+  }
+}
+
+}  // namespace
+
 GateReport compare_with_baseline(const std::vector<GateSample>& run, const Baseline& baseline,
                                  const GateLevels& levels) {
   GateReport report;
   const double m = std::max<size_t>(1, run.size());
   report.rate_level = levels.alpha_rates / m;
   report.mean_level = levels.alpha_means / (2.0 * m);
-  char buf[320];
   for (const GateSample& base : baseline.scenarios)
     if (std::none_of(run.begin(), run.end(), [&](const GateSample& s) { return s.scenario == base.scenario; }))
       report.not_checked.push_back(base.scenario);
@@ -309,6 +365,7 @@ GateReport compare_with_baseline(const std::vector<GateSample>& run, const Basel
     }
     const GateSample& b = *base_it;
     if (b.episodes != s.episodes || b.seeds_digest != s.seeds_digest) {
+      char buf[320];
       std::snprintf(buf, sizeof buf,
                     "%s: the baseline holds other episodes (%lld episodes, seeds %s; this run "
                     "%lld, seeds %s): a stale baseline or another seed, re-baseline",
@@ -317,48 +374,8 @@ GateReport compare_with_baseline(const std::vector<GateSample>& run, const Basel
       report.failures.push_back(buf);
       continue;
     }
-    GateRow row;
-    row.scenario = s.scenario;
-    row.episodes = s.episodes;
-    row.baseline_episodes = b.episodes;
-    row.goal_rate = rate(s, "goal");
-    row.baseline_goal_rate = rate(b, "goal");
-    const FisherTails tails = fisher_tails(count(b, "goal"), b.episodes, count(s, "goal"), s.episodes);
-    row.goal_p = std::min(1.0, 2.0 * std::min(tails.low, tails.high));
-    const double detectable =
-        detectable_rate_below(count(b, "goal"), b.episodes, s.episodes, report.rate_level, levels.power);
-    row.detectable_drop = detectable < 0 ? -1.0 : row.baseline_goal_rate - detectable;
-    row.speed = s.shot_speed_mps;
-    row.baseline_speed = b.shot_speed_mps;
-    row.time = s.time_to_shot_s;
-    row.baseline_time = b.time_to_shot_s;
-    row.speed_shift = detectable_shift(b.shot_speed_mps, s.shot_speed_mps.n, report.mean_level, levels.power);
-    row.time_shift = detectable_shift(b.time_to_shot_s, s.time_to_shot_s.n, report.mean_level, levels.power);
-    row.speed_p = welch_p_value(row.speed, row.baseline_speed);
-    row.time_p = welch_p_value(row.time, row.baseline_time);
-    if (row.goal_p <= report.rate_level) {
-      std::snprintf(buf, sizeof buf,
-                    "%s goal rate %.3f differs from the baseline's %.3f (Fisher exact p = %.2g <= %.2g)",
-                    s.scenario.c_str(), row.goal_rate, row.baseline_goal_rate, row.goal_p, report.rate_level);
-      report.failures.push_back(buf);
-    }
-    if (row.speed_p <= report.mean_level) {
-      std::snprintf(buf, sizeof buf,
-                    "%s mean shot speed %.3f m/s differs from the baseline's %.3f (sd %.3f / %.3f, "
-                    "Welch p = %.2g <= %.2g)",
-                    s.scenario.c_str(), row.speed.mean, row.baseline_speed.mean, row.speed.sd,
-                    row.baseline_speed.sd, row.speed_p, report.mean_level);
-      report.failures.push_back(buf);
-    }
-    if (row.time_p <= report.mean_level) {
-      std::snprintf(buf, sizeof buf,
-                    "%s mean time to shot %.2f s differs from the baseline's %.2f (sd %.2f / %.2f, "
-                    "Welch p = %.2g <= %.2g)",
-                    s.scenario.c_str(), row.time.mean, row.baseline_time.mean, row.time.sd,
-                    row.baseline_time.sd, row.time_p, report.mean_level);
-      report.failures.push_back(buf);
-    }
-    report.rows.push_back(row);
+    report.rows.push_back(compare_scenario(s, b, report, levels));
+    add_failures(report.rows.back(), report);
   }
   return report;
 }

@@ -12,73 +12,98 @@
 namespace spotkick::sim {
 
 
+namespace {
+
+// Reads one episodes.jsonl object field by field under its key's name, so an error names
+// the key and the bad value.
+class LineReader {
+ public:
+  explicit LineReader(EpisodeRecord& r) : r_(r) {}
+  [[noreturn]] void fail(const std::string& msg) const {
+    throw_input_error(r_.source, r_.line_no, "", msg);
+  }
+  [[noreturn]] void bad(const nlohmann::ordered_json& v, const std::string& why) const {
+    throw_input_error(r_.source, r_.line_no, key_, "bad value '" + v.dump() + "': " + why);
+  }
+  const nlohmann::ordered_json& field(const char* name) {
+    key_ = name;
+    if (!r_.line.contains(name)) fail(std::string("missing key '") + name + "'");
+    return r_.line[name];
+  }
+  // An optional array of N numbers: absent or null when there was no shot.
+  const nlohmann::ordered_json* numbers(const char* name, size_t n) {
+    key_ = name;
+    if (!r_.line.contains(name) || r_.line[name].is_null()) return nullptr;
+    const nlohmann::ordered_json& v = r_.line[name];
+    if (!v.is_array() || v.size() != n)
+      throw_input_error(r_.source, r_.line_no, name,
+                        std::string("expected ") + (n == 2 ? "two" : "three") + " numbers, got '" +
+                            v.dump() + "'");
+    return &v;
+  }
+  const std::string& key() const { return key_; }
+  void set_key(const char* name) { key_ = name; }
+
+ private:
+  EpisodeRecord& r_;
+  std::string key_;
+};
+
+// scenario, index, outcome and the shot's time and speed.
+void read_required(LineReader& in, EpisodeRecord& r) {
+  r.scenario = in.field("scenario").get<std::string>();
+  if (r.scenario.empty()) in.bad(r.line["scenario"], "an empty scenario name");
+  // get<long long> would truncate 1.5 and wrap 2^63: read the index strictly.
+  const auto& index = in.field("index");
+  if (!index.is_number_integer() ||
+      (index.is_number_unsigned() && index.get<unsigned long long>() > (1ULL << 62)) ||
+      (!index.is_number_unsigned() && index.get<long long>() < 0))
+    in.bad(index, "an episode index is a whole number 0 .. 2^62");
+  r.index = index.get<long long>();
+  r.outcome = in.field("outcome").get<std::string>();
+  const auto& t = in.field("time_to_shot_s");
+  if (!t.is_null()) r.time_to_shot_s = t.get<double>();
+  if (r.time_to_shot_s && *r.time_to_shot_s < 0) in.bad(t, "a time must not be negative");
+  in.set_key("shot_speed_mps");
+  r.shot_speed_mps = r.line.value("shot_speed_mps", 0.0);
+  if (r.shot_speed_mps < 0) in.bad(r.line["shot_speed_mps"], "a speed must not be negative");
+}
+
+// Where the ball crossed, where the keeper stood and where the ball ended (optional).
+void read_places(LineReader& in, EpisodeRecord& r) {
+  if (const auto* c = in.numbers("crossing", 2)) {
+    r.crossing_y = c->at(0).get<double>();
+    r.crossing_z = c->at(1).get<double>();
+  }
+  if (const auto* k = in.numbers("keeper_at_shot", 2)) r.keeper_y = k->at(1).get<double>();
+  if (const auto* e = in.numbers("ball_end", 3)) r.end_y = e->at(1).get<double>();
+}
+
+}  // namespace
+
 EpisodeRecord parse_record(const std::string& text, const std::string& source, int line_no) {
   EpisodeRecord r;
   r.source = source;
   r.line_no = line_no;
-  const auto fail = [&](const std::string& msg) { throw_input_error(source, line_no, "", msg); };
+  LineReader in(r);
   try {
     r.line = nlohmann::ordered_json::parse(text);
   } catch (const nlohmann::json::exception& e) {
-    fail(std::string("not a JSON object: ") + e.what());
+    in.fail(std::string("not a JSON object: ") + e.what());
   }
-  if (!r.line.is_object()) fail("not a JSON object");
-  // Each field read under its key's name, so an error names the key and the bad value.
-  std::string key;
-  const auto field = [&](const char* name) -> const nlohmann::ordered_json& {
-    key = name;
-    if (!r.line.contains(name)) fail(std::string("missing key '") + name + "'");
-    return r.line[name];
-  };
+  if (!r.line.is_object()) in.fail("not a JSON object");
   try {
-    const auto bad = [&](const nlohmann::ordered_json& v, const std::string& why) {
-      throw_input_error(source, line_no, key, "bad value '" + v.dump() + "': " + why);
-    };
-    r.scenario = field("scenario").get<std::string>();
-    if (r.scenario.empty()) bad(r.line["scenario"], "an empty scenario name");
-    // get<long long> would truncate 1.5 and wrap 2^63: read the index strictly.
-    const auto& index = field("index");
-    if (!index.is_number_integer() || (index.is_number_unsigned() && index.get<unsigned long long>() > (1ULL << 62)) ||
-        (!index.is_number_unsigned() && index.get<long long>() < 0))
-      bad(index, "an episode index is a whole number 0 .. 2^62");
-    r.index = index.get<long long>();
-    r.outcome = field("outcome").get<std::string>();
-    const auto& t = field("time_to_shot_s");
-    if (!t.is_null()) r.time_to_shot_s = t.get<double>();
-    if (r.time_to_shot_s && *r.time_to_shot_s < 0) bad(t, "a time must not be negative");
-    key = "shot_speed_mps";
-    r.shot_speed_mps = r.line.value("shot_speed_mps", 0.0);
-    if (r.shot_speed_mps < 0) bad(r.line["shot_speed_mps"], "a speed must not be negative");
-    // Optional pairs: absent or null when there was no shot, else two numbers.
-    const auto pair = [&](const char* name) -> const nlohmann::ordered_json* {
-      key = name;
-      if (!r.line.contains(name) || r.line[name].is_null()) return nullptr;
-      const nlohmann::ordered_json& v = r.line[name];
-      if (!v.is_array() || v.size() != 2)
-        throw_input_error(source, line_no, name, "expected two numbers, got '" + v.dump() + "'");
-      return &v;
-    };
-    if (const auto* c = pair("crossing")) {
-      r.crossing_y = c->at(0).get<double>();
-      r.crossing_z = c->at(1).get<double>();
-    }
-    if (const auto* k = pair("keeper_at_shot")) r.keeper_y = k->at(1).get<double>();
-    key = "ball_end";
-    if (r.line.contains("ball_end") && !r.line["ball_end"].is_null()) {
-      const nlohmann::ordered_json& e = r.line["ball_end"];
-      if (!e.is_array() || e.size() != 3)
-        throw_input_error(source, line_no, "ball_end", "expected three numbers, got '" + e.dump() + "'");
-      r.end_y = e.at(1).get<double>();
-    }
+    read_required(in, r);
+    read_places(in, r);
   } catch (const nlohmann::json::exception& e) {
-    const nlohmann::ordered_json* value = r.line.contains(key) ? &r.line[key] : nullptr;
-    throw_input_error(source, line_no, key,
+    const nlohmann::ordered_json* value = r.line.contains(in.key()) ? &r.line[in.key()] : nullptr;
+    throw_input_error(source, line_no, in.key(),
                       std::string("bad value") + (value ? " '" + value->dump() + "'" : "") +
                           ": " + e.what());
   }
   const auto& names = outcome_names();
   if (std::find(names.begin(), names.end(), r.outcome) == names.end())
-    fail("unknown outcome '" + r.outcome + "'");
+    in.fail("unknown outcome '" + r.outcome + "'");
   if (r.outcome == "goal" && !r.crossing_y)
     throw_input_error(source, line_no, "crossing", "a goal needs the point where the ball crossed the line");
   return r;

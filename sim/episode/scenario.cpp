@@ -163,6 +163,41 @@ void validate(Scenario& s, YamlMap& top) {
     fail("physics.rate_hz", "physics rate below the camera rate");
 }
 
+// "a, b, c" of NAMES.
+std::string list(const std::vector<std::string>& names) {
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  return known;
+}
+
+void read_kicker(YamlMap& m, const std::string& base_dir, KickerDef& k) {
+  k.urdf = resolve(base_dir, m.get_string("urdf", k.urdf));
+  k.motions_dir = resolve(base_dir, m.get_string("motions", k.motions_dir));
+  k.params_file = resolve(base_dir, m.get_string("params", k.params_file));
+  if (std::optional<YamlValue> v = m.maybe("start")) {
+    const std::vector<double> p = v->as_doubles(3);
+    k.start = {p[0], p[1], p[2] * kDeg};
+  }
+  k.gait.slip_sigma = m.get_double("slip_sigma", k.gait.slip_sigma, 0.0, 0.5);
+  if (std::optional<YamlValue> v = m.maybe("policy")) {
+    k.policy = v->as_string();
+    if (!find_kicker_policy(k.policy))
+      v->fail("unknown kicker policy '" + k.policy + "' (" + list(kicker_policy_names()) + ")");
+  }
+}
+
+void read_perception(YamlMap& m, PerceptionDef& p) {
+  if (std::optional<YamlValue> v = m.maybe("source")) {
+    const std::string src = v->as_string();
+    if (!find_percept_source(src))
+      v->fail("unknown source '" + src + "' (" + list(percept_source_names()) + ")");
+    p.source = src;
+    p.oracle = src == "oracle";
+  }
+  p.oracle_noise_rel = m.get_double("oracle_noise_rel", p.oracle_noise_rel, 0.0, 1.0);
+  p.oracle_miss_rate = m.get_double("oracle_miss_rate", p.oracle_miss_rate, 0.0, 1.0);
+}
+
 Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   const std::string& file_name = doc.file();
   YamlMap top = doc.root_map();
@@ -179,41 +214,11 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   s.kicker.urdf = asset_dir() + "/robot/kicker.urdf";
   s.kicker.motions_dir = asset_dir() + "/motions";
   s.kicker.params_file = asset_dir() + "/behavior/params.yaml";
-  section(top, "kicker", [&](YamlMap& m) {
-    s.kicker.urdf = resolve(base_dir, m.get_string("urdf", s.kicker.urdf));
-    s.kicker.motions_dir = resolve(base_dir, m.get_string("motions", s.kicker.motions_dir));
-    s.kicker.params_file = resolve(base_dir, m.get_string("params", s.kicker.params_file));
-    if (std::optional<YamlValue> v = m.maybe("start")) {
-      const std::vector<double> p = v->as_doubles(3);
-      s.kicker.start = {p[0], p[1], p[2] * kDeg};
-    }
-    s.kicker.gait.slip_sigma = m.get_double("slip_sigma", s.kicker.gait.slip_sigma, 0.0, 0.5);
-    if (std::optional<YamlValue> v = m.maybe("policy")) {
-      s.kicker.policy = v->as_string();
-      if (!find_kicker_policy(s.kicker.policy)) {
-        std::string known;
-        for (const std::string& n : kicker_policy_names()) known += (known.empty() ? "" : ", ") + n;
-        v->fail("unknown kicker policy '" + s.kicker.policy + "' (" + known + ")");
-      }
-    }
-  });
+  section(top, "kicker", [&](YamlMap& m) { read_kicker(m, base_dir, s.kicker); });
   section(top, "keeper", [&](YamlMap& m) { read_keeper(m, s.keeper); });
   section(top, "camera", [&](YamlMap& m) { read_camera(m, s.camera); });
   section(top, "lighting", [&](YamlMap& m) { read_lighting(m, s.lighting); });
-  section(top, "perception", [&](YamlMap& m) {
-    if (std::optional<YamlValue> v = m.maybe("source")) {
-      const std::string src = v->as_string();
-      if (!find_percept_source(src)) {
-        std::string known;
-        for (const std::string& n : percept_source_names()) known += (known.empty() ? "" : ", ") + n;
-        v->fail("unknown source '" + src + "' (" + known + ")");
-      }
-      s.perception.source = src;
-      s.perception.oracle = src == "oracle";
-    }
-    s.perception.oracle_noise_rel = m.get_double("oracle_noise_rel", s.perception.oracle_noise_rel, 0.0, 1.0);
-    s.perception.oracle_miss_rate = m.get_double("oracle_miss_rate", s.perception.oracle_miss_rate, 0.0, 1.0);
-  });
+  section(top, "perception", [&](YamlMap& m) { read_perception(m, s.perception); });
   section(top, "fault", [&](YamlMap& m) {
     s.fault_corrupt_ball_at_s = m.get_double("corrupt_ball_at_s", -1.0, -1.0, 3600.0);
   });
