@@ -4,6 +4,7 @@ add_executable(robot_tests
   kick_motion_test.cpp
   kinematics_test.cpp
   motion_file_test.cpp
+  motion_library_test.cpp
   robot_model_test.cpp
 )
 target_link_libraries(robot_tests PRIVATE spotkick::robot GTest::gtest_main)

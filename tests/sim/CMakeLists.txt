@@ -10,7 +10,9 @@ add_executable(sim_tests
   episode/oracle_percepts_test.cpp
   episode/penalty_layout_test.cpp
   episode/referee_test.cpp
+  episode/result_json_test.cpp
   episode/scenario_test.cpp
+  episode/scene_draw_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE spotkick::episode GTest::gtest_main)
 gtest_discover_tests(sim_tests PROPERTIES LABELS unit)
