@@ -4,8 +4,8 @@
 
 #include "app/commands.hpp"
 #include "common/error.hpp"
-#include "sim/batch/batch.hpp"
 #include "sim/analysis/stats.hpp"
+#include "sim/batch/batch.hpp"
 
 namespace spotkick::app {
 
@@ -34,9 +34,10 @@ int cmd_batch(const BatchArgs& args) {
       args.shard.empty() ? sim::shard_from_environment(args.shards) : parse_shard(args.shard);
   opt.progress_bar = ::isatty(STDERR_FILENO);
   const sim::BatchReport report = sim::run_batch(opt);
-  std::cerr << "batch: ran " << report.ran << ", skipped " << report.skipped
-            << " already in " << opt.out_dir << "/episodes.jsonl";
-  if (opt.shard_count > 1) std::cerr << " (shard " << opt.shard_index << "/" << opt.shard_count << ")";
+  std::cerr << "batch: ran " << report.ran << ", skipped " << report.skipped << " already in "
+            << opt.out_dir << "/episodes.jsonl";
+  if (opt.shard_count > 1)
+    std::cerr << " (shard " << opt.shard_index << "/" << opt.shard_count << ")";
   std::cerr << "\n";
   // The summary of what the file holds now.
   StatsArgs stats;

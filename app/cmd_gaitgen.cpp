@@ -61,7 +61,10 @@ int cmd_gaitgen(const GaitgenArgs& args) {
     std::ofstream out(path, std::ios::binary);
     out << text;
     out.flush();
-    if (!out) throw_input_error(path, 0, "", std::string("cannot write: ") + (errno ? std::strerror(errno) : "stream error"));
+    if (!out)
+      throw_input_error(
+          path, 0, "",
+          std::string("cannot write: ") + (errno ? std::strerror(errno) : "stream error"));
   }
   if (args.check) {
     if (differ > 0) {

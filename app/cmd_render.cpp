@@ -31,8 +31,8 @@ int cmd_render(const RenderArgs& args) {
                        {"world_from_camera", pose}};
     truth["ball"] = {{"position", {f.ball_position.x(), f.ball_position.y(), f.ball_position.z()}},
                      {"radius", model.scenario.ball.radius_m}};
-    truth["keeper"] = {{"position", {f.keeper_position.x(), f.keeper_position.y(),
-                                     f.keeper_position.z()}}};
+    truth["keeper"] = {
+        {"position", {f.keeper_position.x(), f.keeper_position.y(), f.keeper_position.z()}}};
     const sim::Scenario& s = model.scenario;
     const double px = s.goal_line_x() + 0.5 * s.goal.post_diameter_m;
     const double py = 0.5 * (s.goal.width_m + s.goal.post_diameter_m);
@@ -44,9 +44,11 @@ int cmd_render(const RenderArgs& args) {
     cv::cvtColor(first, bgr, cv::COLOR_RGB2BGR);
     write_png("--out", args.out_png, bgr);
   }
-  if (args.json) std::cout << truth.dump() << std::endl;
-  else std::cerr << "rendered " << first.cols << "x" << first.rows << " on " << context->renderer()
-                 << " (" << context->platform() << ")\n";
+  if (args.json)
+    std::cout << truth.dump() << std::endl;
+  else
+    std::cerr << "rendered " << first.cols << "x" << first.rows << " on " << context->renderer()
+              << " (" << context->platform() << ")\n";
   return 0;
 }
 

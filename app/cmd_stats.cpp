@@ -9,9 +9,9 @@
 #include "app/image_files.hpp"
 #include "common/error.hpp"
 #include "sim/analysis/baseline_gate.hpp"
-#include "sim/batch/provenance.hpp"
 #include "sim/analysis/shot_map.hpp"
 #include "sim/analysis/stats.hpp"
+#include "sim/batch/provenance.hpp"
 
 namespace spotkick::app {
 
@@ -75,7 +75,8 @@ int check_expect(const std::vector<sim::ScenarioStats>& stats, const std::string
 }
 
 // 1 when a scenario differs significantly from BASELINE_FILE.
-int check_baseline(const std::vector<sim::EpisodeRecord>& records, const std::string& baseline_file) {
+int check_baseline(const std::vector<sim::EpisodeRecord>& records,
+                   const std::string& baseline_file) {
   const sim::Baseline baseline = sim::load_baseline(baseline_file);
   const sim::GateReport report = sim::compare_with_baseline(sim::gate_samples(records), baseline);
   std::cerr << "stats: against the baseline " << baseline_file << "\n"

@@ -5,7 +5,8 @@
 // in class order, then raster order; with a camera, the percepts too.
 //
 // Colours: --colors FILE, else the scenario's colour file (--scenario), else the shipped
-// colors/default.yaml (sim/episode/asset_dir.hpp: $SPOTKICK_ASSETS, the source tree, or the install).
+// colors/default.yaml (sim/episode/asset_dir.hpp: $SPOTKICK_ASSETS, the source tree, or the
+// install).
 //
 // Camera file (--camera): a JSON object like `spotkick render --json`'s "camera":
 //   {"width": 320, "height": 240, "fx": 277.1, "fy": 277.1, "cx": 159.5, "cy": 119.5,
@@ -67,8 +68,8 @@ vision::CameraModel read_camera(const std::string& path) {
   const auto size = [&](const char* key) {
     const double v = number(key);
     if (!(v >= 1 && v <= 16384) || v != std::floor(v))
-      throw_input_error(path, 0, key, "must be a whole number of pixels in 1..16384, got " +
-                                          std::to_string(v));
+      throw_input_error(path, 0, key,
+                        "must be a whole number of pixels in 1..16384, got " + std::to_string(v));
     return static_cast<int>(v);
   };
   cam.intrinsics.width = size("width");
@@ -77,13 +78,15 @@ vision::CameraModel read_camera(const std::string& path) {
   cam.intrinsics.fy = number("fy");
   cam.intrinsics.cx = number("cx");
   cam.intrinsics.cy = number("cy");
-  const nlohmann::json& m = j.contains("world_from_camera") ? j["world_from_camera"] : nlohmann::json();
+  const nlohmann::json& m =
+      j.contains("world_from_camera") ? j["world_from_camera"] : nlohmann::json();
   if (!m.is_array() || m.size() != 16)
     throw_input_error(path, 0, "world_from_camera", "expected 16 numbers (row-major 4x4)");
   Eigen::Matrix4d pose;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) {
-      if (!m[4 * r + c].is_number()) throw_input_error(path, 0, "world_from_camera", "not a number");
+      if (!m[4 * r + c].is_number())
+        throw_input_error(path, 0, "world_from_camera", "not a number");
       pose(r, c) = m[4 * r + c].get<double>();
     }
   cam.parent_from_camera.matrix() = pose;
@@ -97,7 +100,8 @@ vision::CameraModel scenario_camera(const sim::Scenario& s) {
   const std::vector<Eigen::Isometry3d> links =
       robot::forward_kinematics(kicker, gait.joint_angles(), gait.robot_from_root());
   vision::CameraModel cam;
-  cam.intrinsics = vision::CameraIntrinsics::from_hfov(s.camera.width, s.camera.height, s.camera.hfov_rad);
+  cam.intrinsics =
+      vision::CameraIntrinsics::from_hfov(s.camera.width, s.camera.height, s.camera.hfov_rad);
   cam.parent_from_camera = sim::optical_from_link_pose(links[kicker.link_index("camera")]);
   return cam;
 }
@@ -155,13 +159,16 @@ std::string readable_table(const std::string& image, const cv::Mat& rgb,
     std::snprintf(buf, sizeof buf, "(%.3f, %.3f) m", v.x(), v.y());
     return std::string(buf);
   };
-  out << "ball:   " << (seen(p.ball.status) ? "seen at " + at(p.ball.position_m) : "not seen") << "\n";
-  out << "keeper: " << (seen(p.keeper.status) ? "seen at " + at(p.keeper.position_m) : "not seen") << "\n";
+  out << "ball:   " << (seen(p.ball.status) ? "seen at " + at(p.ball.position_m) : "not seen")
+      << "\n";
+  out << "keeper: " << (seen(p.keeper.status) ? "seen at " + at(p.keeper.position_m) : "not seen")
+      << "\n";
   out << "posts: ";
   if (seen(p.goal.left_post)) out << " left " << at(p.goal.left_post_m);
   if (seen(p.goal.right_post)) out << " right " << at(p.goal.right_post_m);
   if (seen(p.goal.unknown_post)) out << " unknown side " << at(p.goal.unknown_post_m);
-  if (!seen(p.goal.left_post) && !seen(p.goal.right_post) && !seen(p.goal.unknown_post)) out << " none seen";
+  if (!seen(p.goal.left_post) && !seen(p.goal.right_post) && !seen(p.goal.unknown_post))
+    out << " none seen";
   out << "\n";
   return out.str();
 }
@@ -186,8 +193,10 @@ int cmd_vision(const VisionArgs& args) {
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
 
   std::optional<vision::CameraModel> camera;
-  if (!args.camera.empty()) camera = read_camera(args.camera);
-  else if (scenario) camera = scenario_camera(*scenario);
+  if (!args.camera.empty())
+    camera = read_camera(args.camera);
+  else if (scenario)
+    camera = scenario_camera(*scenario);
   if (camera && (camera->intrinsics.width != rgb.cols || camera->intrinsics.height != rgb.rows))
     throw InputError(args.image + ": image is " + std::to_string(rgb.cols) + "x" +
                      std::to_string(rgb.rows) + " but the camera is " +

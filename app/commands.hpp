@@ -27,18 +27,18 @@ int cmd_render(const RenderArgs& args);
 
 struct VisionArgs {
   std::string image;
-  std::string colors;      ///< colour file (default assets/colors/default.yaml)
-  std::string camera;      ///< optional camera file, for percepts
-  std::string scenario;    ///< optional scenario: its camera and colour file
+  std::string colors;    ///< colour file (default assets/colors/default.yaml)
+  std::string camera;    ///< optional camera file, for percepts
+  std::string scenario;  ///< optional scenario: its camera and colour file
   std::string overlay_png;
   bool json = false;
 };
 int cmd_vision(const VisionArgs& args);
 
 struct GaitgenArgs {
-  std::string out_dir;     ///< where the motion files go (default assets/motions)
-  std::string urdf;        ///< robot model the motions are solved for
-  bool check = false;      ///< compare with the files on disk instead of writing
+  std::string out_dir;  ///< where the motion files go (default assets/motions)
+  std::string urdf;     ///< robot model the motions are solved for
+  bool check = false;   ///< compare with the files on disk instead of writing
 };
 int cmd_gaitgen(const GaitgenArgs& args);
 
@@ -48,8 +48,8 @@ struct BatchArgs {
   int jobs = 1;
   std::uint64_t seed = 1;
   std::string out_dir = "results";
-  std::string shard;   ///< "K/N"; empty: from the environment
-  int shards = -1;     ///< N for Kubernetes' JOB_COMPLETION_INDEX (-1: not given)
+  std::string shard;     ///< "K/N"; empty: from the environment
+  int shards = -1;       ///< N for Kubernetes' JOB_COMPLETION_INDEX (-1: not given)
   std::string behavior;  ///< behaviour table replacing the scenarios' own
   bool json = false;
 };
@@ -62,8 +62,8 @@ struct StatsArgs {
   std::string baseline_file;        ///< compare with this regression baseline (exit 1 on a change)
   std::string write_baseline_file;  ///< write these results as the new baseline
   bool json = false;
-  bool allow_gaps = false;  ///< one shard's file summarised on its own
-  bool allow_mixed = false; ///< merge episodes of different provenance
+  bool allow_gaps = false;   ///< one shard's file summarised on its own
+  bool allow_mixed = false;  ///< merge episodes of different provenance
 };
 int cmd_stats(const StatsArgs& args);
 

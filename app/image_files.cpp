@@ -15,9 +15,12 @@ namespace spotkick::app {
 namespace fs = std::filesystem;
 
 void check_png_output(const std::string& flag, const std::string& path) {
-  const auto fail = [&](const std::string& why) { throw InputError(flag + " '" + path + "': " + why); };
+  const auto fail = [&](const std::string& why) {
+    throw InputError(flag + " '" + path + "': " + why);
+  };
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext != ".png") fail("the file name must end in .png");
   std::error_code ec;
   if (fs::is_directory(path, ec)) fail("is a directory");
@@ -36,7 +39,8 @@ void write_png(const std::string& flag, const std::string& path, const cv::Mat& 
   } catch (const cv::Exception& e) {
     throw InputError(flag + " '" + path + "': cannot write the PNG: " + e.what());
   }
-  if (!ok) throw InputError(flag + " '" + path + "': cannot write the PNG (is the folder writable?)");
+  if (!ok)
+    throw InputError(flag + " '" + path + "': cannot write the PNG (is the folder writable?)");
 }
 
 namespace {
@@ -71,7 +75,8 @@ std::pair<long long, long long> header_size(const std::vector<unsigned char>& h,
 cv::Mat read_image(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": no such image file");
-  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": not a regular file (a folder, device or FIFO)");
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(path + ": not a regular file (a folder, device or FIFO)");
   std::ifstream in(path, std::ios::binary);
   std::vector<unsigned char> head(1 << 16);
   in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));

@@ -25,9 +25,9 @@ struct Cli {
   std::string run_seed = "1", render_seed = "1", batch_seed = "1";
   std::string table, word;
   bool fsm_json = false;
-  CLI::App *run_cmd = nullptr, *render_cmd = nullptr, *batch_cmd = nullptr,
-           *stats_cmd = nullptr, *vision_cmd = nullptr, *gaitgen_cmd = nullptr,
-           *check_cmd = nullptr, *fsm_run_cmd = nullptr;
+  CLI::App *run_cmd = nullptr, *render_cmd = nullptr, *batch_cmd = nullptr, *stats_cmd = nullptr,
+           *vision_cmd = nullptr, *gaitgen_cmd = nullptr, *check_cmd = nullptr,
+           *fsm_run_cmd = nullptr;
 };
 
 void add_run(Cli& c) {
@@ -52,7 +52,8 @@ void add_render(Cli& c) {
 }
 
 void add_batch(Cli& c) {
-  CLI::App* cmd = c.batch_cmd = c.app.add_subcommand("batch", "Run many seeded episodes in parallel");
+  CLI::App* cmd = c.batch_cmd =
+      c.app.add_subcommand("batch", "Run many seeded episodes in parallel");
   cmd->add_option("scenarios", c.batch.scenarios, "Scenario YAML files")->required();
   cmd->add_option("--episodes", c.batch.episodes, "Episodes per scenario");
   cmd->add_option("--jobs", c.batch.jobs, "Worker threads");
@@ -61,7 +62,8 @@ void add_batch(Cli& c) {
   cmd->add_option("--shard", c.batch.shard,
                   "K/N: run indices i with i % N == K (default: from SLURM_ARRAY_TASK_ID/"
                   "SLURM_ARRAY_TASK_COUNT or JOB_COMPLETION_INDEX with --shards)");
-  cmd->add_option("--shards", c.batch.shards, "N for Kubernetes' JOB_COMPLETION_INDEX (-1: not given)");
+  cmd->add_option("--shards", c.batch.shards,
+                  "N for Kubernetes' JOB_COMPLETION_INDEX (-1: not given)");
   cmd->add_option("--behavior", c.batch.behavior,
                   "Behaviour table replacing each scenario's (compare variants)");
   cmd->add_flag("--json", c.batch.json, "Print the summary as JSON");
@@ -70,7 +72,8 @@ void add_batch(Cli& c) {
 void add_stats(Cli& c) {
   CLI::App* cmd = c.stats_cmd =
       c.app.add_subcommand("stats", "Outcome statistics over episodes.jsonl files");
-  cmd->add_option("results", c.stats.results, "episodes.jsonl files (shards are merged)")->required();
+  cmd->add_option("results", c.stats.results, "episodes.jsonl files (shards are merged)")
+      ->required();
   cmd->add_option("--expect", c.stats.expect_file, "Bounds per scenario: exit 1 when one fails");
   cmd->add_option("--plot", c.stats.plot_png, "Write a shot map PNG");
   cmd->add_option("--baseline", c.stats.baseline_file,
@@ -84,7 +87,8 @@ void add_stats(Cli& c) {
 }
 
 void add_vision_and_tools(Cli& c) {
-  CLI::App* vision = c.vision_cmd = c.app.add_subcommand("vision", "Run the vision core on an image");
+  CLI::App* vision = c.vision_cmd =
+      c.app.add_subcommand("vision", "Run the vision core on an image");
   vision->add_option("image", c.vision.image, "PNG or JPEG image (RGB)")->required();
   vision->add_option("--colors", c.vision.colors, "Colour file");
   vision->add_option("--camera", c.vision.camera, "Camera file (intrinsics + pose), for percepts");

@@ -27,13 +27,14 @@ void draw_regions(cv::Mat& bgr, const std::vector<vision::Region>& regions,
                                      [&](const cv::Rect& p) { return (p & box).area() > 0; });
       if (!clash) break;
       box.y += box.height;
-      if (box.y + box.height > bgr.rows) box.y = 0, box.x = std::min(box.x + box.width, bgr.cols - box.width);
+      if (box.y + box.height > bgr.rows)
+        box.y = 0, box.x = std::min(box.x + box.width, bgr.cols - box.width);
     }
     box &= image;
     placed.push_back(box);
     cv::rectangle(bgr, box, cv::Scalar(0, 0, 0), cv::FILLED);
-    cv::putText(bgr, name, cv::Point(box.x + 1, box.y + box.height - 2), cv::FONT_HERSHEY_PLAIN, 0.8,
-                colour, 1);
+    cv::putText(bgr, name, cv::Point(box.x + 1, box.y + box.height - 2), cv::FONT_HERSHEY_PLAIN,
+                0.8, colour, 1);
   }
 }
 

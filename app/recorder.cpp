@@ -19,8 +19,10 @@ namespace {
 void open_video(cv::VideoWriter& w, const std::string& path, double fps, const cv::Mat& first) {
   if (w.open(path, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, first.size(), true)) return;
   if (w.open(path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, first.size(), true)) {
-    std::fprintf(stderr, "record: no H.264 encoder in this FFmpeg; %s is MPEG-4 part 2 (plays in VLC "
-                         "and ffplay, not in most browsers)\n", path.c_str());
+    std::fprintf(stderr,
+                 "record: no H.264 encoder in this FFmpeg; %s is MPEG-4 part 2 (plays in VLC "
+                 "and ffplay, not in most browsers)\n",
+                 path.c_str());
     return;
   }
   throw InputError(path + ": cannot open an MP4 writer (OpenCV videoio/FFmpeg)");

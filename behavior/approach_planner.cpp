@@ -8,7 +8,6 @@ namespace spotkick::behavior {
 
 namespace {
 
-
 Eigen::Vector2d unit_to(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
   const Eigen::Vector2d d = to - from;
   return d.norm() > 1e-9 ? Eigen::Vector2d(d / d.norm()) : Eigen::Vector2d(1, 0);
@@ -16,8 +15,8 @@ Eigen::Vector2d unit_to(const Eigen::Vector2d& from, const Eigen::Vector2d& to) 
 
 }  // namespace
 
-robot::Pose2 kick_pose(const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
-                       robot::Foot foot, const BehaviorParams& params) {
+robot::Pose2 kick_pose(const Eigen::Vector2d& ball, const Eigen::Vector2d& target, robot::Foot foot,
+                       const BehaviorParams& params) {
   const Eigen::Vector2d u = unit_to(ball, target);
   const double yaw = std::atan2(u.y(), u.x());
   const double foot_y = foot == robot::Foot::left ? params.foot_y_m : -params.foot_y_m;

@@ -11,8 +11,8 @@
 namespace spotkick::behavior {
 
 /// Pose that puts the ball at the kick spot of FOOT facing TARGET (field frame).
-robot::Pose2 kick_pose(const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
-                       robot::Foot foot, const BehaviorParams& params);
+robot::Pose2 kick_pose(const Eigen::Vector2d& ball, const Eigen::Vector2d& target, robot::Foot foot,
+                       const BehaviorParams& params);
 
 /// Pose STANDOFF_M behind the ball on the ball->target line, facing the target.
 robot::Pose2 standoff_pose(const Eigen::Vector2d& ball, const Eigen::Vector2d& target,

@@ -87,8 +87,10 @@ Automaton Automaton::from_document(const YamlDocument& doc) {
   }
   top.finish();  // unknown keys first: a misspelt key may be why the rest looks wrong
   const YamlValue transitions = top.at("transitions");
-  if (a.delta_.empty()) transitions.fail("no transitions: the robot would never leave " + initial.as_string());
-  if (!a.final_reachable()) final_list.fail("no final state is reachable from " + initial.as_string());
+  if (a.delta_.empty())
+    transitions.fail("no transitions: the robot would never leave " + initial.as_string());
+  if (!a.final_reachable())
+    final_list.fail("no final state is reachable from " + initial.as_string());
   a.source_ = doc.file();
   return a;
 }

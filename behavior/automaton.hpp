@@ -15,16 +15,16 @@ class YamlDocument;
 namespace spotkick::behavior {
 
 struct AutomatonState {
-  std::string id;    ///< e.g. "q0"
-  std::string name;  ///< e.g. "find ball"
+  std::string id;      ///< e.g. "q0"
+  std::string name;    ///< e.g. "find ball"
   std::string option;  ///< the child machine that runs in it, e.g. "find_ball" (may be empty)
-  int line = 0;      ///< where it is declared in the file (0: unknown)
+  int line = 0;        ///< where it is declared in the file (0: unknown)
 };
 
 struct AutomatonLetter {
-  std::string id;       ///< e.g. "w1"
+  std::string id;  ///< e.g. "w1"
   std::string meaning;
-  int line = 0;         ///< where it is declared in the file (0: unknown)
+  int line = 0;  ///< where it is declared in the file (0: unknown)
 };
 
 class Automaton {

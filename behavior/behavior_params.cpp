@@ -31,8 +31,9 @@ void read_symbolizer(YamlMap& m, BehaviorParams& p) {
   p.near_m = m.get_double("near_m", p.near_m, 0.05, 5.0);
   p.near_exit_m = m.get_double("near_exit_m", p.near_exit_m, 0.05, 5.0);
   if (p.near_exit_m < p.near_m)
-    m.at("near_exit_m").fail("value '" + text_of(p.near_exit_m) + "' is below near_m (" +
-                             text_of(p.near_m) + "): it is the hysteresis exit of w3");
+    m.at("near_exit_m")
+        .fail("value '" + text_of(p.near_exit_m) + "' is below near_m (" + text_of(p.near_m) +
+              "): it is the hysteresis exit of w3");
   p.aligned_rad = m.get_double("aligned_rad", p.aligned_rad, 0.001, M_PI);
   p.aligned_offset_m = m.get_double("aligned_offset_m", p.aligned_offset_m, 0.001, 1.0);
 }

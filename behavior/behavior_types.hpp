@@ -4,8 +4,8 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "robot/pose2.hpp"
 #include "robot/motion_request.hpp"
+#include "robot/pose2.hpp"
 #include "vision/percepts.hpp"
 
 namespace spotkick::behavior {
@@ -33,8 +33,9 @@ struct BeliefParams {
   double keeper_window_s = 6.0;           ///< keeper sightings kept this long
   double keeper_velocity_window_s = 1.0;  ///< keeper velocity fitted over this window
   double keeper_lead_s = 1.5;             ///< the keeper's interval is led this far ahead
-  double ball_jump_m = 0.5;    ///< a ball seen this far from the believed one while looking away is false
-  double post_match_m = 0.6;   ///< a post sighting this far from the believed post is false
+  double ball_jump_m =
+      0.5;  ///< a ball seen this far from the believed one while looking away is false
+  double post_match_m = 0.6;  ///< a post sighting this far from the believed post is false
 };
 
 /// Thresholds of the symboliser and the options, with their units. Read from

@@ -24,8 +24,8 @@ std::unique_ptr<Option> make_option(const std::string& name) {
 
 // A state without `option:` runs the option of the paper's state of that id (q0..q5).
 std::string default_option(const std::string& state_id) {
-  static const char* const paper[] = {"find_ball", "approach_ball", "adjust_direction",
-                                      "adjust_foot", "shoot",       "done"};
+  static const char* const paper[] = {"find_ball",   "approach_ball", "adjust_direction",
+                                      "adjust_foot", "shoot",         "done"};
   for (int i = 0; i < 6; ++i)
     if (state_id == "q" + std::to_string(i)) return paper[i];
   return "";
@@ -37,8 +37,7 @@ std::string option_names_list() {
 
 }  // namespace
 
-PenaltyBehavior::PenaltyBehavior(const Automaton& automaton, FieldInfo field,
-                                 BehaviorParams params)
+PenaltyBehavior::PenaltyBehavior(const Automaton& automaton, FieldInfo field, BehaviorParams params)
     : automaton_(automaton),
       field_(field),
       params_(params),
@@ -63,8 +62,9 @@ PenaltyBehavior::PenaltyBehavior(const Automaton& automaton, FieldInfo field,
     bool emitted = false;
     for (int w = 1; w <= 7; ++w) emitted |= letters[i].id == "w" + std::to_string(w);
     if (!emitted)
-      throw_input_error(automaton.source(), letters[i].line, "letters[" + std::to_string(i) + "].id",
-                        "letter '" + letters[i].id + "' is never emitted (the symboliser emits w1..w7)");
+      throw_input_error(
+          automaton.source(), letters[i].line, "letters[" + std::to_string(i) + "].id",
+          "letter '" + letters[i].id + "' is never emitted (the symboliser emits w1..w7)");
   }
   belief_.target = {field.goal_line_x_m, 0.0};
   // The posts' axes: one radius behind the line and outside the inner width (as the world

@@ -37,7 +37,8 @@ std::vector<bool> Symbolizer::conditions(const WorldBelief& b, const BehaviorInp
   // there is nothing to align with, so w4 (aligned) cannot hold.
   const Eigen::Vector2d to_target = b.target - *b.ball;
   const bool has_line = to_target.norm() > 1e-3;
-  const Eigen::Vector2d u = has_line ? Eigen::Vector2d(to_target / to_target.norm()) : Eigen::Vector2d(1.0, 0.0);
+  const Eigen::Vector2d u =
+      has_line ? Eigen::Vector2d(to_target / to_target.norm()) : Eigen::Vector2d(1.0, 0.0);
   const double line_yaw = std::atan2(u.y(), u.x());
   const double yaw_err = std::abs(wrap_angle(b.robot.yaw - line_yaw));
   const Eigen::Vector2d from_ball = Eigen::Vector2d(b.robot.x, b.robot.y) - *b.ball;

@@ -30,7 +30,7 @@ class Symbolizer {
  private:
   const Automaton& automaton_;
   BehaviorParams params_;
-  bool near_ = false;  // hysteresis of w3
+  bool near_ = false;          // hysteresis of w3
   std::vector<int> priority_;  // letter indices, highest first (absent letters skipped)
   int w_[8] = {-1, -1, -1, -1, -1, -1, -1, -1};  // index of w1..w7 (w_[1]..w_[7])
 };

@@ -18,8 +18,7 @@ void WorldBelief::update(const BehaviorInput& in, bool head_on_ball) {
   // While the head looks elsewhere (at the goal), a "ball" far from the believed one is a
   // false detection (camera noise on the far field), not the ball having jumped.
   const bool plausible =
-      head_on_ball || !ball ||
-      (to_field(in.percepts.ball.position_m) - *ball).norm() < ball_jump_m;
+      head_on_ball || !ball || (to_field(in.percepts.ball.position_m) - *ball).norm() < ball_jump_m;
   if (in.percepts.ball.status == vision::SeenStatus::seen && plausible) {
     ball = to_field(in.percepts.ball.position_m);
     frames_since_ball = 0;
@@ -64,8 +63,8 @@ void WorldBelief::adopt_seen_posts() {
     left_post = seen_l;
     right_post = seen_r;
   } else if (l || r) {
-    const Eigen::Vector2d shift = l ? Eigen::Vector2d(seen_l - left_post)
-                                    : Eigen::Vector2d(seen_r - right_post);
+    const Eigen::Vector2d shift =
+        l ? Eigen::Vector2d(seen_l - left_post) : Eigen::Vector2d(seen_r - right_post);
     left_post += shift;
     right_post += shift;
   }

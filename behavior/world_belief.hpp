@@ -12,10 +12,10 @@
 namespace spotkick::behavior {
 
 struct WorldBelief {
-  robot::Pose2 robot;                        ///< odometry pose
-  std::optional<Eigen::Vector2d> ball;       ///< field frame, last seen
-  int frames_since_ball = 1 << 20;           ///< control ticks since the ball was seen
-  std::optional<Eigen::Vector2d> keeper;     ///< field frame, last seen
+  robot::Pose2 robot;                     ///< odometry pose
+  std::optional<Eigen::Vector2d> ball;    ///< field frame, last seen
+  int frames_since_ball = 1 << 20;        ///< control ticks since the ball was seen
+  std::optional<Eigen::Vector2d> keeper;  ///< field frame, last seen
   double keeper_half_width_m = 0.15;
   /// Keeper sightings (time, field y) of the last keeper_window_s: a moving keeper is
   /// planned around by the whole interval it swept, since its position when the ball
@@ -26,7 +26,7 @@ struct WorldBelief {
   /// the last keeper_velocity_window_s of sightings) takes it in keeper_lead_s: lead it.
   double keeper_velocity_window_s = 1.0;
   double keeper_lead_s = 1.5;
-  double ball_jump_m = 0.5;   ///< see BeliefParams
+  double ball_jump_m = 0.5;  ///< see BeliefParams
   double post_match_m = 0.6;
   /// Takes the tracking and filtering numbers of P.
   void configure(const BeliefParams& p);
@@ -43,8 +43,8 @@ struct WorldBelief {
   int post_count[2] = {0, 0};
   bool collect_posts = false;  ///< q2 is looking at the goal: accumulate post sightings
   Eigen::Vector2d target = Eigen::Vector2d(4.5, 0.0);  ///< chosen aim point
-  bool target_chosen = false;  ///< q2 has looked at the goal and chosen the target
-  robot::Foot foot = robot::Foot::right;                ///< chosen kicking foot
+  bool target_chosen = false;             ///< q2 has looked at the goal and chosen the target
+  robot::Foot foot = robot::Foot::right;  ///< chosen kicking foot
 
   /// Folds one tick's input into the belief. A frame without the ball counts toward
   /// "lost" only when HEAD_ON_BALL (the head was pointed at the believed ball).

@@ -72,8 +72,8 @@ DrawList penalty_scene() {
   DrawItem bar = shape(ShapeKind::cylinder, {0.05, 0, 2.7}, {4.55, 0, 0.8}, yellow);
   bar.world_from_shape.rotate(Eigen::AngleAxisd(1.5707963267948966, Eigen::Vector3d::UnitX()));
   items.push_back(bar);
-  items.push_back(shape(ShapeKind::sphere, Eigen::Vector3d::Constant(0.07), {2.9, 0.1, 0.07},
-                        orange));
+  items.push_back(
+      shape(ShapeKind::sphere, Eigen::Vector3d::Constant(0.07), {2.9, 0.1, 0.07}, orange));
   add_robot(items, 4.3, 0.2, {0.2f, 0.3f, 0.9f});   // keeper
   add_robot(items, 3.3, -0.6, {0.9f, 0.2f, 0.2f});  // team-mate
   s.light.spot_strength = 0.2f;

@@ -32,7 +32,8 @@ const Frame& frame(int width) {
   Frame& f = frames[width];
   if (f.bgr.empty()) {
     const std::string path = std::string(SPOTKICK_SOURCE_DIR) +
-                             "/tests/vision/testdata/uniform_d1.0_b0_" + std::to_string(width) + ".png";
+                             "/tests/vision/testdata/uniform_d1.0_b0_" + std::to_string(width) +
+                             ".png";
     f.bgr = cv::imread(path, cv::IMREAD_COLOR);
     if (f.bgr.empty()) {
       std::cerr << "bench_vision: cannot read " << path << "\n";
@@ -87,7 +88,8 @@ void BM_OpenCv(benchmark::State& state) {
   const cv::Mat& bgr = frame(static_cast<int>(state.range(0))).bgr;
   // HSV boxes (OpenCV hue 0..180, value = max channel) like the colour file's loose boxes.
   const cv::Scalar lo[5] = {{3, 130, 15}, {22, 120, 15}, {107, 120, 12}, {50, 130, 12}, {0, 0, 90}};
-  const cv::Scalar hi[5] = {{21, 255, 255}, {38, 255, 255}, {127, 255, 255}, {73, 255, 255}, {180, 16, 255}};
+  const cv::Scalar hi[5] = {
+      {21, 255, 255}, {38, 255, 255}, {127, 255, 255}, {73, 255, 255}, {180, 16, 255}};
   cv::Mat hsv, bin, labels, stats, centroids;
   for (auto _ : state) {
     cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
@@ -110,10 +112,14 @@ void BM_Memcpy(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_Exact)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Cube)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_OpenCv)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Memcpy)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Exact)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(true)->Unit(
+    benchmark::kMicrosecond);
+BENCHMARK(BM_Cube)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(true)->Unit(
+    benchmark::kMicrosecond);
+BENCHMARK(BM_OpenCv)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(true)->Unit(
+    benchmark::kMicrosecond);
+BENCHMARK(BM_Memcpy)->Arg(640)->Arg(320)->Repetitions(5)->ReportAggregatesOnly(true)->Unit(
+    benchmark::kMicrosecond);
 BENCHMARK(BM_CubeBuild)->Repetitions(3)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
 
 // Console output plus the medians, so main can print the ratios.
@@ -123,7 +129,8 @@ class MedianReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs)
-      if (r.aggregate_name == "median") median_us[r.run_name.function_name + "/" + r.run_name.args] = r.GetAdjustedRealTime();
+      if (r.aggregate_name == "median")
+        median_us[r.run_name.function_name + "/" + r.run_name.args] = r.GetAdjustedRealTime();
   }
 };
 
@@ -144,8 +151,8 @@ int main(int argc, char** argv) {
     if (exact > 0 && cube > 0 && cv > 0 && mem > 0)
       std::cout << "width " << size << " (medians): exact " << exact << " us, cube " << cube
                 << " us, opencv " << cv << " us, memcpy " << mem << " us; exact/opencv "
-                << exact / cv << ", cube/opencv " << cube / cv << ", exact/memcpy "
-                << exact / mem << ", cube/memcpy " << cube / mem << "; targets at 640: cube/opencv"
+                << exact / cv << ", cube/opencv " << cube / cv << ", exact/memcpy " << exact / mem
+                << ", cube/memcpy " << cube / mem << "; targets at 640: cube/opencv"
                 << " <= 0.0667, cube/memcpy <= 12, exact/opencv <= 0.333\n";
   }
   return 0;

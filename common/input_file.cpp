@@ -12,14 +12,16 @@ namespace spotkick {
 void check_input_file(const std::string& path, long long max_bytes) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
-    throw_input_error(path, 0, "", std::string("cannot open: ") +
-                                       (errno == ENOENT ? "no such file" : std::strerror(errno)));
+    throw_input_error(
+        path, 0, "",
+        std::string("cannot open: ") + (errno == ENOENT ? "no such file" : std::strerror(errno)));
   if (S_ISDIR(st.st_mode)) throw_input_error(path, 0, "", "is a directory, not a file");
   if (!S_ISREG(st.st_mode))
     throw_input_error(path, 0, "", "not a regular file (a device, FIFO or socket)");
   if (max_bytes >= 0 && st.st_size > max_bytes)
-    throw_input_error(path, 0, "", std::to_string(st.st_size) + " bytes: larger than the " +
-                                       std::to_string(max_bytes >> 20) + " MiB an input file may be");
+    throw_input_error(path, 0, "",
+                      std::to_string(st.st_size) + " bytes: larger than the " +
+                          std::to_string(max_bytes >> 20) + " MiB an input file may be");
 }
 
 }  // namespace spotkick

@@ -4,13 +4,20 @@ namespace spotkick {
 
 std::string to_string(Outcome o) {
   switch (o) {
-    case Outcome::goal: return "goal";
-    case Outcome::save: return "save";
-    case Outcome::miss: return "miss";
-    case Outcome::out: return "out";
-    case Outcome::timeout: return "timeout";
-    case Outcome::error: return "error";
-    case Outcome::stopped: return "stopped";
+    case Outcome::goal:
+      return "goal";
+    case Outcome::save:
+      return "save";
+    case Outcome::miss:
+      return "miss";
+    case Outcome::out:
+      return "out";
+    case Outcome::timeout:
+      return "timeout";
+    case Outcome::error:
+      return "error";
+    case Outcome::stopped:
+      return "stopped";
   }
   return "?";
 }

@@ -22,12 +22,14 @@ struct Digest {
       throw std::runtime_error("SHA-256: OpenSSL could not start a digest");
   }
   void update(const void* data, size_t n) {
-    if (EVP_DigestUpdate(ctx.get(), data, n) != 1) throw std::runtime_error("SHA-256: update failed");
+    if (EVP_DigestUpdate(ctx.get(), data, n) != 1)
+      throw std::runtime_error("SHA-256: update failed");
   }
   std::string hex() {
     unsigned char md[EVP_MAX_MD_SIZE];
     unsigned int len = 0;
-    if (EVP_DigestFinal_ex(ctx.get(), md, &len) != 1) throw std::runtime_error("SHA-256: final failed");
+    if (EVP_DigestFinal_ex(ctx.get(), md, &len) != 1)
+      throw std::runtime_error("SHA-256: final failed");
     static const char* digits = "0123456789abcdef";
     std::string out;
     for (unsigned int i = 0; i < len; ++i) {

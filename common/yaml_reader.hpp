@@ -53,8 +53,8 @@ class YamlValue {
   const std::string& file() const { return file_; }
   const YAML::Node& node() const { return node_; }
 
-  double as_double() const;     ///< finite number
-  long long as_int() const;     ///< integer without fraction
+  double as_double() const;  ///< finite number
+  long long as_int() const;  ///< integer without fraction
   bool as_bool() const;
   std::string as_string() const;
   YamlMap as_map() const;
@@ -85,8 +85,7 @@ class YamlMap {
   std::optional<YamlValue> maybe(const std::string& key);
 
   /// A finite number in [lo, hi]; FALLBACK when the key is absent.
-  double get_double(const std::string& key, double fallback, double lo = -kHuge,
-                    double hi = kHuge);
+  double get_double(const std::string& key, double fallback, double lo = -kHuge, double hi = kHuge);
   /// A required finite number in [lo, hi].
   double get_required_double(const std::string& key, double lo = -kHuge, double hi = kHuge);
   long long get_int(const std::string& key, long long fallback, long long lo, long long hi);

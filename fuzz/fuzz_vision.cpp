@@ -79,8 +79,8 @@ bool same_components(const std::vector<Region>& got, const std::vector<Region>& 
   for (size_t i = 0; i < got.size(); ++i) {
     const Region &p = got[i], &q = want[i];
     if (p.class_index != q.class_index || p.n_loose != q.n_loose || p.n_strict != q.n_strict ||
-        p.x0 != q.x0 || p.y0 != q.y0 || p.x1 != q.x1 || p.y1 != q.y1 ||
-        p.first_x != q.first_x || p.first_y != q.first_y)
+        p.x0 != q.x0 || p.y0 != q.y0 || p.x1 != q.x1 || p.y1 != q.y1 || p.first_x != q.first_x ||
+        p.first_y != q.first_y)
       return false;
   }
   return true;
@@ -90,8 +90,8 @@ bool same_components(const std::vector<Region>& got, const std::vector<Region>& 
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   for (const char* file : {"colors/default.yaml", "colors/dim.yaml"})
-    pipelines.push_back(std::make_unique<Pipeline>(
-        load_color_spec(spotkick::fuzz::asset(file)), SceneGeometry{}, ClassifierPath::fast));
+    pipelines.push_back(std::make_unique<Pipeline>(load_color_spec(spotkick::fuzz::asset(file)),
+                                                   SceneGeometry{}, ClassifierPath::fast));
   return 0;
 }
 

@@ -20,15 +20,15 @@
 namespace spotkick::robot {
 
 struct GaitGenParams {
-  GaitParams gait;            ///< step period, step height, pelvis height, walking limits
-  KickShape kick;             ///< kick ankle path
-  double walk_key_s = 0.01;   ///< s between walk keys (divides step_period_s)
-  double dive_reach_m = 0.09;      ///< diving ankle moved out sideways
-  double dive_pelvis_m = 0.17;     ///< pelvis height in the dive
-  double dive_arm_rad = 1.5;       ///< shoulder roll of the arm on the dive side
-  double dive_out_s = 0.15;        ///< into the dive
-  double dive_hold_s = 0.60;       ///< held
-  double dive_back_s = 0.45;       ///< back to standing
+  GaitParams gait;              ///< step period, step height, pelvis height, walking limits
+  KickShape kick;               ///< kick ankle path
+  double walk_key_s = 0.01;     ///< s between walk keys (divides step_period_s)
+  double dive_reach_m = 0.09;   ///< diving ankle moved out sideways
+  double dive_pelvis_m = 0.17;  ///< pelvis height in the dive
+  double dive_arm_rad = 1.5;    ///< shoulder roll of the arm on the dive side
+  double dive_out_s = 0.15;     ///< into the dive
+  double dive_hold_s = 0.60;    ///< held
+  double dive_back_s = 0.45;    ///< back to standing
 };
 
 /// Names of the generated motions, in file order.

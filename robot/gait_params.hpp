@@ -6,17 +6,17 @@ namespace spotkick::robot {
 
 /// Gait definition with documented limits (SI).
 struct GaitParams {
-  double max_vx_mps = 0.20;       ///< forward speed limit
-  double min_vx_mps = -0.08;      ///< backward speed limit
-  double max_vy_mps = 0.08;       ///< sideways speed limit
-  double max_omega_radps = 0.7;   ///< turn rate limit
-  double accel_mps2 = 0.4;        ///< velocity change limit (omega: accel / 0.1 m)
-  double step_period_s = 0.28;    ///< one swing
-  double step_height_m = 0.03;    ///< swing apex above the ground
-  double hip_height_m = 0.23;     ///< pelvis (hip axis) above the ground while walking
-  double slip_sigma = 0.05;       ///< relative std-dev of each step's real displacement
+  double max_vx_mps = 0.20;          ///< forward speed limit
+  double min_vx_mps = -0.08;         ///< backward speed limit
+  double max_vy_mps = 0.08;          ///< sideways speed limit
+  double max_omega_radps = 0.7;      ///< turn rate limit
+  double accel_mps2 = 0.4;           ///< velocity change limit (omega: accel / 0.1 m)
+  double step_period_s = 0.28;       ///< one swing
+  double step_height_m = 0.03;       ///< swing apex above the ground
+  double hip_height_m = 0.23;        ///< pelvis (hip axis) above the ground while walking
+  double slip_sigma = 0.05;          ///< relative std-dev of each step's real displacement
   double slip_yaw_sigma_rad = 0.01;  ///< std-dev of yaw slip per step
-  double head_speed_radps = 4.0;  ///< head joint rate limit
+  double head_speed_radps = 4.0;     ///< head joint rate limit
 };
 
 }  // namespace spotkick::robot

@@ -14,7 +14,6 @@ constexpr int kLeft = 0, kRight = 1;
 int index_of(Foot f) { return f == Foot::left ? kLeft : kRight; }
 Foot other(Foot f) { return f == Foot::left ? Foot::right : Foot::left; }
 
-
 double approach(double x, double target, double max_delta) {
   return x + std::clamp(target - x, -max_delta, max_delta);
 }
@@ -57,9 +56,7 @@ Pose2 GaitPlayer::nominal_foot(const Pose2& robot, Foot foot) const {
   return robot.moved(0.0, geom(foot).hip_in_root.y(), 0.0);
 }
 
-double GaitPlayer::step_phase() const {
-  return std::min(1.0, step_time_ / params_.step_period_s);
-}
+double GaitPlayer::step_phase() const { return std::min(1.0, step_time_ / params_.step_period_s); }
 
 Eigen::Isometry3d GaitPlayer::robot_from_root() const {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -79,8 +76,7 @@ void GaitPlayer::update_velocity(double dt, const WalkRequest& target) {
                            std::clamp(target.vy_mps, -params_.max_vy_mps, params_.max_vy_mps), dv);
   velocity_.z() = approach(
       velocity_.z(),
-      std::clamp(target.omega_radps, -params_.max_omega_radps, params_.max_omega_radps),
-      dv / 0.1);
+      std::clamp(target.omega_radps, -params_.max_omega_radps, params_.max_omega_radps), dv / 0.1);
 }
 
 void GaitPlayer::start_step() {
@@ -151,8 +147,8 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
     solve_legs();
     return;
   }
-  const WalkRequest target = request.kind == MotionRequest::Kind::walk ? request.walk
-                                                                       : WalkRequest{};
+  const WalkRequest target =
+      request.kind == MotionRequest::Kind::walk ? request.walk : WalkRequest{};
   update_velocity(dt, target);
   const bool moving = velocity_.norm() > 1e-6;
   const auto home = [&](Foot f) {
@@ -179,9 +175,8 @@ void GaitPlayer::play(const Motion& motion, MotionRequest::Kind kind, double str
 
 void GaitPlayer::solve_legs() {
   const Eigen::Isometry3d root_from_world = world_from_root().inverse();
-  const double lift_e = stepping_ ? std::sin(M_PI * std::min(1.0, step_time_ /
-                                                                      params_.step_period_s))
-                                  : 0.0;
+  const double lift_e =
+      stepping_ ? std::sin(M_PI * std::min(1.0, step_time_ / params_.step_period_s)) : 0.0;
   if (playing_) {  // the motion file drives both legs (a kick's support leg stands)
     playing_->sample(motion_time_, motion_stretch_, q_);
     return;

@@ -5,8 +5,8 @@
 // document it and a test checks them against it, but walking is computed, not read). A kick
 // plays the kick_left / kick_right motion file (joint keyframes generated off-line through
 // leg IK by `spotkick gaitgen`, see gait_generator.hpp), its swing keys stretched by
-// 1 / strength; a dive plays dive_left / dive_right at once (the keeper). Slip noise scales each step's real displacement against the odometry the
-// robot believes.
+// 1 / strength; a dive plays dive_left / dive_right at once (the keeper). Slip noise scales each
+// step's real displacement against the odometry the robot believes.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -84,7 +84,7 @@ class GaitPlayer {
   Pose2 pose_, odometry_;
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();  // vx, vy, omega
   double slip_scale_ = 1.0, slip_yaw_rate_ = 0.0;
-  Pose2 foot_[2];          // world placement of each foot (index 0 left, 1 right)
+  Pose2 foot_[2];  // world placement of each foot (index 0 left, 1 right)
   Pose2 swing_from_, swing_to_;
   Foot swing_ = Foot::left;
   bool stepping_ = false;

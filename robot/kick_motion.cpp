@@ -10,7 +10,6 @@ namespace spotkick::robot {
 
 namespace {
 
-
 struct Waypoint {
   double duration_s;
   Eigen::Vector3d ankle;  // relative to the standing ankle position
@@ -40,8 +39,8 @@ KickMotion KickMotion::make(const RobotModel& model, const LegGeometry& leg, Foo
     set_leg(q, joints, *angles);
     const int bad = first_joint_out_of_limits(model, q);
     if (bad >= 0)
-      throw InputError("kick motion: joint '" + model.joints()[bad].name + "' = " +
-                       std::to_string(q[bad]) + " rad outside its limits");
+      throw InputError("kick motion: joint '" + model.joints()[bad].name +
+                       "' = " + std::to_string(q[bad]) + " rad outside its limits");
     m.times_.push_back(t);
     m.keys_.push_back(*angles);
     m.swing_.push_back(swing);

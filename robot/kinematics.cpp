@@ -66,8 +66,8 @@ std::optional<LegAngles> leg_inverse_kinematics(const LegGeometry& leg,
   const double l1 = leg.thigh_m, l2 = leg.shin_m;
   if (reach > l1 + l2 || reach < std::abs(l1 - l2) || reach < 1e-9) return std::nullopt;
   const double forward = std::atan2(p.x(), down);  // hip->ankle line, forward of straight down
-  const double thigh_off = std::acos(std::clamp((l1 * l1 + reach * reach - l2 * l2) /
-                                                    (2 * l1 * reach), -1.0, 1.0));
+  const double thigh_off =
+      std::acos(std::clamp((l1 * l1 + reach * reach - l2 * l2) / (2 * l1 * reach), -1.0, 1.0));
   const double knee_bend =
       M_PI - std::acos(std::clamp((l1 * l1 + l2 * l2 - reach * reach) / (2 * l1 * l2), -1.0, 1.0));
   // R_y(pitch) * (0, 0, -1) = (-sin pitch, 0, -cos pitch): positive pitch swings the foot back.

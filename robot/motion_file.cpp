@@ -18,7 +18,6 @@ constexpr double kMaxKeyMs = 60000.0;
 // Angles are written with 3 decimals; a key solved exactly at a limit may round past it.
 constexpr double kLimitSlackDeg = 1e-3;
 
-
 // Fixed-point text of X with DECIMALS digits; never "-0.000".
 std::string fixed(double x, int decimals) {
   char buf[64];
@@ -85,17 +84,19 @@ Keyframe parse_key(const YamlValue& item, bool first, const Motion& m, const Rob
 
 const char* to_string(MotionKind k) {
   switch (k) {
-    case MotionKind::stand: return "stand";
-    case MotionKind::walk: return "walk";
-    case MotionKind::kick: return "kick";
-    case MotionKind::dive: return "dive";
+    case MotionKind::stand:
+      return "stand";
+    case MotionKind::walk:
+      return "walk";
+    case MotionKind::kick:
+      return "kick";
+    case MotionKind::dive:
+      return "dive";
   }
   return "?";
 }
 
-const char* to_string(Interpolation i) {
-  return i == Interpolation::linear ? "linear" : "smooth";
-}
+const char* to_string(Interpolation i) { return i == Interpolation::linear ? "linear" : "smooth"; }
 
 double Motion::duration_s(double swing_stretch) const {
   double t = 0.0;
@@ -174,8 +175,9 @@ Motion parse_motion(const std::string& text, const std::string& file_name,
 Motion load_motion(const std::string& path, const RobotModel& model) {
   Motion m = from_document(YamlDocument::load(path), model);
   if (m.name != file_stem(path))
-    throw_input_error(path, 0, "name", "motion '" + m.name + "' must live in " + m.name +
-                                           ".yaml (one motion per file)");
+    throw_input_error(
+        path, 0, "name",
+        "motion '" + m.name + "' must live in " + m.name + ".yaml (one motion per file)");
   return m;
 }
 
@@ -198,8 +200,7 @@ std::string format_motion(const Motion& m, const std::string& header) {
            ", dx_m: " + fixed(m.step.dx_m, 4) + ", dy_m: " + fixed(m.step.dy_m, 4) +
            ", dyaw_deg: " + fixed(m.step.dyaw_rad / kDeg, 3) + "}\n";
   out += "joints: [";
-  for (size_t j = 0; j < m.joint_names.size(); ++j)
-    out += (j ? ", " : "") + m.joint_names[j];
+  for (size_t j = 0; j < m.joint_names.size(); ++j) out += (j ? ", " : "") + m.joint_names[j];
   out += "]\nkeys:\n";
   for (const Keyframe& k : m.keys) {
     out += "  - {duration_ms: " + fixed(k.duration_s * 1000.0, 1) + ", angles_deg: [";

@@ -19,9 +19,9 @@ enum class Interpolation { linear, smooth };
 
 /// One key: the angles reached DURATION_S after the previous key.
 struct Keyframe {
-  double duration_s = 0.0;          ///< s; 0 only for the first key
-  std::vector<double> angles_rad;   ///< one per Motion::joints
-  bool swing = false;               ///< kicks: the duration is divided by the kick strength
+  double duration_s = 0.0;         ///< s; 0 only for the first key
+  std::vector<double> angles_rad;  ///< one per Motion::joints
+  bool swing = false;              ///< kicks: the duration is divided by the kick strength
 };
 
 /// Odometry of one walk step, robot frame.
@@ -36,11 +36,11 @@ struct Motion {
   std::string name;
   MotionKind kind = MotionKind::stand;
   Interpolation interpolation = Interpolation::linear;
-  double pelvis_height_m = 0.23;     ///< hip axis above the ground the keys were solved for
+  double pelvis_height_m = 0.23;  ///< hip axis above the ground the keys were solved for
   std::vector<std::string> joint_names;
-  std::vector<int> joints;           ///< model joint indices, like joint_names
+  std::vector<int> joints;  ///< model joint indices, like joint_names
   std::vector<Keyframe> keys;
-  StepOdometry step;                 ///< walks only
+  StepOdometry step;  ///< walks only
 
   /// Total time with swing keys stretched by SWING_STRETCH (1 / kick strength).
   double duration_s(double swing_stretch = 1.0) const;
@@ -51,8 +51,7 @@ struct Motion {
 /// Reads PATH (the name must equal the file stem) and checks it against MODEL.
 Motion load_motion(const std::string& path, const RobotModel& model);
 /// Same from TEXT as if read from FILE_NAME.
-Motion parse_motion(const std::string& text, const std::string& file_name,
-                    const RobotModel& model);
+Motion parse_motion(const std::string& text, const std::string& file_name, const RobotModel& model);
 /// The canonical file text of M (fixed number format: byte-reproducible). HEADER lines are
 /// written as comments at the top.
 std::string format_motion(const Motion& m, const std::string& header);

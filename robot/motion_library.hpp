@@ -20,7 +20,9 @@ class MotionLibrary {
 
   /// The motion NAME; throws InputError when there is none.
   const Motion& get(const std::string& name) const;
-  const Motion& kick(Foot foot) const { return get(foot == Foot::left ? "kick_left" : "kick_right"); }
+  const Motion& kick(Foot foot) const {
+    return get(foot == Foot::left ? "kick_left" : "kick_right");
+  }
   const std::vector<Motion>& motions() const { return motions_; }
 
  private:

@@ -1,7 +1,7 @@
 #include "robot/robot_model.hpp"
 
-#include <sys/stat.h>
 #include <console_bridge/console.h>
+#include <sys/stat.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
@@ -29,8 +29,8 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
 }
 
 // Converts one urdfdom geometry; meshes are rejected since the renderer draws primitives.
-Shape to_shape(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin,
-               const std::string& file, const std::string& link) {
+Shape to_shape(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, const std::string& file,
+               const std::string& link) {
   Shape s;
   s.link_from_shape = to_isometry(origin);
   if (!g) throw_input_error(file, 0, link, "shape without geometry");
@@ -74,7 +74,9 @@ class CollectLog : public console_bridge::OutputHandler {
 // is undone on every path out (urdfdom may throw), so no dangling handler stays installed.
 class ScopedLogCapture {
  public:
-  explicit ScopedLogCapture(CollectLog& log) : lock_(mutex()) { console_bridge::useOutputHandler(&log); }
+  explicit ScopedLogCapture(CollectLog& log) : lock_(mutex()) {
+    console_bridge::useOutputHandler(&log);
+  }
   ~ScopedLogCapture() { console_bridge::restorePreviousOutputHandler(); }
   ScopedLogCapture(const ScopedLogCapture&) = delete;
   ScopedLogCapture& operator=(const ScopedLogCapture&) = delete;
@@ -100,8 +102,9 @@ urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::string& path) {
     urdf_model = urdf::parseURDF(text.str());
   }
   if (!urdf_model || !log.first.empty())
-    throw_input_error(path, 0, "", "not a valid URDF: " +
-                                       (log.first.empty() ? "urdfdom could not parse it" : log.first));
+    throw_input_error(
+        path, 0, "",
+        "not a valid URDF: " + (log.first.empty() ? "urdfdom could not parse it" : log.first));
   if (!urdf_model->getRoot()) throw_input_error(path, 0, "", "URDF has no root link");
   return urdf_model;
 }
@@ -128,8 +131,9 @@ void read_body(const urdf::Link& ulink, const std::string& path, Link& link) {
   if (ulink.inertial) {
     link.mass_kg = ulink.inertial->mass;
     if (!(link.mass_kg >= 0) || !std::isfinite(link.mass_kg))
-      throw_input_error(path, 0, ulink.name,
-                        "mass must be finite and not negative, got " + std::to_string(link.mass_kg));
+      throw_input_error(
+          path, 0, ulink.name,
+          "mass must be finite and not negative, got " + std::to_string(link.mass_kg));
   }
   for (const urdf::VisualSharedPtr& v : ulink.visual_array) {
     Shape s = to_shape(v->geometry, v->origin, path, ulink.name);
@@ -172,8 +176,9 @@ RobotModel RobotModel::load(const std::string& path) {
         model.links_.push_back(link);
         for (const urdf::JointSharedPtr& cj : ulink->child_joints) {
           // urdfdom accepts a link named as child twice; walking it would loop forever.
-          const bool seen = std::any_of(model.links_.begin(), model.links_.end(),
-                                        [&](const Link& l) { return l.name == cj->child_link_name; });
+          const bool seen =
+              std::any_of(model.links_.begin(), model.links_.end(),
+                          [&](const Link& l) { return l.name == cj->child_link_name; });
           if (seen)
             throw_input_error(path, 0, cj->name,
                               "link '" + cj->child_link_name +

@@ -22,8 +22,8 @@ struct Shape {
 
 struct Link {
   std::string name;
-  int parent = -1;        ///< index into links, -1 for the root
-  int joint = -1;         ///< index into joints of the joint from the parent, -1 for root/fixed
+  int parent = -1;  ///< index into links, -1 for the root
+  int joint = -1;   ///< index into joints of the joint from the parent, -1 for root/fixed
   Eigen::Isometry3d parent_from_joint = Eigen::Isometry3d::Identity();  ///< joint origin
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< joint axis in the joint frame
   double mass_kg = 0.0;
@@ -33,7 +33,7 @@ struct Link {
 
 struct Joint {
   std::string name;
-  int link = -1;        ///< the child link it moves
+  int link = -1;  ///< the child link it moves
   double lower_rad = 0.0;
   double upper_rad = 0.0;
 };

@@ -14,6 +14,7 @@ SPOTKICK_PACKAGES=(
   libssl-dev  # SHA-256 (libcrypto) for the provenance of results
   git python3  # git describe in the provenance; scripts/mutants.py
   clang libclang-rt-14-dev  # the asan preset and the libFuzzer targets
+  clang-format-14  # scripts/check_format.sh (the committed .clang-format)
 )
 
 missing=()

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Quick start, command 2: set up, build, and run in turn
+# Quick start, command 2: set up, build, check the formatting (scripts/check_format.sh) and
+# the mutant catalogue's anchors, and run in turn
 #   1. the unit, integration and bad-input tests through ctest (Release build), then
 #      scripts/check_install.sh (install to a temporary prefix, build examples/custom_policies
 #      against it with find_package, run it);
@@ -15,6 +16,8 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 ./scripts/setup.sh
+./scripts/check_format.sh
+./scripts/mutants.sh --list >/dev/null  # every mutant's find text still occurs once
 jobs="${SPOTKICK_JOBS:-$(nproc)}"
 logs=build/test-logs
 rm -rf "$logs"

@@ -11,8 +11,8 @@ namespace spotkick::vision {
 
 /// Intrinsics of an undistorted pinhole camera.
 struct CameraIntrinsics {
-  int width = 320;   ///< px
-  int height = 240;  ///< px
+  int width = 320;    ///< px
+  int height = 240;   ///< px
   double fx = 277.1;  ///< px
   double fy = 277.1;  ///< px
   double cx = 159.5;  ///< px, principal point (image centre is (width-1)/2)

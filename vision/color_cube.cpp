@@ -55,8 +55,8 @@ void ColorCube::segment_row(const std::uint8_t* rgb, int width, std::vector<Mask
   int idx = 0, cur = -1;
   for (int x = 0; x < width;) {
     const std::uint8_t* p = rgb + 3 * x;
-    const std::uint32_t key = (static_cast<std::uint32_t>(p[0]) << 16) |
-                              (static_cast<std::uint32_t>(p[1]) << 8) | p[2];
+    const std::uint32_t key =
+        (static_cast<std::uint32_t>(p[0]) << 16) | (static_cast<std::uint32_t>(p[1]) << 8) | p[2];
     if (key != prev_key) {
       idx = cube_[key];
       prev_key = key;
@@ -76,8 +76,8 @@ void ColorCube::segment_row(const std::uint8_t* rgb, int width, std::vector<Mask
 }
 
 // Classify and seed-fill in one pass over the rows.
-std::vector<Region> seed_fill_fast(const cv::Mat& rgb, const ColorCube& cube,
-                                   const ColorSpec& spec, cv::Mat* index) {
+std::vector<Region> seed_fill_fast(const cv::Mat& rgb, const ColorCube& cube, const ColorSpec& spec,
+                                   cv::Mat* index) {
   if (rgb.type() != CV_8UC3) throw InputError("seed_fill_fast: expected CV_8UC3 RGB");
   if (index) index->create(rgb.rows, rgb.cols, CV_8UC1);
   SeedFill fill(spec, rgb.cols);

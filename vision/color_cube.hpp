@@ -42,14 +42,14 @@ class ColorCube {
   size_t palette_size() const { return palette_.size(); }
 
  private:
-  std::vector<std::uint8_t> cube_;       // palette index per RGB colour
-  std::vector<std::uint32_t> palette_;   // distinct class masks
+  std::vector<std::uint8_t> cube_;      // palette index per RGB colour
+  std::vector<std::uint32_t> palette_;  // distinct class masks
 };
 
 /// Regions of an 8-bit RGB image through CUBE: the same list as
 /// seed_fill(ColorTable masks, SPEC) for the table the cube was built from. INDEX, when
 /// not null, receives the CV_8UC1 palette-index image (for per-pixel queries afterwards).
-std::vector<Region> seed_fill_fast(const cv::Mat& rgb, const ColorCube& cube,
-                                   const ColorSpec& spec, cv::Mat* index = nullptr);
+std::vector<Region> seed_fill_fast(const cv::Mat& rgb, const ColorCube& cube, const ColorSpec& spec,
+                                   cv::Mat* index = nullptr);
 
 }  // namespace spotkick::vision

@@ -14,7 +14,9 @@ namespace spotkick::vision {
 namespace {
 
 // Whether hue H lies in [lo, hi], wrapping through 0 when lo > hi.
-bool hue_in(int h, int lo, int hi) { return lo <= hi ? (h >= lo && h <= hi) : (h >= lo || h <= hi); }
+bool hue_in(int h, int lo, int hi) {
+  return lo <= hi ? (h >= lo && h <= hi) : (h >= lo || h <= hi);
+}
 
 std::string interval_text(int lo, int hi) {
   return "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
@@ -57,8 +59,8 @@ ColorBox read_box(const YamlValue& v, ColorKind kind) {
 std::string containment_problem(const ColorBox& strict, const ColorBox& loose) {
   for (int h = 0; h < 256; ++h) {
     if (hue_in(h, strict.hue_lo, strict.hue_hi) && !hue_in(h, loose.hue_lo, loose.hue_hi))
-      return "hue " + interval_text(strict.hue_lo, strict.hue_hi) + " (e.g. " +
-             std::to_string(h) + ") not inside " + interval_text(loose.hue_lo, loose.hue_hi);
+      return "hue " + interval_text(strict.hue_lo, strict.hue_hi) + " (e.g. " + std::to_string(h) +
+             ") not inside " + interval_text(loose.hue_lo, loose.hue_hi);
   }
   if (strict.sat_min < loose.sat_min)
     return "sat_min " + std::to_string(strict.sat_min) + " below the loose " +

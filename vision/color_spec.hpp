@@ -1,6 +1,6 @@
-// The colour file (assets/colors/*.yaml, docs/design.md, Colour files): formula (2)'s `a`, the lambda table
-// (the paper's Table 1) and up to 16 colour classes, each with a strict box (Thl, where
-// regions start) and a loose box (Thh, over which they grow). Bounds are inclusive, in the
+// The colour file (assets/colors/*.yaml, docs/design.md, Colour files): formula (2)'s `a`, the
+// lambda table (the paper's Table 1) and up to 16 colour classes, each with a strict box (Thl,
+// where regions start) and a loose box (Thh, over which they grow). Bounds are inclusive, in the
 // quantised units of hsi.hpp; a hue interval with lo > hi wraps through 0.
 #pragma once
 
@@ -41,7 +41,7 @@ struct LambdaRow {
 };
 
 struct ColorSpec {
-  double a = 0.5;                      ///< formula (2), empirical
+  double a = 0.5;                       ///< formula (2), empirical
   std::vector<LambdaRow> lambda_table;  ///< ascending n_pixels
   std::vector<ColorClass> classes;      ///< at most kMaxClasses, in file order
 

@@ -7,8 +7,8 @@ namespace spotkick::vision {
 
 namespace {
 
-// The three quantisers of docs/design.md (Vision, HSI quantisation), shared by quantize_hsi and HsiLut so that both
-// evaluate the very same double expressions.
+// The three quantisers of docs/design.md (Vision, HSI quantisation), shared by quantize_hsi and
+// HsiLut so that both evaluate the very same double expressions.
 int intensity8(double R, double G, double B) {
   const double I = (R + G + B) / 3.0;
   return static_cast<int>(std::clamp(std::floor(I + 0.5), 0.0, 255.0));
@@ -28,7 +28,8 @@ int hue8(double R, double G, double B) {
 
 }  // namespace
 
-// The quantisation of docs/design.md (HSI quantisation), evaluated in double exactly as written there.
+// The quantisation of docs/design.md (HSI quantisation), evaluated in double exactly as written
+// there.
 Hsi8 quantize_hsi(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
   const double R = r, G = g, B = b;
   Hsi8 out;

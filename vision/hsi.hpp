@@ -1,5 +1,5 @@
-// HSI quantisation of the paper's formula (1), exactly as docs/design.md (HSI quantisation) states it: the
-// reference function quantize_hsi, and HsiLut, the same numbers from tables.
+// HSI quantisation of the paper's formula (1), exactly as docs/design.md (HSI quantisation) states
+// it: the reference function quantize_hsi, and HsiLut, the same numbers from tables.
 #pragma once
 
 #include <cstdint>
@@ -41,10 +41,10 @@ class HsiLut {
 
  private:
   HsiLut();
-  static constexpr int kSums = 766;   // R+G+B = 0..765
-  std::vector<std::uint8_t> hue_;     // [(R-B+255) * 511 + (G-B+255)]
-  std::vector<std::uint8_t> sat_;     // [min * 766 + sum]
-  std::vector<std::uint8_t> int_;     // [sum]
+  static constexpr int kSums = 766;  // R+G+B = 0..765
+  std::vector<std::uint8_t> hue_;    // [(R-B+255) * 511 + (G-B+255)]
+  std::vector<std::uint8_t> sat_;    // [min * 766 + sum]
+  std::vector<std::uint8_t> int_;    // [sum]
 };
 
 }  // namespace spotkick::vision

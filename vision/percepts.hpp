@@ -1,6 +1,6 @@
-// Percepts: plain data in the robot frame (docs/design.md, Coordinate frames: origin on the ground between the
-// feet, x forward, y left, z up), with a status and a verify(). Filled by vision::Pipeline
-// from camera images, or by an oracle from ground truth.
+// Percepts: plain data in the robot frame (docs/design.md, Coordinate frames: origin on the ground
+// between the feet, x forward, y left, z up), with a status and a verify(). Filled by
+// vision::Pipeline from camera images, or by an oracle from ground truth.
 #pragma once
 
 #include <Eigen/Core>
@@ -51,7 +51,7 @@ inline Eigen::Vector2d post_axis_from_foot(const Eigen::Vector2d& foot, double r
 struct KeeperPercept {
   SeenStatus status = SeenStatus::not_seen;
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< keeper's foot point, robot frame
-  double half_width_m = 0.0;                              ///< lateral half extent
+  double half_width_m = 0.0;                             ///< lateral half extent
   bool verify() const;
 };
 

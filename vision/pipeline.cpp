@@ -31,7 +31,7 @@ namespace {
 
 constexpr double kPostColumnFraction = 0.35;  // of the tallest column of the region
 constexpr int kPostMinHeightPx = 4;
-constexpr double kPostMinAspect = 2.0;  // height / width
+constexpr double kPostMinAspect = 2.0;        // height / width
 constexpr double kCrossbarReachWidths = 2.0;  // bar beyond a lone post tells its side
 
 // The largest kept region of class C, or null.
@@ -65,8 +65,8 @@ BallPercept ball_percept(const Region& r, const CameraModel& cam, const cv::Size
   if (!p) return ball;
   const double dist = (*p - cam.parent_from_camera.translation()).norm();
   if (!(dist > ball_radius_m)) return ball;
-  const double expected = cam.intrinsics.fx * ball_radius_m /
-                          std::sqrt(dist * dist - ball_radius_m * ball_radius_m);
+  const double expected =
+      cam.intrinsics.fx * ball_radius_m / std::sqrt(dist * dist - ball_radius_m * ball_radius_m);
   const double fill = std::min(1.0, r.n_loose / (M_PI * radius * radius));
   const double size = std::min(radius, expected) / std::max(radius, expected);
   ball.status = SeenStatus::seen;
@@ -78,12 +78,12 @@ BallPercept ball_percept(const Region& r, const CameraModel& cam, const cv::Size
 }
 
 struct PostCandidate {
-  double u = 0;         // centre column, px
-  int bottom = 0;       // last row, px
-  int height = 0;       // tallest column, px
-  int width = 0;        // columns
-  int bar_left = 0;     // region columns left of the post
-  int bar_right = 0;    // region columns right of the post
+  double u = 0;       // centre column, px
+  int bottom = 0;     // last row, px
+  int height = 0;     // tallest column, px
+  int width = 0;      // columns
+  int bar_left = 0;   // region columns left of the post
+  int bar_right = 0;  // region columns right of the post
 };
 
 // Post candidates inside one goal region, from its column profile (file comment).
@@ -100,10 +100,13 @@ void find_posts(const LooseAt& loose_at, const Region& r, std::vector<PostCandid
       }
   }
   const int tallest = *std::max_element(count.begin(), count.end());
-  const int need = std::max(kPostMinHeightPx,
-                            static_cast<int>(std::ceil(kPostColumnFraction * tallest)));
+  const int need =
+      std::max(kPostMinHeightPx, static_cast<int>(std::ceil(kPostColumnFraction * tallest)));
   for (int k = 0; k < n_cols;) {
-    if (count[k] < need) { ++k; continue; }
+    if (count[k] < need) {
+      ++k;
+      continue;
+    }
     PostCandidate c;
     const int start = k;
     while (k < n_cols && count[k] >= need) {
@@ -129,9 +132,8 @@ GoalPercept goal_percept(const std::vector<Region>& regions, const LooseAt& loos
   posts.erase(std::remove_if(posts.begin(), posts.end(),
                              [&](const PostCandidate& p) { return p.bottom >= image.height - 1; }),
               posts.end());
-  std::sort(posts.begin(), posts.end(), [](const PostCandidate& a, const PostCandidate& b) {
-    return a.height > b.height;
-  });
+  std::sort(posts.begin(), posts.end(),
+            [](const PostCandidate& a, const PostCandidate& b) { return a.height > b.height; });
   if (posts.size() > 2) posts.resize(2);
   std::vector<std::pair<Eigen::Vector2d, const PostCandidate*>> feet;
   for (const PostCandidate& p : posts)
@@ -214,8 +216,7 @@ Pipeline::Pipeline(ColorSpec spec, SceneGeometry geometry, ClassifierPath path)
 // Percepts from the regions; a class missing from the file is never seen.
 template <class LooseAt>
 Percepts Pipeline::percepts(const std::vector<Region>& regions, const LooseAt& loose_at,
-                            const cv::Size& image, const CameraModel& camera,
-                            double time_s) const {
+                            const cv::Size& image, const CameraModel& camera, double time_s) const {
   Percepts p;
   p.time_s = time_s;
   if (ball_class_ >= 0)
@@ -230,8 +231,7 @@ Percepts Pipeline::percepts(const std::vector<Region>& regions, const LooseAt& l
 
 // Fast path: cube -> run-length rows -> regions; the posts look pixels up in the cube again
 // (only inside goal regions, so no per-pixel image is kept).
-VisionResult Pipeline::process(const cv::Mat& rgb, const CameraModel& camera,
-                               double time_s) const {
+VisionResult Pipeline::process(const cv::Mat& rgb, const CameraModel& camera, double time_s) const {
   if (!cube_) return process_exact(rgb, camera, time_s);
   VisionResult out;
   out.regions = seed_fill_fast(rgb, *cube_, spec_);

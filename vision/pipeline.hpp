@@ -9,8 +9,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "vision/color_cube.hpp"
 #include "vision/camera_model.hpp"
+#include "vision/color_cube.hpp"
 #include "vision/color_spec.hpp"
 #include "vision/color_table.hpp"
 #include "vision/percepts.hpp"

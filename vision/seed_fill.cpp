@@ -45,7 +45,10 @@ void SeedFill::unite(int a, int b) {
   a = find_root(a);
   b = find_root(b);
   if (a == b) return;
-  if (a < b) runs_[b].parent = a; else runs_[a].parent = b;
+  if (a < b)
+    runs_[b].parent = a;
+  else
+    runs_[a].parent = b;
 }
 
 // Ends the run of class C on the current row at XE and links it to the row above.
@@ -91,8 +94,10 @@ void SeedFill::add_row(const MaskSegment* segments, size_t n) {
     }
     for (std::uint32_t d = strict ^ prev_strict; d; d &= d - 1) {
       const int c = __builtin_ctz(d);
-      if (strict & (1u << c)) rows_[c].strict_start = x;
-      else rows_[c].strict_count += x - rows_[c].strict_start;
+      if (strict & (1u << c))
+        rows_[c].strict_start = x;
+      else
+        rows_[c].strict_count += x - rows_[c].strict_start;
     }
     for (std::uint32_t d = prev_loose & ~loose; d; d &= d - 1) close_run(__builtin_ctz(d), x - 1);
     prev_loose = loose;
@@ -111,10 +116,15 @@ std::vector<Region> SeedFill::finish() {
     const std::int64_t sx = (static_cast<std::int64_t>(run.xs) + run.xe) * len / 2;
     const std::int64_t y = run.y;
     if (s.n == 0) {
-      s.x0 = run.xs; s.x1 = run.xe; s.y0 = run.y; s.y1 = run.y;
+      s.x0 = run.xs;
+      s.x1 = run.xe;
+      s.y0 = run.y;
+      s.y1 = run.y;
     } else {
-      s.x0 = std::min(s.x0, run.xs); s.x1 = std::max(s.x1, run.xe);
-      s.y0 = std::min(s.y0, run.y); s.y1 = std::max(s.y1, run.y);
+      s.x0 = std::min(s.x0, run.xs);
+      s.x1 = std::max(s.x1, run.xe);
+      s.y0 = std::min(s.y0, run.y);
+      s.y1 = std::max(s.y1, run.y);
     }
     s.n += len;
     s.strict += run.strict;
@@ -135,7 +145,10 @@ std::vector<Region> SeedFill::finish() {
     reg.n_strict = static_cast<int>(s.strict);
     reg.lambda = static_cast<double>(s.strict) / static_cast<double>(s.n);
     reg.kept = reg.lambda >= lambda_threshold(spec_.lambda_table, s.n);
-    reg.x0 = s.x0; reg.y0 = s.y0; reg.x1 = s.x1; reg.y1 = s.y1;
+    reg.x0 = s.x0;
+    reg.y0 = s.y0;
+    reg.x1 = s.x1;
+    reg.y1 = s.y1;
     const double n = static_cast<double>(s.n);
     reg.cx = s.sx / n;
     reg.cy = s.sy / n;

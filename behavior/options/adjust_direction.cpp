@@ -38,7 +38,8 @@ OptionOutput AdjustDirection::tick(OptionContext& ctx) {
         keeper_s = 0.5 * (swept->first + swept->second);
         keeper_half = 0.5 * (swept->second - swept->first);
       }
-      b.target = b.goal_line_mid() + choose_target(ctx.field, keeper_s, keeper_half, ctx.params.shot) * b.goal_axis();
+      b.target = b.goal_line_mid() +
+                 choose_target(ctx.field, keeper_s, keeper_half, ctx.params.shot) * b.goal_axis();
       b.target_chosen = true;
       go("circle", now);
     }

@@ -140,7 +140,8 @@ class BaselineReader {
             std::initializer_list<const char*> keys) const {
     for (auto it = obj.begin(); it != obj.end(); ++it) {
       const std::string k = it.key();
-      if (std::find_if(keys.begin(), keys.end(), [&](const char* n) { return k == n; }) == keys.end())
+      if (std::find_if(keys.begin(), keys.end(), [&](const char* n) { return k == n; }) ==
+          keys.end())
         fail(where + "." + k, "unknown key");
     }
   }
@@ -173,10 +174,12 @@ class BaselineReader {
     s.scenario = name;
     s.episodes = integer(member(v, where, "episodes"), where + ".episodes");
     const nlohmann::json& digest = member(v, where, "seeds_digest");
-    if (!digest.is_string()) fail(where + ".seeds_digest", "expected a string, got '" + digest.dump() + "'");
+    if (!digest.is_string())
+      fail(where + ".seeds_digest", "expected a string, got '" + digest.dump() + "'");
     s.seeds_digest = digest.get<std::string>();
     const nlohmann::json& counts = member(v, where, "counts");
-    if (!counts.is_object()) fail(where + ".counts", "expected an object, got '" + counts.dump() + "'");
+    if (!counts.is_object())
+      fail(where + ".counts", "expected an object, got '" + counts.dump() + "'");
     long long total = 0;
     for (const auto& [o, c] : counts.items()) {
       const auto& names = outcome_names();
@@ -213,7 +216,8 @@ Baseline load_baseline(const std::string& path) {
   const nlohmann::json& scenarios = reader.member(j, "", "scenarios");
   if (!scenarios.is_object()) reader.fail("scenarios", "expected an object");
   Baseline b;
-  for (const auto& [name, v] : scenarios.items()) b.scenarios.push_back(reader.read_scenario(name, v));
+  for (const auto& [name, v] : scenarios.items())
+    b.scenarios.push_back(reader.read_scenario(name, v));
   return b;
 }
 
@@ -252,8 +256,10 @@ double detectable_rate_below(long long k1, long long n1, long long n2, double al
   // The largest count of N2 that the two-sided test (alpha / 2 per tail) calls a drop.
   long long k_star = -1;
   for (long long k = 0; k <= n2; ++k) {
-    if (fisher_tails(k1, n1, k, n2).low <= alpha / 2) k_star = k;
-    else break;  // the low tail grows with k
+    if (fisher_tails(k1, n1, k, n2).low <= alpha / 2)
+      k_star = k;
+    else
+      break;  // the low tail grows with k
   }
   if (k_star < 0) return -1.0;
   // P(drop detected | true rate p) = P(Bin(n2, p) <= k_star) falls as p rises: bisect.
@@ -301,17 +307,20 @@ GateRow compare_scenario(const GateSample& s, const GateSample& b, const GateRep
   row.baseline_episodes = b.episodes;
   row.goal_rate = rate(s, "goal");
   row.baseline_goal_rate = rate(b, "goal");
-  const FisherTails tails = fisher_tails(count(b, "goal"), b.episodes, count(s, "goal"), s.episodes);
+  const FisherTails tails =
+      fisher_tails(count(b, "goal"), b.episodes, count(s, "goal"), s.episodes);
   row.goal_p = std::min(1.0, 2.0 * std::min(tails.low, tails.high));
-  const double detectable =
-      detectable_rate_below(count(b, "goal"), b.episodes, s.episodes, report.rate_level, levels.power);
+  const double detectable = detectable_rate_below(count(b, "goal"), b.episodes, s.episodes,
+                                                  report.rate_level, levels.power);
   row.detectable_drop = detectable < 0 ? -1.0 : row.baseline_goal_rate - detectable;
   row.speed = s.shot_speed_mps;
   row.baseline_speed = b.shot_speed_mps;
   row.time = s.time_to_shot_s;
   row.baseline_time = b.time_to_shot_s;
-  row.speed_shift = detectable_shift(b.shot_speed_mps, s.shot_speed_mps.n, report.mean_level, levels.power);
-  row.time_shift = detectable_shift(b.time_to_shot_s, s.time_to_shot_s.n, report.mean_level, levels.power);
+  row.speed_shift =
+      detectable_shift(b.shot_speed_mps, s.shot_speed_mps.n, report.mean_level, levels.power);
+  row.time_shift =
+      detectable_shift(b.time_to_shot_s, s.time_to_shot_s.n, report.mean_level, levels.power);
   row.speed_p = welch_p_value(row.speed, row.baseline_speed);
   row.time_p = welch_p_value(row.time, row.baseline_time);
   return row;
@@ -322,9 +331,10 @@ void add_failures(const GateRow& row, GateReport& report) {
   char buf[320];
   const char* name = row.scenario.c_str();
   if (row.goal_p <= report.rate_level) {
-    std::snprintf(buf, sizeof buf,
-                  "%s goal rate %.3f differs from the baseline's %.3f (Fisher exact p = %.2g <= %.2g)",
-                  name, row.goal_rate, row.baseline_goal_rate, row.goal_p, report.rate_level);
+    std::snprintf(
+        buf, sizeof buf,
+        "%s goal rate %.3f differs from the baseline's %.3f (Fisher exact p = %.2g <= %.2g)", name,
+        row.goal_rate, row.baseline_goal_rate, row.goal_p, report.rate_level);
     report.failures.push_back(buf);
   }
   if (row.speed_p <= report.mean_level) {
@@ -339,8 +349,8 @@ void add_failures(const GateRow& row, GateReport& report) {
     std::snprintf(buf, sizeof buf,
                   "%s mean time to shot %.2f s differs from the baseline's %.2f (sd %.2f / %.2f, "
                   "Welch p = %.2g <= %.2g)",
-                  name, row.time.mean, row.baseline_time.mean, row.time.sd,
-                  row.baseline_time.sd, row.time_p, report.mean_level);
+                  name, row.time.mean, row.baseline_time.mean, row.time.sd, row.baseline_time.sd,
+                  row.time_p, report.mean_level);
     report.failures.push_back(buf);
   }
 }
@@ -354,11 +364,13 @@ GateReport compare_with_baseline(const std::vector<GateSample>& run, const Basel
   report.rate_level = levels.alpha_rates / m;
   report.mean_level = levels.alpha_means / (2.0 * m);
   for (const GateSample& base : baseline.scenarios)
-    if (std::none_of(run.begin(), run.end(), [&](const GateSample& s) { return s.scenario == base.scenario; }))
+    if (std::none_of(run.begin(), run.end(),
+                     [&](const GateSample& s) { return s.scenario == base.scenario; }))
       report.not_checked.push_back(base.scenario);
   for (const GateSample& s : run) {
-    const auto base_it = std::find_if(baseline.scenarios.begin(), baseline.scenarios.end(),
-                                      [&](const GateSample& b) { return b.scenario == s.scenario; });
+    const auto base_it =
+        std::find_if(baseline.scenarios.begin(), baseline.scenarios.end(),
+                     [&](const GateSample& b) { return b.scenario == s.scenario; });
     if (base_it == baseline.scenarios.end()) {
       report.failures.push_back(s.scenario + ": no baseline for this scenario (re-baseline)");
       continue;
@@ -383,17 +395,21 @@ GateReport compare_with_baseline(const std::vector<GateSample>& run, const Basel
 std::string gate_report_table(const GateReport& report) {
   std::ostringstream out;
   char buf[320];
-  std::snprintf(buf, sizeof buf, "%-22s %5s %6s %6s %7s %8s  %-22s %-22s\n", "scenario", "n", "goal",
-                "base", "p", "detects", "v_shot now/base (+-)", "t_shot now/base (+-)");
+  std::snprintf(buf, sizeof buf, "%-22s %5s %6s %6s %7s %8s  %-22s %-22s\n", "scenario", "n",
+                "goal", "base", "p", "detects", "v_shot now/base (+-)", "t_shot now/base (+-)");
   out << buf;
   for (const GateRow& r : report.rows) {
     char drop[32];
-    if (r.detectable_drop < 0) std::snprintf(drop, sizeof drop, "none");
-    else std::snprintf(drop, sizeof drop, "-%.0f pts", 100 * r.detectable_drop);
-    std::snprintf(buf, sizeof buf, "%-22s %5lld %5.0f%% %5.0f%% %7.2g %8s  %5.3f/%5.3f (%5.3f)  %5.2f/%5.2f (%4.2f)\n",
-                  r.scenario.c_str(), r.episodes, 100 * r.goal_rate, 100 * r.baseline_goal_rate,
-                  r.goal_p, drop, r.speed.mean, r.baseline_speed.mean, r.speed_shift, r.time.mean,
-                  r.baseline_time.mean, r.time_shift);
+    if (r.detectable_drop < 0)
+      std::snprintf(drop, sizeof drop, "none");
+    else
+      std::snprintf(drop, sizeof drop, "-%.0f pts", 100 * r.detectable_drop);
+    std::snprintf(
+        buf, sizeof buf,
+        "%-22s %5lld %5.0f%% %5.0f%% %7.2g %8s  %5.3f/%5.3f (%5.3f)  %5.2f/%5.2f (%4.2f)\n",
+        r.scenario.c_str(), r.episodes, 100 * r.goal_rate, 100 * r.baseline_goal_rate, r.goal_p,
+        drop, r.speed.mean, r.baseline_speed.mean, r.speed_shift, r.time.mean, r.baseline_time.mean,
+        r.time_shift);
     out << buf;
   }
   std::snprintf(buf, sizeof buf,

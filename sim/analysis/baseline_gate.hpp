@@ -105,8 +105,8 @@ struct GateRow {
 
 struct GateReport {
   std::vector<GateRow> rows;
-  std::vector<std::string> failures;     ///< empty: the gate passes
-  std::vector<std::string> not_checked;  ///< baseline scenarios absent from this run
+  std::vector<std::string> failures;          ///< empty: the gate passes
+  std::vector<std::string> not_checked;       ///< baseline scenarios absent from this run
   double rate_level = 0.0, mean_level = 0.0;  ///< per-test levels after Bonferroni
 };
 

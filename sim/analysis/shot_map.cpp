@@ -15,7 +15,7 @@ namespace spotkick::sim {
 namespace {
 
 const std::map<std::string, cv::Scalar> kColour = {  // BGR
-    {"goal", {60, 170, 40}}, {"save", {200, 90, 20}}, {"miss", {40, 40, 210}},
+    {"goal", {60, 170, 40}},  {"save", {200, 90, 20}},    {"miss", {40, 40, 210}},
     {"out", {120, 120, 120}}, {"timeout", {0, 160, 220}}, {"error", {0, 0, 0}}};
 const cv::Scalar kBlack(0, 0, 0), kGrey(170, 170, 170), kKeeper(120, 40, 120);
 
@@ -31,8 +31,9 @@ struct Goal {
 // episode whose ball never crossed the line (stopped short, saved and kept out, out of play)
 // is a cross on the ground at the lateral position where the ball ended; the keeper's
 // position at each shot is a tick in the band under the ground line.
-void draw_panel(cv::Mat& img, const cv::Rect& area, const std::vector<const EpisodeRecord*>& records,
-                const Goal& goal, const std::string& title, double scale) {
+void draw_panel(cv::Mat& img, const cv::Rect& area,
+                const std::vector<const EpisodeRecord*>& records, const Goal& goal,
+                const std::string& title, double scale) {
   const int left = static_cast<int>(55 * scale), right = 10, top = static_cast<int>(30 * scale),
             bottom = static_cast<int>(50 * scale);
   const double y_range = 0.5 * goal.width_m + 0.8, z_max = goal.height_m + 0.4;
@@ -49,14 +50,15 @@ void draw_panel(cv::Mat& img, const cv::Rect& area, const std::vector<const Epis
     cv::line(img, px(y, 0), px(y, 0) + cv::Point(0, 4), kBlack, 1);
     char label[16];
     std::snprintf(label, sizeof label, "%.1f", y);
-    cv::putText(img, label, px(y, 0) + cv::Point(-12, static_cast<int>(34 * scale)), cv::FONT_HERSHEY_SIMPLEX,
-                font, kBlack);
+    cv::putText(img, label, px(y, 0) + cv::Point(-12, static_cast<int>(34 * scale)),
+                cv::FONT_HERSHEY_SIMPLEX, font, kBlack);
   }
   for (double z = 0; z <= z_max + 1e-9; z += 0.5) {
     cv::line(img, px(y_range, z), px(y_range, z) + cv::Point(-4, 0), kBlack, 1);
     char label[16];
     std::snprintf(label, sizeof label, "%.1f", z);
-    cv::putText(img, label, px(y_range, z) + cv::Point(-32, 4), cv::FONT_HERSHEY_SIMPLEX, font, kBlack);
+    cv::putText(img, label, px(y_range, z) + cv::Point(-32, 4), cv::FONT_HERSHEY_SIMPLEX, font,
+                kBlack);
   }
   cv::putText(img, title, cv::Point(area.x + left, area.y + static_cast<int>(20 * scale)),
               cv::FONT_HERSHEY_SIMPLEX, 0.5 * scale, kBlack, 1, cv::LINE_AA);
@@ -94,12 +96,14 @@ void write_shot_map(const std::vector<EpisodeRecord>& records, double goal_width
   const int panel_w = n == 1 ? 900 : 560, panel_h = n == 1 ? 470 : 300;
   const int header = 40, footer = 30;
   cv::Mat img(header + rows * panel_h + footer, cols * panel_w, CV_8UC3, cv::Scalar(255, 255, 255));
-  cv::putText(img, title, cv::Point(15, 27), cv::FONT_HERSHEY_SIMPLEX, 0.65, kBlack, 1, cv::LINE_AA);
+  cv::putText(img, title, cv::Point(15, 27), cv::FONT_HERSHEY_SIMPLEX, 0.65, kBlack, 1,
+              cv::LINE_AA);
   const Goal goal{goal_width_m, goal_height_m};
   int i = 0;
   for (const auto& [name, list] : by_scenario) {
     const cv::Rect area((i % cols) * panel_w, header + (i / cols) * panel_h, panel_w, panel_h);
-    draw_panel(img, area, list, goal, name + " (" + std::to_string(list.size()) + ")", n == 1 ? 1.2 : 1.0);
+    draw_panel(img, area, list, goal, name + " (" + std::to_string(list.size()) + ")",
+               n == 1 ? 1.2 : 1.0);
     ++i;
   }
   // Legend: outcome colours with counts over all panels, the two markers, the keeper tick.
@@ -111,9 +115,10 @@ void write_shot_map(const std::vector<EpisodeRecord>& records, double goal_width
     cv::putText(img, label, cv::Point(lx + 14, ly), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack);
     lx += 30 + 9 * static_cast<int>(label.size());
   }
-  cv::putText(img, "dot: crossed the line   x: ended short (where it stopped)", cv::Point(lx + 10, ly),
-              cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack);
-  cv::putText(img, "| keeper at shot", cv::Point(img.cols - 150, ly), cv::FONT_HERSHEY_SIMPLEX, 0.45, kKeeper);
+  cv::putText(img, "dot: crossed the line   x: ended short (where it stopped)",
+              cv::Point(lx + 10, ly), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack);
+  cv::putText(img, "| keeper at shot", cv::Point(img.cols - 150, ly), cv::FONT_HERSHEY_SIMPLEX,
+              0.45, kKeeper);
   if (!cv::imwrite(path, img)) throw InputError(path + ": cannot write PNG");
 }
 

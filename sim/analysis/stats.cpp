@@ -11,7 +11,6 @@
 
 namespace spotkick::sim {
 
-
 namespace {
 
 // Reads one episodes.jsonl object field by field under its key's name, so an error names
@@ -97,15 +96,16 @@ EpisodeRecord parse_record(const std::string& text, const std::string& source, i
     read_places(in, r);
   } catch (const nlohmann::json::exception& e) {
     const nlohmann::ordered_json* value = r.line.contains(in.key()) ? &r.line[in.key()] : nullptr;
-    throw_input_error(source, line_no, in.key(),
-                      std::string("bad value") + (value ? " '" + value->dump() + "'" : "") +
-                          ": " + e.what());
+    throw_input_error(
+        source, line_no, in.key(),
+        std::string("bad value") + (value ? " '" + value->dump() + "'" : "") + ": " + e.what());
   }
   const auto& names = outcome_names();
   if (std::find(names.begin(), names.end(), r.outcome) == names.end())
     in.fail("unknown outcome '" + r.outcome + "'");
   if (r.outcome == "goal" && !r.crossing_y)
-    throw_input_error(source, line_no, "crossing", "a goal needs the point where the ball crossed the line");
+    throw_input_error(source, line_no, "crossing",
+                      "a goal needs the point where the ball crossed the line");
   return r;
 }
 
@@ -146,8 +146,7 @@ std::vector<ScenarioStats> summarize(const std::vector<EpisodeRecord>& records) 
     if (!times.empty()) {
       std::sort(times.begin(), times.end());
       const size_t m = times.size() / 2;
-      s.median_time_to_shot_s =
-          times.size() % 2 ? times[m] : 0.5 * (times[m - 1] + times[m]);
+      s.median_time_to_shot_s = times.size() % 2 ? times[m] : 0.5 * (times[m - 1] + times[m]);
       s.mean_shot_speed_mps = speed_sum / shots;
     }
     out.push_back(s);
@@ -185,9 +184,11 @@ bool is_rate_metric(const std::string& metric) {
 bool known_metric(const std::string& metric) {
   if (is_rate_metric(metric)) {
     const auto& names = outcome_names();
-    return std::find(names.begin(), names.end(), metric.substr(0, metric.size() - 5)) != names.end();
+    return std::find(names.begin(), names.end(), metric.substr(0, metric.size() - 5)) !=
+           names.end();
   }
-  return metric == "median_time_to_shot_s" || metric == "mean_shot_speed_mps" || metric == "episodes";
+  return metric == "median_time_to_shot_s" || metric == "mean_shot_speed_mps" ||
+         metric == "episodes";
 }
 
 // Appends to FAILURES when METRIC of S lies outside [LO, HI]; a rate by its whole interval.
@@ -212,9 +213,12 @@ void check_bound(const ScenarioStats& s, const std::string& metric, double lo, d
     return;
   }
   std::optional<double> value;
-  if (metric == "median_time_to_shot_s") value = s.median_time_to_shot_s;
-  else if (metric == "mean_shot_speed_mps") value = s.mean_shot_speed_mps;
-  else value = static_cast<double>(s.episodes);
+  if (metric == "median_time_to_shot_s")
+    value = s.median_time_to_shot_s;
+  else if (metric == "mean_shot_speed_mps")
+    value = s.mean_shot_speed_mps;
+  else
+    value = static_cast<double>(s.episodes);
   if (!value) {
     failures.push_back(where + ": no value (no shots)");
   } else if (*value < lo || *value > hi) {
@@ -271,10 +275,12 @@ nlohmann::ordered_json stats_to_json(const std::vector<ScenarioStats>& stats) {
               {"rate", rate},
               {"ci95", {s.intervals.at(o).lo, s.intervals.at(o).hi}}};
     }
-    e["median_time_to_shot_s"] = s.median_time_to_shot_s ? nlohmann::ordered_json(*s.median_time_to_shot_s)
-                                                         : nlohmann::ordered_json(nullptr);
-    e["mean_shot_speed_mps"] = s.mean_shot_speed_mps ? nlohmann::ordered_json(*s.mean_shot_speed_mps)
-                                                     : nlohmann::ordered_json(nullptr);
+    e["median_time_to_shot_s"] = s.median_time_to_shot_s
+                                     ? nlohmann::ordered_json(*s.median_time_to_shot_s)
+                                     : nlohmann::ordered_json(nullptr);
+    e["mean_shot_speed_mps"] = s.mean_shot_speed_mps
+                                   ? nlohmann::ordered_json(*s.mean_shot_speed_mps)
+                                   : nlohmann::ordered_json(nullptr);
     j["scenarios"].push_back(e);
   }
   return j;
@@ -321,12 +327,13 @@ std::string stats_to_table(const std::vector<ScenarioStats>& stats) {
       out << buf;
     }
     // No shot at all: no median and no mean, shown as '-'.
-    if (s.median_time_to_shot_s) std::snprintf(buf, sizeof buf, "%6.1fs %5.2f\n", *s.median_time_to_shot_s,
-                                               *s.mean_shot_speed_mps);
-    else std::snprintf(buf, sizeof buf, "%7s %5s\n", "-", "-");
+    if (s.median_time_to_shot_s)
+      std::snprintf(buf, sizeof buf, "%6.1fs %5.2f\n", *s.median_time_to_shot_s,
+                    *s.mean_shot_speed_mps);
+    else
+      std::snprintf(buf, sizeof buf, "%7s %5s\n", "-", "-");
     out << buf;
-    if (s.counts.at("error"))
-      out << "  (" << s.counts.at("error") << " episodes ended in error)\n";
+    if (s.counts.at("error")) out << "  (" << s.counts.at("error") << " episodes ended in error)\n";
   }
   out << "rates with Wilson 95% intervals; t_shot = median time to shot, v_shot = mean shot "
          "speed (m/s)\n";

@@ -45,10 +45,10 @@ Interval wilson_interval(long long k, long long n);
 struct ScenarioStats {
   std::string scenario;
   long long episodes = 0;
-  std::map<std::string, long long> counts;        ///< by outcome name
-  std::map<std::string, Interval> intervals;      ///< by outcome name
+  std::map<std::string, long long> counts;    ///< by outcome name
+  std::map<std::string, Interval> intervals;  ///< by outcome name
   std::optional<double> median_time_to_shot_s;
-  std::optional<double> mean_shot_speed_mps;      ///< over episodes with a shot
+  std::optional<double> mean_shot_speed_mps;  ///< over episodes with a shot
 };
 
 /// Per-scenario statistics, scenarios in name order.

@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
-#include <cstring>
-#include <filesystem>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -22,11 +22,11 @@
 
 #include "common/error.hpp"
 #include "common/rng.hpp"
-#include "sim/episode/episode.hpp"
-#include "sim/batch/provenance.hpp"
-#include "sim/episode/result_json.hpp"
 #include "sim/analysis/shot_map.hpp"
 #include "sim/analysis/stats.hpp"
+#include "sim/batch/provenance.hpp"
+#include "sim/episode/episode.hpp"
+#include "sim/episode/result_json.hpp"
 
 namespace spotkick::sim {
 
@@ -98,7 +98,8 @@ class Progress {
 }  // namespace
 
 std::uint64_t episode_seed(std::uint64_t seed, const std::string& name, long long index) {
-  return mix64(mix64(seed) ^ fnv1a64(name) ^ mix64(0x5eed0000ULL + static_cast<std::uint64_t>(index)));
+  return mix64(mix64(seed) ^ fnv1a64(name) ^
+               mix64(0x5eed0000ULL + static_cast<std::uint64_t>(index)));
 }
 
 namespace {
@@ -134,14 +135,15 @@ std::pair<int, int> shard_from_environment(int shards_for_kubernetes) {
     const long long step = step_text ? env_int("SLURM_ARRAY_TASK_STEP", step_text) : 1;
     if (n < 1 || step < 1 || id < min || (id - min) % step != 0 || (id - min) / step >= n)
       throw InputError("SLURM_ARRAY_TASK_ID=" + std::to_string(id) + " is not one of the " +
-                       std::to_string(n) + " tasks from SLURM_ARRAY_TASK_MIN=" + std::to_string(min) +
-                       " in steps of " + std::to_string(step));
+                       std::to_string(n) + " tasks from SLURM_ARRAY_TASK_MIN=" +
+                       std::to_string(min) + " in steps of " + std::to_string(step));
     return {static_cast<int>((id - min) / step), static_cast<int>(n)};
   }
   if (k8s) {
     if (shards_for_kubernetes < 0)
-      throw InputError(std::string("JOB_COMPLETION_INDEX=") + k8s +
-                       " is set (a Kubernetes indexed Job): give --shards N, the Job's completions");
+      throw InputError(
+          std::string("JOB_COMPLETION_INDEX=") + k8s +
+          " is set (a Kubernetes indexed Job): give --shards N, the Job's completions");
     const long long k = env_int("JOB_COMPLETION_INDEX", k8s);
     if (k >= shards_for_kubernetes)
       throw InputError("JOB_COMPLETION_INDEX=" + std::to_string(k) + " is not below --shards " +
@@ -149,8 +151,9 @@ std::pair<int, int> shard_from_environment(int shards_for_kubernetes) {
     return {static_cast<int>(k), shards_for_kubernetes};
   }
   if (shards_for_kubernetes > 0)
-    throw InputError("--shards " + std::to_string(shards_for_kubernetes) +
-                     " needs JOB_COMPLETION_INDEX (a Kubernetes indexed Job); elsewhere use --shard K/N");
+    throw InputError(
+        "--shards " + std::to_string(shards_for_kubernetes) +
+        " needs JOB_COMPLETION_INDEX (a Kubernetes indexed Job); elsewhere use --shard K/N");
   return {0, 1};
 }
 
@@ -162,7 +165,8 @@ void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (out) out << text;
   out.flush();
-  if (!out) throw InputError(path + ": cannot write: " + (errno ? std::strerror(errno) : "stream error"));
+  if (!out)
+    throw InputError(path + ": cannot write: " + (errno ? std::strerror(errno) : "stream error"));
 }
 
 // The scenarios of a batch, each with the provenance its lines carry.
@@ -191,7 +195,8 @@ void make_output_dir(const std::string& dir) {
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir + ": cannot create the output directory: " + ec.message());
   if (!std::filesystem::is_directory(dir))
-    throw InputError(dir + ": cannot create the output directory: a file of that name is in the way");
+    throw InputError(dir +
+                     ": cannot create the output directory: a file of that name is in the way");
 }
 
 // What a resume keeps of JSONL: the (scenario, index) pairs already done. Lines whose
@@ -211,7 +216,8 @@ std::set<std::pair<std::string, long long>> resume(const std::string& jsonl,
       return m.model->scenario.name == r.scenario;
     });
     const Provenance& now = same != models.end() ? same->provenance : models.front().provenance;
-    const std::vector<std::string> diff = provenance_differences(recorded, now, same != models.end());
+    const std::vector<std::string> diff =
+        provenance_differences(recorded, now, same != models.end());
     if (!diff.empty())
       throw_input_error(jsonl, line_no, "provenance",
                         "episode " + std::to_string(r.index) + " of scenario '" + r.scenario +
@@ -229,7 +235,8 @@ std::set<std::pair<std::string, long long>> resume(const std::string& jsonl,
     const std::string tmp = jsonl + ".tmp";
     write_file(tmp, kept);
     if (std::rename(tmp.c_str(), jsonl.c_str()) != 0)
-      throw InputError(jsonl + ": cannot rewrite without its error episodes: " + std::strerror(errno));
+      throw InputError(jsonl +
+                       ": cannot rewrite without its error episodes: " + std::strerror(errno));
   }
   return done;
 }
@@ -294,7 +301,8 @@ void check_options(const BatchOptions& opt) {
   if (opt.episodes < 0) throw InputError("--episodes must not be negative");
   if (opt.episodes > kMaxEpisodes)
     throw InputError("--episodes " + std::to_string(opt.episodes) + ": at most " +
-                     std::to_string(kMaxEpisodes) + " per scenario in one batch (split it into shards)");
+                     std::to_string(kMaxEpisodes) +
+                     " per scenario in one batch (split it into shards)");
   if (opt.jobs < 1) throw InputError("--jobs must be at least 1");
   if (opt.scenario_files.empty()) throw InputError("batch: no scenario files given");
 }
@@ -303,9 +311,10 @@ TaskSpace task_space(const BatchOptions& opt, size_t scenarios) {
   TaskSpace space;
   space.shard_index = opt.shard_index;
   space.shard_count = opt.shard_count;
-  space.per_scenario = opt.episodes > opt.shard_index
-                           ? (opt.episodes - opt.shard_index + opt.shard_count - 1) / opt.shard_count
-                           : 0;
+  space.per_scenario =
+      opt.episodes > opt.shard_index
+          ? (opt.episodes - opt.shard_index + opt.shard_count - 1) / opt.shard_count
+          : 0;
   space.total = space.per_scenario * static_cast<long long>(scenarios);
   return space;
 }
@@ -347,11 +356,13 @@ struct WorkerPool {
   void work(int id) {
     std::unique_ptr<EglContext> context;
     try {
-      if (fault && std::to_string(id) == fault) throw RenderError("injected by SPOTKICK_FAULT_EGL_WORKER");
+      if (fault && std::to_string(id) == fault)
+        throw RenderError("injected by SPOTKICK_FAULT_EGL_WORKER");
       context = EglContext::create();
     } catch (const RenderError& e) {
       std::lock_guard<std::mutex> lock(write_mutex);
-      worker_errors.push_back("worker " + std::to_string(id) + " could not create its EGL context: " + e.what());
+      worker_errors.push_back("worker " + std::to_string(id) +
+                              " could not create its EGL context: " + e.what());
       return;
     }
     for (long long t = next++; t < space.total; t = next++) {

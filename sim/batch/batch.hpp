@@ -3,8 +3,9 @@
 // DIR/episodes.jsonl, one line per episode, written and flushed as each ends; a second run
 // with the same DIR skips what is there (resumable, also after SIGKILL: a torn last line
 // is cut off), re-runs episodes that ended in `error`, and refuses lines of another
-// experiment (each line carries its provenance: batch seed, input digests, code version). Each episode's seed depends only on (seed, scenario name, index), so job
-// counts and shards give the same episodes.
+// experiment (each line carries its provenance: batch seed, input digests, code version). Each
+// episode's seed depends only on (seed, scenario name, index), so job counts and shards give the
+// same episodes.
 #pragma once
 
 #include <cstdint>
@@ -15,14 +16,14 @@ namespace spotkick::sim {
 
 struct BatchOptions {
   std::vector<std::string> scenario_files;
-  std::string behavior_table;   ///< replaces every scenario's behaviour table when set
-  long long episodes = 100;     ///< per scenario
-  int jobs = 1;                 ///< worker threads
+  std::string behavior_table;  ///< replaces every scenario's behaviour table when set
+  long long episodes = 100;    ///< per scenario
+  int jobs = 1;                ///< worker threads
   std::uint64_t seed = 1;
   std::string out_dir = "results";
-  int shard_index = 0;          ///< this process runs indices i with i % shard_count == shard_index
+  int shard_index = 0;  ///< this process runs indices i with i % shard_count == shard_index
   int shard_count = 1;
-  bool progress_bar = false;    ///< redraw one line (terminal) instead of periodic lines
+  bool progress_bar = false;  ///< redraw one line (terminal) instead of periodic lines
 };
 
 /// The most episodes per scenario one batch accepts: at a few episodes per second and core

@@ -5,8 +5,8 @@
 #include "common/error.hpp"
 #include "common/sha256.hpp"
 #include "common/version.hpp"
-#include "sim/episode/episode.hpp"
 #include "sim/analysis/stats.hpp"
+#include "sim/episode/episode.hpp"
 
 namespace spotkick::sim {
 
@@ -47,7 +47,8 @@ Provenance provenance_from_line(const nlohmann::ordered_json& line, const std::s
     p.batch_seed = j.at("batch_seed").get<std::uint64_t>();
     p.spotkick = j.at("spotkick").get<std::string>();
     p.git = j.at("git").get<std::string>();
-    for (const auto& [role, sha] : j.at("inputs").items()) p.inputs.push_back({role, sha.get<std::string>()});
+    for (const auto& [role, sha] : j.at("inputs").items())
+      p.inputs.push_back({role, sha.get<std::string>()});
   } catch (const nlohmann::json::exception& e) {
     throw_input_error(source, line_no, "provenance", "bad value '" + j.dump() + "': " + e.what());
   }
@@ -70,7 +71,8 @@ std::vector<std::string> provenance_differences(const Provenance& recorded, cons
     for (const auto& [r, s] : recorded.inputs)
       if (r == role) old = s;
     if (old != sha)
-      d.push_back("the " + role + " input (sha256 " + short_sha(old) + ", now " + short_sha(sha) + ")");
+      d.push_back("the " + role + " input (sha256 " + short_sha(old) + ", now " + short_sha(sha) +
+                  ")");
   }
   for (const auto& [role, sha] : recorded.inputs) {
     bool found = false;

@@ -15,7 +15,8 @@ std::string find_asset_dir() {
   const auto has_assets = [&](const fs::path& p) { return fs::is_directory(p / "robot", ec); };
   if (const char* env = std::getenv("SPOTKICK_ASSETS")) {
     if (!has_assets(env))
-      throw InputError(std::string("SPOTKICK_ASSETS='") + env + "': not an asset folder (no robot/ in it)");
+      throw InputError(std::string("SPOTKICK_ASSETS='") + env +
+                       "': not an asset folder (no robot/ in it)");
     return fs::path(env).lexically_normal().string();
   }
   if (has_assets(SPOTKICK_ASSET_DIR)) return SPOTKICK_ASSET_DIR;

@@ -15,8 +15,8 @@
 #include "sim/episode/oracle_percepts.hpp"
 #include "sim/episode/penalty_layout.hpp"
 #include "sim/episode/percept_source.hpp"
-#include "sim/render/render_gl.hpp"
 #include "sim/episode/scene_draw.hpp"
+#include "sim/render/render_gl.hpp"
 #include "sim/world/world.hpp"
 
 namespace spotkick::sim {
@@ -115,8 +115,8 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   vision::ColorSpec colors = vision::load_color_spec(scenario.colors_file);
   if (!scenario.perception.oracle) require_percept_classes(colors, scenario);
   vision::Pipeline pipeline(std::move(colors), geometry);
-  return EpisodeModel{scenario_path,        std::move(scenario),  std::move(kicker),
-                      std::move(motions),   std::move(automaton), params,
+  return EpisodeModel{scenario_path,      std::move(scenario),  std::move(kicker),
+                      std::move(motions), std::move(automaton), params,
                       std::move(pipeline)};
 }
 

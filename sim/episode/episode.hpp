@@ -26,9 +26,9 @@
 #include "robot/motion_library.hpp"
 #include "robot/robot_model.hpp"
 #include "sim/episode/referee.hpp"
+#include "sim/episode/scenario.hpp"
 #include "sim/render/render_egl.hpp"
 #include "sim/render/render_scene.hpp"
-#include "sim/episode/scenario.hpp"
 #include "vision/pipeline.hpp"
 
 namespace spotkick::sim {

@@ -18,7 +18,7 @@ double approach(double x, double target, double max_step) {
 // Seconds in which the side-step speed command would close the distance to the target
 // (a proportional command, capped by the speed limit; the gait adds its acceleration limit).
 constexpr double kResponseS = 0.15;
-constexpr double kDiveTiltRad = 1.2;      // how far a dive tips the body over
+constexpr double kDiveTiltRad = 1.2;  // how far a dive tips the body over
 constexpr double kDiveTiltRateRadps = 4.0;
 
 }  // namespace
@@ -44,8 +44,8 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
     // The standing figure's size, in its own ground frame (x forward, y left).
     const robot::GaitPlayer standing(model, gait, {}, Rng(0), &motions);
     const Eigen::AlignedBox3d box = robot::visual_bounds(
-        model, robot::forward_kinematics(model, standing.joint_angles(),
-                                         standing.world_from_root()));
+        model,
+        robot::forward_kinematics(model, standing.joint_angles(), standing.world_from_root()));
     if (box.isEmpty()) throw InputError(model.name() + ": the keeper model has no visual shapes");
     half_width_ = std::max(-box.min().y(), box.max().y());
     height_ = box.max().z();
@@ -137,8 +137,8 @@ void KeeperAgent::update_links() {
     // away from the dive) holds it; the body tips about the ground line under the feet, and
     // where the outstretched leg and arm would go through the carpet it rests on its lowest
     // point instead.
-    const std::vector<Eigen::Isometry3d> in_root = robot::forward_kinematics(
-        model_, gait_->joint_angles(), Eigen::Isometry3d::Identity());
+    const std::vector<Eigen::Isometry3d> in_root =
+        robot::forward_kinematics(model_, gait_->joint_angles(), Eigen::Isometry3d::Identity());
     const int support = dive_toward_plus_y_ ? left_foot_ : right_foot_;
     const double sole_z = (in_root[support] * Eigen::Vector3d(0, 0, -ankle_height_)).z();
     world_from_root = pose_ * Eigen::Translation3d(0, 0, -sole_z);

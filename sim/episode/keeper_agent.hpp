@@ -77,13 +77,13 @@ class KeeperAgent {
   Eigen::Vector2d spot_;
   std::unique_ptr<KeeperPolicy> policy_;
   std::optional<robot::GaitPlayer> gait_;
-  double speed_limit_ = 0.0;   // the gait's lateral speed limit, m/s
+  double speed_limit_ = 0.0;           // the gait's lateral speed limit, m/s
   std::optional<double> dive_target_;  // world y the dive aims at
   bool dive_toward_plus_y_ = false;
   double dive_hold_end_s_ = 0.0;  // the dive file's time when its held pose ends
-  double dive_y_ = 0.0;  // the diving body's lateral position
-  double tilt_ = 0.0;    // rad about the keeper's forward axis (dive)
-  bool was_still_ = false;  // standing still last step too: links_ is current
+  double dive_y_ = 0.0;           // the diving body's lateral position
+  double tilt_ = 0.0;             // rad about the keeper's forward axis (dive)
+  bool was_still_ = false;        // standing still last step too: links_ is current
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Isometry3d> links_;
 };

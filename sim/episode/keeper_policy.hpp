@@ -28,16 +28,17 @@ struct KeeperObservation {
   Eigen::Vector3d ball_position = Eigen::Vector3d::Zero();
   Eigen::Vector3d ball_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector2d kicker_xy = Eigen::Vector2d::Zero();  ///< the kicker's ground position
-  double keeper_y_m = 0.0;     ///< its own position along the goal line
-  double reach_y_m = 0.0;      ///< it may stand within +- this of the goal's centre
+  double keeper_y_m = 0.0;                              ///< its own position along the goal line
+  double reach_y_m = 0.0;  ///< it may stand within +- this of the goal's centre
   double goal_line_x_m = 0.0;
   Eigen::Vector2d spot = Eigen::Vector2d::Zero();  ///< the penalty spot
 };
 
 struct KeeperCommand {
-  double target_y_m = 0.0;  ///< side-step toward this y
+  double target_y_m = 0.0;                                         ///< side-step toward this y
   double max_speed_mps = std::numeric_limits<double>::infinity();  ///< capped by the gait's
-  std::optional<double> dive_to_y_m;  ///< dive now toward this y (the body dives once)
+  std::optional<double> dive_to_y_m =
+      std::nullopt;  ///< dive now toward this y (the body dives once)
 };
 
 class KeeperPolicy {
@@ -49,7 +50,8 @@ class KeeperPolicy {
 };
 
 /// Makes a policy from the scenario's keeper section and the episode's keeper stream.
-using KeeperPolicyFactory = std::function<std::unique_ptr<KeeperPolicy>(const KeeperDef& def, Rng rng)>;
+using KeeperPolicyFactory =
+    std::function<std::unique_ptr<KeeperPolicy>(const KeeperDef& def, Rng rng)>;
 
 /// Registers FACTORY under NAME (replacing one of that name); thread-safe.
 void register_keeper_policy(const std::string& name, KeeperPolicyFactory factory);

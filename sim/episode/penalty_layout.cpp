@@ -31,7 +31,8 @@ std::string at(const Eigen::Vector2d& p) {
 
 void check_penalty_layout(const Scenario& s, const robot::RobotModel& robot,
                           const robot::MotionLibrary& motions) {
-  const auto fail = [&](const std::string& section, const std::string& key, const std::string& msg) {
+  const auto fail = [&](const std::string& section, const std::string& key,
+                        const std::string& msg) {
     throw_input_error(s.file, s.section_line(section), key, msg);
   };
   const Eigen::Vector2d ball = s.ball.spot;
@@ -40,8 +41,9 @@ void check_penalty_layout(const Scenario& s, const robot::RobotModel& robot,
   if (ball.x() + r > gx) {
     char line[64];
     std::snprintf(line, sizeof line, "%.3f", gx);
-    fail("ball", "ball.spot", "the ball at " + at(ball) + " is not wholly in front of the goal line x = " + line +
-                                  " (in the goal or its posts)");
+    fail("ball", "ball.spot",
+         "the ball at " + at(ball) + " is not wholly in front of the goal line x = " + line +
+             " (in the goal or its posts)");
   }
   const robot::Pose2& k = s.kicker.start;
   if (k.x > gx && std::abs(k.y) < 0.5 * s.goal.width_m + s.goal.post_diameter_m)
@@ -50,11 +52,12 @@ void check_penalty_layout(const Scenario& s, const robot::RobotModel& robot,
   const Eigen::AlignedBox3d kicker_box = robot::visual_bounds(
       robot, robot::forward_kinematics(robot, standing.joint_angles(), standing.world_from_root()));
   if (overlaps(kicker_box, ball, r))
-    fail("kicker", "kicker.start", "the kicker at " + at({k.x, k.y}) + " stands on the ball at " + at(ball));
+    fail("kicker", "kicker.start",
+         "the kicker at " + at({k.x, k.y}) + " stands on the ball at " + at(ball));
   const KeeperAgent keeper(s, robot, motions, Rng(0));
   if (keeper.present() && overlaps(robot::visual_bounds(robot, keeper.links()), ball, r))
-    fail("keeper", "keeper.y_m", "the keeper at " + at({gx, s.keeper.y_m}) +
-                                     " stands on the ball at " + at(ball));
+    fail("keeper", "keeper.y_m",
+         "the keeper at " + at({gx, s.keeper.y_m}) + " stands on the ball at " + at(ball));
 }
 
 }  // namespace spotkick::sim

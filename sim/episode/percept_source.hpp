@@ -27,9 +27,9 @@ struct EpisodeModel;
 /// camera could see); a behaviour never gets it.
 struct PerceptInput {
   double time_s = 0.0;
-  const cv::Mat* image = nullptr;               ///< RGB head-camera frame; null unless needs_image()
-  vision::CameraModel camera_in_robot;          ///< as the robot knows it (own kinematics)
-  vision::CameraModel camera_in_world;          ///< the true camera
+  const cv::Mat* image = nullptr;       ///< RGB head-camera frame; null unless needs_image()
+  vision::CameraModel camera_in_robot;  ///< as the robot knows it (own kinematics)
+  vision::CameraModel camera_in_world;  ///< the true camera
   Eigen::Isometry3d world_from_robot = Eigen::Isometry3d::Identity();  ///< the true robot frame
   OracleTruth truth;
 };

@@ -39,7 +39,8 @@ void Referee::observe(const BallObservation& obs) {
     const Eigen::Vector3d c = last_->position + s * (p - last_->position);
     record_.crossing = Eigen::Vector2d(c.y(), c.z());
     // The whole ball must fit between the posts and under the bar to count.
-    crossed_inside_ = std::abs(c.y()) + ball_r_ <= goal_half_width_ && c.z() + ball_r_ <= goal_height_;
+    crossed_inside_ =
+        std::abs(c.y()) + ball_r_ <= goal_half_width_ && c.z() + ball_r_ <= goal_height_;
   }
   last_ = obs;
 

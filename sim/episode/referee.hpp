@@ -27,9 +27,9 @@ inline bool ball_in_play(const Eigen::Vector2d& ball_xy, const Eigen::Vector2d& 
 }
 
 struct RefereeParams {
-  double in_play_m = kBallInPlayM;  ///< ball displacement that puts it in play
-  double stop_speed_mps = 0.03;  ///< below this the ball counts as stopped...
-  double stop_time_s = 1.0;      ///< ...for this long
+  double in_play_m = kBallInPlayM;   ///< ball displacement that puts it in play
+  double stop_speed_mps = 0.03;      ///< below this the ball counts as stopped...
+  double stop_time_s = 1.0;          ///< ...for this long
   double shot_speed_window_s = 0.3;  ///< shot speed = peak speed in this window after in play
 };
 
@@ -38,15 +38,15 @@ struct BallObservation {
   double time_s = 0.0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-  bool keeper_contact = false;  ///< ball touched the keeper during the step
+  bool keeper_contact = false;               ///< ball touched the keeper during the step
   std::optional<Eigen::Vector2d> keeper_xy;  ///< keeper (x, y); none without a keeper
 };
 
 /// What the referee records about the trial.
 struct ShotRecord {
-  std::optional<double> time_to_shot_s;     ///< when the ball came into play
+  std::optional<double> time_to_shot_s;  ///< when the ball came into play
   double shot_speed_mps = 0.0;
-  std::optional<Eigen::Vector2d> crossing;  ///< (y, z) where the centre crossed the goal line
+  std::optional<Eigen::Vector2d> crossing;        ///< (y, z) where the centre crossed the goal line
   std::optional<Eigen::Vector2d> keeper_at_shot;  ///< keeper (x, y) when the ball came into play
   bool keeper_touched = false;
 };

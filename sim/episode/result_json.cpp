@@ -21,9 +21,10 @@ nlohmann::ordered_json result_to_json(const EpisodeResult& r) {
           : nlohmann::ordered_json(nullptr);
   j["keeper_touched"] = r.shot.keeper_touched;
   // Non-finite after numerical trouble: null then (JSON has no NaN).
-  j["ball_end"] = r.ball_end.allFinite()
-                      ? nlohmann::ordered_json::array({r.ball_end.x(), r.ball_end.y(), r.ball_end.z()})
-                      : nlohmann::ordered_json(nullptr);
+  j["ball_end"] =
+      r.ball_end.allFinite()
+          ? nlohmann::ordered_json::array({r.ball_end.x(), r.ball_end.y(), r.ball_end.z()})
+          : nlohmann::ordered_json(nullptr);
   j["final_state"] = r.final_state;
   j["warnings"] = r.warnings;
   if (r.outcome == Outcome::error) j["error"] = r.error;
@@ -38,7 +39,9 @@ nlohmann::ordered_json trace_to_json(const behavior::TraceEntry& e) {
   j["target"] = {e.target.x(), e.target.y()};
   nlohmann::ordered_json req;
   switch (e.motion.kind) {
-    case robot::MotionRequest::Kind::stand: req["kind"] = "stand"; break;
+    case robot::MotionRequest::Kind::stand:
+      req["kind"] = "stand";
+      break;
     case robot::MotionRequest::Kind::walk:
       req["kind"] = "walk";
       req["vx"] = e.motion.walk.vx_mps;

@@ -1,4 +1,5 @@
-// JSON forms of episode results and trace entries (the CLI contract: README, The command line; docs/design.md, episodes.jsonl).
+// JSON forms of episode results and trace entries (the CLI contract: README, The command line;
+// docs/design.md, episodes.jsonl).
 #pragma once
 
 #include <nlohmann/json.hpp>

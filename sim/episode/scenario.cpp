@@ -87,9 +87,12 @@ void read_keeper(YamlMap& m, KeeperDef& k) {
   }
   if (v) {
     static const std::map<std::string, KeeperScript> shipped = {
-        {"none", KeeperScript::none},           {"static", KeeperScript::static_pose},
-        {"sway", KeeperScript::sway},           {"random_walk", KeeperScript::random_walk},
-        {"track_ball", KeeperScript::track_ball}, {"dive", KeeperScript::dive}};
+        {"none", KeeperScript::none},
+        {"static", KeeperScript::static_pose},
+        {"sway", KeeperScript::sway},
+        {"random_walk", KeeperScript::random_walk},
+        {"track_ball", KeeperScript::track_ball},
+        {"dive", KeeperScript::dive}};
     k.policy = v->as_string();
     const auto it = shipped.find(k.policy);
     if (it != shipped.end()) {
@@ -115,8 +118,9 @@ void read_keeper(YamlMap& m, KeeperDef& k) {
   // The box figure's size keys went when the keeper became the humanoid model.
   for (const char* key : {"width_m", "height_m", "depth_m"})
     if (std::optional<YamlValue> v = m.maybe(key))
-      v->fail("not a keeper key: the keeper is the kicker's model (kicker.urdf), its size "
-              "comes from the model");
+      v->fail(
+          "not a keeper key: the keeper is the kicker's model (kicker.urdf), its size "
+          "comes from the model");
 }
 
 void read_camera(YamlMap& m, CameraDef& c) {
@@ -152,11 +156,11 @@ void validate(Scenario& s, YamlMap& top) {
   const robot::Pose2& k = s.kicker.start;
   if (std::abs(k.x) > hx + s.field.border_m || std::abs(k.y) > hy + s.field.border_m)
     fail("kicker.start", "kicker starts off the carpet");
-  const double reach = std::abs(s.keeper.y_m) +
-                       (s.keeper.script == KeeperScript::sway ||
-                                s.keeper.script == KeeperScript::random_walk
-                            ? s.keeper.amplitude_m
-                            : 0.0);
+  const double reach =
+      std::abs(s.keeper.y_m) +
+      (s.keeper.script == KeeperScript::sway || s.keeper.script == KeeperScript::random_walk
+           ? s.keeper.amplitude_m
+           : 0.0);
   if (s.keeper.script != KeeperScript::none && reach > 0.5 * s.goal.width_m)
     fail("keeper.y_m", "keeper would leave the goal (|y_m| + amplitude_m > goal width / 2)");
   if (s.physics_rate_hz < s.camera.rate_hz)
@@ -225,10 +229,9 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   section(top, "physics",
           [&](YamlMap& m) { s.physics_rate_hz = m.get_double("rate_hz", 500.0, 60.0, 5000.0); });
   s.time_limit_s = top.get_double("time_limit_s", s.time_limit_s, 1.0, 3600.0);
-  s.colors_file = resolve(base_dir, top.get_string("colors", asset_dir() +
-                                                                 "/colors/default.yaml"));
-  s.behavior_file = resolve(base_dir, top.get_string("behavior", asset_dir() +
-                                                                     "/behavior/paper.yaml"));
+  s.colors_file = resolve(base_dir, top.get_string("colors", asset_dir() + "/colors/default.yaml"));
+  s.behavior_file =
+      resolve(base_dir, top.get_string("behavior", asset_dir() + "/behavior/paper.yaml"));
   top.finish();
   for (const std::string& key : top.keys()) s.section_lines[key] = top.at(key).line();
   validate(s, top);

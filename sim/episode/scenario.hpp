@@ -14,9 +14,9 @@
 namespace spotkick::sim {
 
 struct KickerDef {
-  std::string urdf;                 ///< path, resolved against the scenario's folder
-  std::string motions_dir;          ///< keyframe motion files (assets/motions by default)
-  std::string params_file;          ///< behaviour thresholds (assets/behavior/params.yaml)
+  std::string urdf;         ///< path, resolved against the scenario's folder
+  std::string motions_dir;  ///< keyframe motion files (assets/motions by default)
+  std::string params_file;  ///< behaviour thresholds (assets/behavior/params.yaml)
   robot::Pose2 start{2.0, 0.0, 0.0};
   robot::GaitParams gait;
   std::string policy = "automaton";  ///< a registered KickerPolicy (sim/episode/kicker_policy.hpp)
@@ -27,32 +27,33 @@ enum class KeeperScript { none, static_pose, sway, random_walk, track_ball, dive
 
 struct KeeperDef {
   KeeperScript script = KeeperScript::static_pose;
-  std::string policy = "static";  ///< a registered KeeperPolicy (sim/episode/keeper_policy.hpp) or "none"
-  double y_m = 0.0;            ///< static position / sway centre on the goal line
-  double amplitude_m = 0.6;    ///< sway
-  double period_s = 4.0;       ///< sway
-  double phase_rad = 0.0;      ///< sway
-  double speed_mps = 0.2;      ///< random_walk
-  double reaction_delay_s = 0.3;  ///< track_ball, dive
-  double max_speed_mps = 0.3;  ///< track_ball
-  double noise_m = 0.05;       ///< track_ball: std-dev of the seen ball y
-  double dive_speed_mps = 1.5; ///< dive
+  std::string policy =
+      "static";      ///< a registered KeeperPolicy (sim/episode/keeper_policy.hpp) or "none"
+  double y_m = 0.0;  ///< static position / sway centre on the goal line
+  double amplitude_m = 0.6;        ///< sway
+  double period_s = 4.0;           ///< sway
+  double phase_rad = 0.0;          ///< sway
+  double speed_mps = 0.2;          ///< random_walk
+  double reaction_delay_s = 0.3;   ///< track_ball, dive
+  double max_speed_mps = 0.3;      ///< track_ball
+  double noise_m = 0.05;           ///< track_ball: std-dev of the seen ball y
+  double dive_speed_mps = 1.5;     ///< dive
   double reaction_jitter_s = 0.0;  ///< dive: std-dev of the seeded per-episode reaction delay
 };
 
 struct CameraDef {
-  int width = 320;                 ///< px
-  int height = 240;                ///< px
+  int width = 320;                       ///< px
+  int height = 240;                      ///< px
   double hfov_rad = 1.0471975511965976;  ///< 60 degrees
   double rate_hz = 30.0;
-  double noise_sigma = 0.0;        ///< Gaussian pixel noise, 8-bit levels
+  double noise_sigma = 0.0;  ///< Gaussian pixel noise, 8-bit levels
 };
 
 /// Where percepts come from: a registered PerceptSource by name (sim/episode/percept_source.hpp):
 /// "vision" (the rendered camera through the paper's vision) or "oracle" (ground truth).
 struct PerceptionDef {
   std::string source = "vision";
-  bool oracle = false;  ///< source == "oracle"
+  bool oracle = false;             ///< source == "oracle"
   double oracle_noise_rel = 0.02;  ///< position std-dev / distance
   double oracle_miss_rate = 0.0;
 };
@@ -63,8 +64,8 @@ struct LightingDef {
 };
 
 struct Scenario {
-  std::string name;       ///< file stem unless the file says otherwise
-  std::string file;       ///< where it was read from
+  std::string name;  ///< file stem unless the file says otherwise
+  std::string file;  ///< where it was read from
   FieldDef field;
   GoalDef goal;
   BallDef ball;

@@ -95,8 +95,8 @@ std::vector<DrawItem> static_scene(const Scenario& s, const SceneColors& c) {
   const FieldDef& f = s.field;
   const double hx = 0.5 * f.length_m, hy = 0.5 * f.width_m, w = f.line_width_m;
   // Carpet with its top face at z = 0.
-  items.push_back(box({f.length_m + 2 * f.border_m, f.width_m + 2 * f.border_m, 0.02},
-                      {0, 0, -0.01}, c.field));
+  items.push_back(
+      box({f.length_m + 2 * f.border_m, f.width_m + 2 * f.border_m, 0.02}, {0, 0, -0.01}, c.field));
   // Outer lines, halfway line.
   items.push_back(line({-hx, -hy}, {hx, -hy}, w, c.line));
   items.push_back(line({-hx, hy}, {hx, hy}, w, c.line));
@@ -149,7 +149,8 @@ DrawList build_draw_list(const Scenario& s, const std::vector<DrawItem>& static_
   ball.world_from_shape.translation() = d.ball_position;
   ball.rgb = c.ball;
   list.items.push_back(ball);
-  if (d.model && d.kicker_links) append_robot(*d.model, *d.kicker_links, d.skip_link, nullptr, list);
+  if (d.model && d.kicker_links)
+    append_robot(*d.model, *d.kicker_links, d.skip_link, nullptr, list);
   if (d.model && d.keeper_links && !d.keeper_links->empty())
     append_robot(*d.model, *d.keeper_links, -1, &c.keeper, list);
   return list;

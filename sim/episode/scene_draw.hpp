@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "robot/robot_model.hpp"
-#include "sim/render/render_scene.hpp"
 #include "sim/episode/scenario.hpp"
+#include "sim/render/render_scene.hpp"
 
 namespace spotkick::sim {
 

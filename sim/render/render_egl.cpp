@@ -95,10 +95,20 @@ struct Opened {
 EGLConfig choose_config(EGLDisplay dpy) {
   // Mesa's surfaceless platform only reports configs when a surface type is asked for.
   for (EGLint renderable : {EGLint(EGL_OPENGL_ES3_BIT), EGLint(EGL_OPENGL_ES2_BIT)}) {
-    const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                              EGL_RENDERABLE_TYPE, renderable,
-                              EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                              EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24,
+    const EGLint attribs[] = {EGL_SURFACE_TYPE,
+                              EGL_PBUFFER_BIT,
+                              EGL_RENDERABLE_TYPE,
+                              renderable,
+                              EGL_RED_SIZE,
+                              8,
+                              EGL_GREEN_SIZE,
+                              8,
+                              EGL_BLUE_SIZE,
+                              8,
+                              EGL_ALPHA_SIZE,
+                              8,
+                              EGL_DEPTH_SIZE,
+                              24,
                               EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
@@ -166,8 +176,8 @@ Opened try_device(const char* client_exts) {
   for (const char* ext : {"EGL_EXT_platform_base", "EGL_EXT_platform_device"}) {
     if (!has_extension(client_exts, ext)) throw RenderError(std::string("no ") + ext);
   }
-  auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(
-      eglGetProcAddress("eglQueryDevicesEXT"));
+  auto query_devices =
+      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
   auto query_device_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
       eglGetProcAddress("eglQueryDeviceStringEXT"));
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
@@ -242,8 +252,10 @@ std::unique_ptr<EglContext> EglContext::create() {
   // Client extensions come from EGL_NO_DISPLAY; a null result means EGL 1.4 without them.
   const char* client_exts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (client_exts == nullptr) {
-    throw RenderError("EGL: no usable platform: eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS) "
-                      "failed (eglGetError " + egl_error_hex() + ")");
+    throw RenderError(
+        "EGL: no usable platform: eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS) "
+        "failed (eglGetError " +
+        egl_error_hex() + ")");
   }
   std::string failures;
   const std::pair<const char*, Opened (*)(const char*)> platforms[] = {

@@ -59,11 +59,23 @@ void main() {
 )";
 
 // Uniforms, by index into Gl::uniform.
-enum Uniform { kClipFromShape, kWorldFromShape, kNormalToWorld, kColor, kToSun, kAmbient,
-               kDiffuse, kSpotCenter, kInvSpotRadius, kSpotStrength, kUniformCount };
+enum Uniform {
+  kClipFromShape,
+  kWorldFromShape,
+  kNormalToWorld,
+  kColor,
+  kToSun,
+  kAmbient,
+  kDiffuse,
+  kSpotCenter,
+  kInvSpotRadius,
+  kSpotStrength,
+  kUniformCount
+};
 constexpr const char* kUniformNames[kUniformCount] = {
-    "u_clip_from_shape", "u_world_from_shape", "u_normal_to_world", "u_color", "u_to_sun",
-    "u_ambient", "u_diffuse", "u_spot_center", "u_inv_spot_radius", "u_spot_strength"};
+    "u_clip_from_shape", "u_world_from_shape", "u_normal_to_world", "u_color",
+    "u_to_sun",          "u_ambient",          "u_diffuse",         "u_spot_center",
+    "u_inv_spot_radius", "u_spot_strength"};
 
 /// Throws RenderError when GL has recorded an error; WHAT names the step.
 void check_gl(const char* what) {
@@ -201,8 +213,10 @@ MeshData unit_cylinder() {
       const auto a = static_cast<GLushort>(centre + 1 + j);
       const auto b = static_cast<GLushort>(a + 1);
       // Counter-clockwise seen from outside on either cap.
-      if (sign > 0) m.indices.insert(m.indices.end(), {centre, a, b});
-      else m.indices.insert(m.indices.end(), {centre, b, a});
+      if (sign > 0)
+        m.indices.insert(m.indices.end(), {centre, a, b});
+      else
+        m.indices.insert(m.indices.end(), {centre, b, a});
     }
   }
   return m;
@@ -243,7 +257,7 @@ struct Renderer::Gl {
   std::array<GLuint, 3> ibo{};
   std::array<GLsizei, 3> index_count{};
   std::array<GLint, kUniformCount> uniform{};  // locations
-  cv::Mat rgba;  // readback target, width x height CV_8UC4
+  cv::Mat rgba;                                // readback target, width x height CV_8UC4
 
   /// Uploads MESH as shape KIND's VAO.
   void upload(ShapeKind kind, const MeshData& mesh) {
@@ -411,8 +425,8 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
   const vision::CameraIntrinsics& k = camera.intrinsics;
   if (k.width != width_ || k.height != height_) {
     throw RenderError("render: camera intrinsics are " + std::to_string(k.width) + "x" +
-                      std::to_string(k.height) + " but the renderer is " +
-                      std::to_string(width_) + "x" + std::to_string(height_));
+                      std::to_string(k.height) + " but the renderer is " + std::to_string(width_) +
+                      "x" + std::to_string(height_));
   }
   if (!(camera.near_m > 0.0 && camera.far_m > camera.near_m)) {
     throw RenderError("render: need 0 < near_m < far_m, got near_m " +
@@ -423,8 +437,9 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
   set_frame_state(g, width_, height_, scene.background_rgb);
   glUseProgram(g.program);
   set_lighting(g, scene.light);
-  draw_items(g, scene,
-             projection(k, camera.near_m, camera.far_m) * camera.world_from_camera.inverse().matrix());
+  draw_items(
+      g, scene,
+      projection(k, camera.near_m, camera.far_m) * camera.world_from_camera.inverse().matrix());
 
   // RGBA/UNSIGNED_BYTE is the one read format ES guarantees and llvmpipe's fast path; the
   // alpha is dropped with OpenCV's SIMD conversion.

@@ -24,10 +24,11 @@ struct DrawItem {
 /// Lighting of the scene. Colour = albedo * tint * (ambient + diffuse * max(0, n.l)) * spot,
 /// where spot = 1 - spot_strength * min(1, |p.xy - spot_center| / spot_radius_m)^2.
 struct Lighting {
-  Eigen::Vector3d to_sun = Eigen::Vector3d(-0.4, 0.3, 1.0).normalized();  ///< unit, toward the light (behind the kicker)
+  Eigen::Vector3d to_sun =
+      Eigen::Vector3d(-0.4, 0.3, 1.0).normalized();  ///< unit, toward the light (behind the kicker)
   float ambient = 0.45f;
   float diffuse = 0.55f;
-  Eigen::Vector3f tint = Eigen::Vector3f::Ones();  ///< colour temperature as an RGB gain
+  Eigen::Vector3f tint = Eigen::Vector3f::Ones();         ///< colour temperature as an RGB gain
   Eigen::Vector2d spot_center = Eigen::Vector2d::Zero();  ///< m, field frame
   double spot_radius_m = 1.0;
   float spot_strength = 0.0f;  ///< 0 = uniform light

@@ -8,19 +8,19 @@
 namespace spotkick::sim {
 
 struct FieldDef {
-  double length_m = 9.0;            ///< touch line length (x)
-  double width_m = 6.0;             ///< goal line length (y)
-  double border_m = 1.0;            ///< carpet beyond the lines
+  double length_m = 9.0;  ///< touch line length (x)
+  double width_m = 6.0;   ///< goal line length (y)
+  double border_m = 1.0;  ///< carpet beyond the lines
   double line_width_m = 0.05;
-  double penalty_mark_m = 1.5;      ///< from the goal line
+  double penalty_mark_m = 1.5;  ///< from the goal line
   double centre_circle_diameter_m = 1.5;
   double goal_area_depth_m = 1.0;
   double goal_area_width_m = 3.0;
 };
 
 struct GoalDef {
-  double width_m = 2.6;          ///< inner distance between the posts
-  double height_m = 1.2;         ///< lower edge of the crossbar
+  double width_m = 2.6;   ///< inner distance between the posts
+  double height_m = 1.2;  ///< lower edge of the crossbar
   double depth_m = 0.6;
   double post_diameter_m = 0.1;
 };

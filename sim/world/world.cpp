@@ -15,10 +15,10 @@ constexpr int kTagStatic = 0, kTagBall = 1, kTagKicker = 2, kTagKeeper = 3;
 
 btTransform to_bt(const Eigen::Isometry3d& t) {
   const Eigen::Matrix3d r = t.linear();
-  const btMatrix3x3 basis(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
-                          r(2, 1), r(2, 2));
-  return btTransform(basis, btVector3(t.translation().x(), t.translation().y(),
-                                      t.translation().z()));
+  const btMatrix3x3 basis(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1),
+                          r(2, 2));
+  return btTransform(basis,
+                     btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
 }
 
 Eigen::Vector3d to_eigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -53,8 +53,7 @@ struct World::Bullet {
     btVector3 inertia(0, 0, 0);
     if (mass > 0) shape->calculateLocalInertia(mass, inertia);
     motion_states.push_back(std::make_unique<btDefaultMotionState>(pose));
-    btRigidBody::btRigidBodyConstructionInfo info(mass, motion_states.back().get(), shape,
-                                                  inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(mass, motion_states.back().get(), shape, inertia);
     bodies.push_back(std::make_unique<btRigidBody>(info));
     btRigidBody* body = bodies.back().get();
     body->setUserIndex(tag);
@@ -102,23 +101,23 @@ struct World::Bullet {
   static void move(const std::vector<btRigidBody*>& bodies,
                    const std::vector<Eigen::Isometry3d>& world_from_link) {
     for (size_t i = 0; i < bodies.size(); ++i)
-      if (btRigidBody* b = bodies[i]) b->getMotionState()->setWorldTransform(to_bt(world_from_link[i]));
+      if (btRigidBody* b = bodies[i])
+        b->getMotionState()->setWorldTransform(to_bt(world_from_link[i]));
   }
 
   void add_static_box(const Eigen::Vector3d& size, const Eigen::Vector3d& centre, double friction,
                       double restitution) {
     btCollisionShape* s = keep(new btBoxShape(btVector3(size.x() / 2, size.y() / 2, size.z() / 2)));
-    btRigidBody* b = add(s, btTransform(btQuaternion::getIdentity(),
-                                        btVector3(centre.x(), centre.y(), centre.z())),
-                         0.0, kTagStatic, kStatic, kBall);
+    btRigidBody* b = add(
+        s, btTransform(btQuaternion::getIdentity(), btVector3(centre.x(), centre.y(), centre.z())),
+        0.0, kTagStatic, kStatic, kBall);
     b->setFriction(friction);
     b->setRestitution(restitution);
   }
 };
 
 World::World(const FieldDef& field, const GoalDef& goal, const BallDef& bd,
-             const robot::RobotModel& model,
-             const std::vector<Eigen::Isometry3d>& kicker_links,
+             const robot::RobotModel& model, const std::vector<Eigen::Isometry3d>& kicker_links,
              const std::vector<Eigen::Isometry3d>& keeper_links)
     : bt_(std::make_unique<Bullet>()) {
   btDiscreteDynamicsWorld& w = bt_->world;
@@ -159,10 +158,10 @@ World::World(const FieldDef& field, const GoalDef& goal, const BallDef& bd,
   bt_->add_static_box({d, goal.width_m + 4 * r, t}, {gx + d / 2, 0, top + t / 2}, 0.0, 0.0);
 
   // Ball: dynamic sphere with rolling and spinning friction and continuous collision.
-  bt_->ball = bt_->add(bt_->keep(new btSphereShape(bd.radius_m)),
-                       btTransform(btQuaternion::getIdentity(),
-                                   btVector3(bd.spot.x(), bd.spot.y(), bd.radius_m)),
-                       bd.mass_kg, kTagBall, kBall, kStatic | kKicker | kKeeper);
+  bt_->ball = bt_->add(
+      bt_->keep(new btSphereShape(bd.radius_m)),
+      btTransform(btQuaternion::getIdentity(), btVector3(bd.spot.x(), bd.spot.y(), bd.radius_m)),
+      bd.mass_kg, kTagBall, kBall, kStatic | kKicker | kKeeper);
   bt_->ball->setFriction(bd.friction);
   bt_->ball->setRollingFriction(bd.rolling_friction);
   bt_->ball->setSpinningFriction(bd.spinning_friction);
@@ -216,8 +215,7 @@ BallState World::ball() const {
   return s;
 }
 
-void World::set_ball(const Eigen::Vector3d& p, const Eigen::Vector3d& v,
-                     const Eigen::Vector3d& w) {
+void World::set_ball(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
   btTransform t(btQuaternion::getIdentity(), btVector3(p.x(), p.y(), p.z()));
   bt_->ball->setWorldTransform(t);
   bt_->ball->getMotionState()->setWorldTransform(t);

@@ -1,7 +1,8 @@
 // The Bullet world of one episode: field plane, goal (posts, crossbar, net), the dynamic
 // ball, and kinematic bodies for every link with collision shapes of the two humanoids: the
 // kicker and the keeper (the same model). The only file that includes Bullet's headers is
-// world.cpp, and this target depends on no other part of sim/. Build one per episode (Debian's Bullet has no thread support; episodes run on separate threads).
+// world.cpp, and this target depends on no other part of sim/. Build one per episode (Debian's
+// Bullet has no thread support; episodes run on separate threads).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -26,8 +27,7 @@ class World {
   /// and the keeper's at KEEPER_LINKS (both from forward kinematics of MODEL; no keeper when
   /// KEEPER_LINKS is empty).
   World(const FieldDef& field, const GoalDef& goal, const BallDef& ball,
-        const robot::RobotModel& model,
-        const std::vector<Eigen::Isometry3d>& kicker_links,
+        const robot::RobotModel& model, const std::vector<Eigen::Isometry3d>& kicker_links,
         const std::vector<Eigen::Isometry3d>& keeper_links);
   ~World();
   World(const World&) = delete;

@@ -81,13 +81,13 @@ class BadInput : public ::testing::TestWithParam<Case> {};
 
 TEST_P(BadInput, ExitsWithStatusAndMessage) {
   const Case& c = GetParam();
-  ASSERT_GE(c.status, 0) << "cases.txt:" << c.line << ": expected STATUS | ARGS | FRAGMENT: "
-                         << c.args;
-  const std::string base = ::testing::TempDir() + "/bad_input_" + std::to_string(::getpid()) +
-                           "_" + std::to_string(c.line);
+  ASSERT_GE(c.status, 0) << "cases.txt:" << c.line
+                         << ": expected STATUS | ARGS | FRAGMENT: " << c.args;
+  const std::string base = ::testing::TempDir() + "/bad_input_" + std::to_string(::getpid()) + "_" +
+                           std::to_string(c.line);
   // exec: the shell's status is then spotkick's own (a signal shows as WIFSIGNALED).
-  const std::string cmd = "exec " + std::string(SPOTKICK_BIN) + " " + c.args + " >" + base +
-                          ".out 2>" + base + ".err";
+  const std::string cmd =
+      "exec " + std::string(SPOTKICK_BIN) + " " + c.args + " >" + base + ".out 2>" + base + ".err";
   const int raw = std::system(cmd.c_str());
   const std::string err = slurp(base + ".err");
   const bool signalled = WIFSIGNALED(raw) || (WIFEXITED(raw) && WEXITSTATUS(raw) > 128);
@@ -95,16 +95,16 @@ TEST_P(BadInput, ExitsWithStatusAndMessage) {
   const bool fragment_ok = c.fragment.empty() || err.find(c.fragment) != std::string::npos;
   const bool prefix_ok = c.status != 2 || err.find("spotkick: error: ") != std::string::npos;
   const bool ok = !signalled && status == c.status && fragment_ok && prefix_ok;
-  const std::string got = "got status " + std::to_string(status) +
-                          (signalled ? " (signal)" : "") + ", stderr:\n" + err;
+  const std::string got =
+      "got status " + std::to_string(status) + (signalled ? " (signal)" : "") + ", stderr:\n" + err;
   if (!c.bug.empty()) {
     if (ok) FAIL() << "cases.txt:" << c.line << ": passes now; delete the known-bug note";
     GTEST_SKIP() << "cases.txt:" << c.line << ": " << c.bug << "\n" << got;
   }
   EXPECT_FALSE(signalled) << "killed by a signal: spotkick " << c.args << "\n" << got;
   EXPECT_EQ(status, c.status) << "spotkick " << c.args << "\n" << got;
-  EXPECT_TRUE(fragment_ok) << "stderr lacks \"" << c.fragment << "\": spotkick " << c.args
-                           << "\n" << got;
+  EXPECT_TRUE(fragment_ok) << "stderr lacks \"" << c.fragment << "\": spotkick " << c.args << "\n"
+                           << got;
   EXPECT_TRUE(prefix_ok) << "bad input must be reported as 'spotkick: error: ...'\n" << got;
 }
 

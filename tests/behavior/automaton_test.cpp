@@ -15,8 +15,7 @@ namespace spotkick::behavior {
 namespace {
 
 const std::string kPaper = std::string(SPOTKICK_SOURCE_DIR) + "/assets/behavior/paper.yaml";
-const std::string kExtended =
-    std::string(SPOTKICK_SOURCE_DIR) + "/assets/behavior/extended.yaml";
+const std::string kExtended = std::string(SPOTKICK_SOURCE_DIR) + "/assets/behavior/extended.yaml";
 
 std::vector<int> word(const Automaton& a, const std::vector<std::string>& ids) {
   std::vector<int> w;
@@ -175,9 +174,10 @@ const char* kHead =
 // A table must be able to end: a final state, at least one transition, and a final state
 // reachable from the initial one (each message names the key's line).
 TEST(Automaton, LoaderRejectsTablesThatCannotEnd) {
-  EXPECT_EQ(error_of("states: [{id: a}, {id: b}]\nletters: [{id: x}]\ninitial: a\nfinal: []\n"
-                     "transitions: [[a, x, b]]\n"),
-            "t.yaml:4: key 'final': no final state: an episode could never end in the table's sense");
+  EXPECT_EQ(
+      error_of("states: [{id: a}, {id: b}]\nletters: [{id: x}]\ninitial: a\nfinal: []\n"
+               "transitions: [[a, x, b]]\n"),
+      "t.yaml:4: key 'final': no final state: an episode could never end in the table's sense");
   EXPECT_EQ(error_of(std::string(kHead) + "transitions: []\n"),
             "t.yaml:5: key 'transitions': no transitions: the robot would never leave a");
   // b is final but only reachable from c, which nothing reaches.
@@ -201,11 +201,16 @@ TEST(Automaton, LoaderRejectsNonDeterminismAndUnknownNames) {
   EXPECT_NE(error_of(std::string(kHead) + "transitions: []\nextra: 1\n").find("unknown key"),
             std::string::npos);
   EXPECT_NE(error_of("states: [{id: a}]\nletters: [{id: x}]\ninitial: q\nfinal: [a]\n"
-                     "transitions: []\n").find("unknown state 'q'"), std::string::npos);
+                     "transitions: []\n")
+                .find("unknown state 'q'"),
+            std::string::npos);
   EXPECT_NE(error_of("states: [{id: a}]\nletters: [{id: x}]\ninitial: a\nfinal: [z]\n"
-                     "transitions: []\n").find("unknown state 'z'"), std::string::npos);
+                     "transitions: []\n")
+                .find("unknown state 'z'"),
+            std::string::npos);
   EXPECT_NE(error_of(std::string(kHead) + "transitions:\n  - [a, x]\n")
-                .find("a transition is [state, letter, next state]"), std::string::npos);
+                .find("a transition is [state, letter, next state]"),
+            std::string::npos);
   EXPECT_EQ(error_of(std::string(kHead) + "transitions:\n  - [a, x, q]\n"),
             "t.yaml:6: key 'transitions[0][2]': unknown state 'q'");
 }
@@ -215,9 +220,13 @@ TEST(Automaton, LoaderRejectsDuplicateIds) {
   for (const char* states : {"[{id: a}, {id: a}]", "[{id: a}, {id: b}, {id: b}]"})
     EXPECT_NE(error_of(std::string("states: ") + states +
                        "\nletters: [{id: x}]\ninitial: a\nfinal: []\ntransitions: []\n")
-                  .find("duplicate id"), std::string::npos) << states;
+                  .find("duplicate id"),
+              std::string::npos)
+        << states;
   EXPECT_NE(error_of("states: [{id: a}]\nletters: [{id: x}, {id: x}]\ninitial: a\nfinal: []\n"
-                     "transitions: []\n").find("duplicate id 'x'"), std::string::npos);
+                     "transitions: []\n")
+                .find("duplicate id 'x'"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -117,10 +117,9 @@ void look_at_goal(Bench& s, AdjustDirection& o) {
   s.enter(o, 1.0);
   EXPECT_FALSE(s.belief.target_chosen);
   EXPECT_TRUE(s.belief.collect_posts);
-  const std::pair<const char*, Eigen::Vector2d> looks[] = {
-      {"look_left_post", s.belief.left_post},
-      {"look_right_post", s.belief.right_post},
-      {"look_keeper", s.belief.goal_mid()}};
+  const std::pair<const char*, Eigen::Vector2d> looks[] = {{"look_left_post", s.belief.left_post},
+                                                           {"look_right_post", s.belief.right_post},
+                                                           {"look_keeper", s.belief.goal_mid()}};
   for (int i = 0; i < 3; ++i) {
     const OptionOutput out = s.tick(o, 1.0 + 0.5 * i + 0.25);  // mid-look
     EXPECT_EQ(o.child(), looks[i].first);
@@ -173,9 +172,9 @@ TEST(AdjustFoot, ChoosesTheLeftFootWhenTheBallIsAtYNonNegativeInTheRobotFrame) {
     robot::Foot foot;
   };
   // y = 0 exactly is the left foot; turned 90 degrees, robot-frame y is field -x.
-  for (const Case& c : {Case{0.0, 0.0, robot::Foot::left}, Case{0.0, -0.01, robot::Foot::right},
-                        Case{M_PI / 2, 0.03, robot::Foot::left},
-                        Case{M_PI / 2, -0.03, robot::Foot::right}}) {
+  for (const Case& c :
+       {Case{0.0, 0.0, robot::Foot::left}, Case{0.0, -0.01, robot::Foot::right},
+        Case{M_PI / 2, 0.03, robot::Foot::left}, Case{M_PI / 2, -0.03, robot::Foot::right}}) {
     Bench s;
     s.belief.robot = {2.0, 1.0, c.yaw};
     s.belief.ball =
@@ -202,8 +201,8 @@ TEST(AdjustFoot, CreepsAtEightTenthsSpeedToTheKickPoseAndStopsWithinHalfTheToler
   OptionOutput out = s.tick(o, 0.1);
   ASSERT_EQ(s.belief.foot, robot::Foot::right);
   const robot::Pose2 kp = kick_pose(*s.belief.ball, s.belief.target, robot::Foot::right, s.params);
-  expect_walk(out.motion, walk_command(s.belief.robot, kp, *s.belief.ball, s.belief.target,
-                                       s.params, 0.8));
+  expect_walk(out.motion,
+              walk_command(s.belief.robot, kp, *s.belief.ball, s.belief.target, s.params, 0.8));
   // The foot is chosen once: the ball now left of the robot does not change it.
   s.belief.ball = Eigen::Vector2d(3.6, 0.3);
   s.tick(o, 0.2);
@@ -211,8 +210,8 @@ TEST(AdjustFoot, CreepsAtEightTenthsSpeedToTheKickPoseAndStopsWithinHalfTheToler
   // At the kick pose, or 0.4 of the x tolerance from it: stand. 0.6 of it: walk.
   s.belief.ball = Eigen::Vector2d(3.6, 0.05);
   const robot::Pose2 at = kick_pose(*s.belief.ball, s.belief.target, robot::Foot::right, s.params);
-  for (const auto& [fraction, kind] : {std::pair{0.0, Kind::stand}, std::pair{0.4, Kind::stand},
-                                       std::pair{0.6, Kind::walk}}) {
+  for (const auto& [fraction, kind] :
+       {std::pair{0.0, Kind::stand}, std::pair{0.4, Kind::stand}, std::pair{0.6, Kind::walk}}) {
     s.belief.robot = at.moved(-fraction * s.params.kick_tol_x_m, 0.0, 0.0);
     EXPECT_EQ(s.tick(o, 0.3).motion.kind, kind) << fraction;
   }

@@ -77,7 +77,9 @@ TEST(PenaltyBehavior, TableWithAStateWithoutAnOptionIsRejected) {
     PenaltyBehavior b(a, FieldInfo{});
     FAIL() << "accepted a state without an option";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "t.yaml:1: key 'states[1].id': state 'q9' names no option (options: find_ball, approach_ball, adjust_direction, adjust_foot, shoot, done)");
+    EXPECT_STREQ(e.what(),
+                 "t.yaml:1: key 'states[1].id': state 'q9' names no option (options: find_ball, "
+                 "approach_ball, adjust_direction, adjust_foot, shoot, done)");
   }
 }
 
@@ -90,14 +92,15 @@ TEST(PenaltyBehavior, TableWithALetterTheSymboliserNeverEmitsIsRejected) {
     PenaltyBehavior b(a, FieldInfo{});
     FAIL() << "accepted letter w9";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "t.yaml:4: key 'letters[1].id': letter 'w9' is never emitted (the "
-                           "symboliser emits w1..w7)");
+    EXPECT_STREQ(e.what(),
+                 "t.yaml:4: key 'letters[1].id': letter 'w9' is never emitted (the "
+                 "symboliser emits w1..w7)");
   }
   // Every shipped table passes (they use w1..w7 and name their options).
   for (const char* table : {"paper.yaml", "extended.yaml"})
-    EXPECT_NO_THROW(PenaltyBehavior(Automaton::load(std::string(SPOTKICK_SOURCE_DIR) +
-                                                    "/assets/behavior/" + table),
-                                    FieldInfo{}));
+    EXPECT_NO_THROW(PenaltyBehavior(
+        Automaton::load(std::string(SPOTKICK_SOURCE_DIR) + "/assets/behavior/" + table),
+        FieldInfo{}));
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ TEST(Symbolizer, NearHasHysteresis) {
 TEST(Symbolizer, AlignedNeedsAChosenTargetAndPrefersLettersWithATransition) {
   Fixture f;
   f.b.target = Eigen::Vector2d(4.5, 0.0);
-  f.ball_at(0.3, 0.0);  // straight ahead on the target line
+  f.ball_at(0.3, 0.0);              // straight ahead on the target line
   EXPECT_EQ(f.letter("q2"), "w3");  // target not chosen yet: no w4
   f.b.target_chosen = true;
   EXPECT_EQ(f.letter("q2"), "w4");

@@ -80,7 +80,7 @@ TEST(WorldBelief, AFarBallWhileLookingAwayIsIgnoredButNotWhileLookingAtIt) {
   b.update(in, false);
   EXPECT_EQ(*b.ball, Eigen::Vector2d(2.0, 0.0));
   EXPECT_EQ(b.frames_since_ball, 4);  // ignored, and not counted as lost while looking away
-  see_ball(in, {2.0, 0.4});  // 0.4 m: plausible
+  see_ball(in, {2.0, 0.4});           // 0.4 m: plausible
   b.update(in, false);
   EXPECT_EQ(*b.ball, Eigen::Vector2d(2.0, 0.4));
   EXPECT_EQ(b.frames_since_ball, 0);

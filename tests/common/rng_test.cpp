@@ -75,12 +75,15 @@ TEST(Rng, Mix64MatchesSplitMix64Reference) {
 
 TEST(Rng, ReferenceValues) {
   const std::vector<std::pair<std::uint64_t, std::array<std::uint64_t, 4>>> streams = {
-      {0, {0x1a70a846bd9cc2a9ULL, 0x6a0ef250cd2b9e80ULL, 0x61325a7589c2ff27ULL,
-           0x21ccf8536a2bb70aULL}},
-      {1, {0xc5883e370b0926c3ULL, 0x021b74b80f71f81cULL, 0x268df06749e5c8ceULL,
-           0xe052757d667afef2ULL}},
-      {2026, {0x528c4ea62ee2e3b4ULL, 0xeb3e1e82c6ae1663ULL, 0x00dafde674cb860bULL,
-              0x2cc07366c9a42f81ULL}},
+      {0,
+       {0x1a70a846bd9cc2a9ULL, 0x6a0ef250cd2b9e80ULL, 0x61325a7589c2ff27ULL,
+        0x21ccf8536a2bb70aULL}},
+      {1,
+       {0xc5883e370b0926c3ULL, 0x021b74b80f71f81cULL, 0x268df06749e5c8ceULL,
+        0xe052757d667afef2ULL}},
+      {2026,
+       {0x528c4ea62ee2e3b4ULL, 0xeb3e1e82c6ae1663ULL, 0x00dafde674cb860bULL,
+        0x2cc07366c9a42f81ULL}},
   };
   for (const auto& [seed, want] : streams) {
     Rng rng(seed);
@@ -90,10 +93,10 @@ TEST(Rng, ReferenceValues) {
 }
 
 TEST(Rng, SplitReferenceValues) {
-  const std::vector<std::tuple<std::uint64_t, const char*, std::array<std::uint64_t, 3>>> splits =
-      {{7, "noise", {0x498961ef961b0e93ULL, 0x15890973aac03856ULL, 0xb000cebe2ab7a448ULL}},
-       {7, "keeper", {0xf1184eaf87b90547ULL, 0x9feecd1b2152f885ULL, 0xb2e5206478befbb1ULL}},
-       {2026, "gait_slip", {0xcbedb6b63a7069edULL, 0x7f16eafb9c045f00ULL, 0x7ea98dba9cc2d42eULL}}};
+  const std::vector<std::tuple<std::uint64_t, const char*, std::array<std::uint64_t, 3>>> splits = {
+      {7, "noise", {0x498961ef961b0e93ULL, 0x15890973aac03856ULL, 0xb000cebe2ab7a448ULL}},
+      {7, "keeper", {0xf1184eaf87b90547ULL, 0x9feecd1b2152f885ULL, 0xb2e5206478befbb1ULL}},
+      {2026, "gait_slip", {0xcbedb6b63a7069edULL, 0x7f16eafb9c045f00ULL, 0x7ea98dba9cc2d42eULL}}};
   for (const auto& [seed, purpose, want] : splits) {
     Rng rng = Rng::split(seed, purpose);
     for (size_t i = 0; i < want.size(); ++i)

@@ -41,7 +41,8 @@ TEST(Sha256, FilesAndFoldersAgreeWithSha256sum) {
   std::ofstream(dir + "/big.yaml", std::ios::binary) << std::string(200000, 'x') << '\0' << "tail";
   EXPECT_EQ(sha256_file(dir + "/big.yaml"), sha256sum("sha256sum '" + dir + "/big.yaml'"));
   const std::string folder = sha256_folder(dir, ".yaml");
-  EXPECT_EQ(folder, sha256sum("cd '" + dir + "' && ls *.yaml | LC_ALL=C sort | xargs sha256sum | sha256sum"));
+  EXPECT_EQ(folder, sha256sum("cd '" + dir +
+                              "' && ls *.yaml | LC_ALL=C sort | xargs sha256sum | sha256sum"));
   // An edit, a rename and a new file each change the folder's digest; a .txt file does not.
   std::ofstream(dir + "/notes.txt") << "edited\n";
   EXPECT_EQ(sha256_folder(dir, ".yaml"), folder);

@@ -60,9 +60,12 @@ TEST(YamlReader, WrongTypeRangeAndNonFiniteAreErrors) {
   // strtod's own spellings of NaN and infinity parse as numbers: still refused.
   YamlDocument words = YamlDocument::parse("n: nan\ni: inf\nj: -Infinity\n", "w.yaml");
   YamlMap w = words.root_map();
-  EXPECT_EQ(error_of([&] { w.get_double("n", 0); }), "w.yaml:1: key 'n': number out of range: 'nan'");
-  EXPECT_EQ(error_of([&] { w.get_double("i", 0); }), "w.yaml:2: key 'i': number out of range: 'inf'");
-  EXPECT_EQ(error_of([&] { w.get_double("j", 0); }), "w.yaml:3: key 'j': number out of range: '-Infinity'");
+  EXPECT_EQ(error_of([&] { w.get_double("n", 0); }),
+            "w.yaml:1: key 'n': number out of range: 'nan'");
+  EXPECT_EQ(error_of([&] { w.get_double("i", 0); }),
+            "w.yaml:2: key 'i': number out of range: 'inf'");
+  EXPECT_EQ(error_of([&] { w.get_double("j", 0); }),
+            "w.yaml:3: key 'j': number out of range: '-Infinity'");
 }
 
 TEST(YamlReader, MissingFileEmptyFileAndDirectoryAreErrors) {
@@ -80,12 +83,14 @@ TEST(YamlReader, DevicesFifosHugeFilesAndSecondDocumentsAreErrors) {
   const std::string fifo = ::testing::TempDir() + "/yaml_fifo_" + std::to_string(::getpid());
   ::unlink(fifo.c_str());
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_EQ(error_of([&] { YamlDocument::load(fifo); }), fifo + ": not a regular file (a device, FIFO or socket)");
+  EXPECT_EQ(error_of([&] { YamlDocument::load(fifo); }),
+            fifo + ": not a regular file (a device, FIFO or socket)");
   ::unlink(fifo.c_str());
   const std::string big = ::testing::TempDir() + "/yaml_big.yaml";
   std::ofstream(big) << "a: 1\n" << std::string(kMaxConfigBytes, '#');
   EXPECT_EQ(error_of([&] { YamlDocument::load(big); }),
-            big + ": " + std::to_string(kMaxConfigBytes + 5) + " bytes: larger than the 8 MiB an input file may be");
+            big + ": " + std::to_string(kMaxConfigBytes + 5) +
+                " bytes: larger than the 8 MiB an input file may be");
   std::ofstream(big) << "a: 1\n" << std::string(1000, '#');  // small again: accepted
   EXPECT_EQ(error_of([&] { YamlDocument::load(big).root_map(); }), "");
   EXPECT_EQ(error_of([] { YamlDocument::parse("a: 1\n---\nb: 2\n", "two.yaml"); }),

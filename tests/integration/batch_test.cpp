@@ -83,16 +83,17 @@ TEST(Batch, ResumesAfterSigkillWithEveryEpisodeExactlyOnce) {
                   .c_str());
   const size_t before = canonical({dir + "/episodes.jsonl"}).size();
   EXPECT_LT(before, 6u);
-  const CliResult r = run_cli("batch " + kScenario + " --episodes 6 --jobs 2 --seed 9 --out " + dir);
+  const CliResult r =
+      run_cli("batch " + kScenario + " --episodes 6 --jobs 2 --seed 9 --out " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("skipped " + std::to_string(before)), std::string::npos) << r.err;
   const auto rows = canonical({dir + "/episodes.jsonl"});
   ASSERT_EQ(rows.size(), 6u);
-  for (long long i = 0; i < 6; ++i)
-    EXPECT_EQ(nlohmann::json::parse(rows[i])["index"], i);
+  for (long long i = 0; i < 6; ++i) EXPECT_EQ(nlohmann::json::parse(rows[i])["index"], i);
   // The same episodes as an uninterrupted run.
   const std::string clean = fresh_dir("clean");
-  ASSERT_EQ(run_cli("batch " + kScenario + " --episodes 6 --jobs 2 --seed 9 --out " + clean).status, 0);
+  ASSERT_EQ(run_cli("batch " + kScenario + " --episodes 6 --jobs 2 --seed 9 --out " + clean).status,
+            0);
   EXPECT_EQ(rows, canonical({clean + "/episodes.jsonl"}));
   struct stat st {};
   EXPECT_EQ(::stat((clean + "/shotmap.png").c_str(), &st), 0);

@@ -11,7 +11,7 @@
 namespace spotkick::testing {
 
 struct CliResult {
-  int status = -1;       ///< exit status, or -1 when killed by a signal
+  int status = -1;  ///< exit status, or -1 when killed by a signal
   bool signalled = false;
   std::string out, err;
 };
@@ -28,8 +28,8 @@ inline CliResult run_cli_env(const std::string& env, const std::string& args) {
   static int counter = 0;
   const std::string base = ::testing::TempDir() + "/spotkick_cli_" + std::to_string(::getpid()) +
                            "_" + std::to_string(counter++);
-  const std::string cmd = env + " " + std::string(SPOTKICK_BIN) + " " + args + " >" + base + ".out 2>" +
-                          base + ".err";
+  const std::string cmd =
+      env + " " + std::string(SPOTKICK_BIN) + " " + args + " >" + base + ".out 2>" + base + ".err";
   const int raw = std::system(cmd.c_str());
   CliResult r;
   if (WIFEXITED(raw)) r.status = WEXITSTATUS(raw);

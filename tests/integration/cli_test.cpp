@@ -1,4 +1,5 @@
-// The CLI contract (README, The command line): render's ground truth, fsm, and bad input -> status 2.
+// The CLI contract (README, The command line): render's ground truth, fsm, and bad input ->
+// status 2.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -21,8 +22,8 @@ std::string temp_file(const std::string& name, const std::string& text) {
 
 TEST(CliRender, BallCentroidIsWithin2PxOfItsProjectionThroughTheReportedCamera) {
   const std::string png = ::testing::TempDir() + "/render_" + std::to_string(::getpid()) + ".png";
-  const CliResult r = run_cli("render " + asset("scenarios/default.yaml") + " --seed 3 --out " +
-                              png + " --json");
+  const CliResult r =
+      run_cli("render " + asset("scenarios/default.yaml") + " --seed 3 --out " + png + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   const auto& cam = j["camera"];
@@ -50,8 +51,8 @@ TEST(CliRender, BallCentroidIsWithin2PxOfItsProjectionThroughTheReportedCamera) 
       }
     }
   ASSERT_GT(n, 50);
-  EXPECT_LT(std::hypot(sx / n - u, sy / n - v), 2.0) << "centroid " << sx / n << "," << sy / n
-                                                     << " projection " << u << "," << v;
+  EXPECT_LT(std::hypot(sx / n - u, sy / n - v), 2.0)
+      << "centroid " << sx / n << "," << sy / n << " projection " << u << "," << v;
   EXPECT_DOUBLE_EQ(j["goal"]["left_post"][1].get<double>(), 1.35);
   EXPECT_DOUBLE_EQ(j["ball"]["radius"].get<double>(), 0.07);
 }
@@ -64,10 +65,10 @@ TEST(CliFsm, RunsThePapersSentenceAndChecksTables) {
   EXPECT_EQ(j["path"], nlohmann::json({"q0", "q1", "q2", "q3", "q4", "q5"}));
   EXPECT_EQ(j["final"], true);
   EXPECT_EQ(run_cli("fsm check " + asset("behavior/paper.yaml")).status, 0);
-  const std::string bad = temp_file(
-      "nondet.yaml",
-      "states: [{id: a}]\nletters: [{id: x}]\ninitial: a\nfinal: [a]\n"
-      "transitions:\n  - [a, x, a]\n  - [a, x, a]\n");
+  const std::string bad =
+      temp_file("nondet.yaml",
+                "states: [{id: a}]\nletters: [{id: x}]\ninitial: a\nfinal: [a]\n"
+                "transitions:\n  - [a, x, a]\n  - [a, x, a]\n");
   const CliResult b = run_cli("fsm check " + bad);
   EXPECT_EQ(b.status, 2);
   EXPECT_NE(b.err.find(bad + ":7"), std::string::npos) << b.err;
@@ -91,7 +92,8 @@ TEST(CliBadInput, YamlSyntaxErrorIsStatus2NamingFileAndLine) {
 }
 
 TEST(CliBadInput, UnknownKeyIsStatus2NamingFileLineAndKey) {
-  const std::string path = temp_file("unknown.yaml", "name: x\nball:\n  radius_m: 0.07\n  colour: red\n");
+  const std::string path =
+      temp_file("unknown.yaml", "name: x\nball:\n  radius_m: 0.07\n  colour: red\n");
   const CliResult r = run_cli("run " + path + " --json");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find(path + ":4: key 'ball.colour': unknown key"), std::string::npos) << r.err;

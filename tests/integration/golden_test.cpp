@@ -24,9 +24,11 @@ namespace {
 // rounds differently from gcc's), so each compiler has its value; within one build the
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
-const char* kGolden = "b3b7d0e9f42246eaf1ce9bf109e5f52c79a903c271364c93998b9d6f6ca45a9f";  // clang 14, asan preset
+const char* kGolden =
+    "b3b7d0e9f42246eaf1ce9bf109e5f52c79a903c271364c93998b9d6f6ca45a9f";  // clang 14, asan preset
 #else
-const char* kGolden = "b6b578373195a22b2f4cc4c9b58182d9bcf84b2de06502ce269d958e524b3570";  // gcc 12, release
+const char* kGolden =
+    "b6b578373195a22b2f4cc4c9b58182d9bcf84b2de06502ce269d958e524b3570";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {
@@ -37,10 +39,12 @@ std::string dir_for(const std::string& name) {
 
 // Two oracle scenarios with scripted keepers; their text is part of the golden value.
 std::vector<std::string> write_scenarios(const std::string& d) {
-  std::ofstream(d + "/golden_sway.yaml") << "name: golden_sway\nperception: {source: oracle, oracle_noise_rel: 0.05}\n"
-                                            "keeper: {script: sway}\n";
-  std::ofstream(d + "/golden_dive.yaml") << "name: golden_dive\nperception: {source: oracle, oracle_miss_rate: 0.2}\n"
-                                            "keeper: {script: dive}\n";
+  std::ofstream(d + "/golden_sway.yaml")
+      << "name: golden_sway\nperception: {source: oracle, oracle_noise_rel: 0.05}\n"
+         "keeper: {script: sway}\n";
+  std::ofstream(d + "/golden_dive.yaml")
+      << "name: golden_dive\nperception: {source: oracle, oracle_miss_rate: 0.2}\n"
+         "keeper: {script: dive}\n";
   return {d + "/golden_sway.yaml", d + "/golden_dive.yaml"};
 }
 
@@ -87,7 +91,8 @@ TEST(Golden, AnEpisodeThroughTheLibraryEqualsTheCliByteForByte) {
       while (!ep.done()) ep.step();
       const CliResult cli = run_cli("run " + file + " --seed " + std::to_string(seed) + " --json");
       ASSERT_EQ(cli.status, 0) << cli.err;
-      EXPECT_EQ(sim::result_to_json(ep.result()).dump() + "\n", cli.out) << file << " seed " << seed;
+      EXPECT_EQ(sim::result_to_json(ep.result()).dump() + "\n", cli.out)
+          << file << " seed " << seed;
     }
   }
 }

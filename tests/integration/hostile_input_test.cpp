@@ -11,7 +11,8 @@ namespace spotkick::testing {
 namespace {
 
 std::string quick_scenario() {
-  const std::string path = ::testing::TempDir() + "/hostile_" + std::to_string(::getpid()) + ".yaml";
+  const std::string path =
+      ::testing::TempDir() + "/hostile_" + std::to_string(::getpid()) + ".yaml";
   std::ofstream(path) << "name: hostile\nperception: {source: oracle}\nkeeper: {script: none}\n";
   return path;
 }
@@ -48,10 +49,11 @@ TEST(HostileShards, EnvironmentAndFlagsAreValidated) {
                  "SLURM_ARRAY_TASK_ID='x': expected a whole number");
   expect_refused(run_cli_env("SLURM_ARRAY_TASK_ID=1", b), "without SLURM_ARRAY_TASK_COUNT");
   // --array=1-10: ids 1..10 are shards 0..9; id 0 is no task of it.
-  expect_refused(run_cli_env("SLURM_ARRAY_TASK_ID=0 SLURM_ARRAY_TASK_COUNT=10 SLURM_ARRAY_TASK_MIN=1", b),
-                 "is not one of the 10 tasks");
-  const CliResult last = run_cli_env(
-      "SLURM_ARRAY_TASK_ID=10 SLURM_ARRAY_TASK_COUNT=10 SLURM_ARRAY_TASK_MIN=1", b);
+  expect_refused(
+      run_cli_env("SLURM_ARRAY_TASK_ID=0 SLURM_ARRAY_TASK_COUNT=10 SLURM_ARRAY_TASK_MIN=1", b),
+      "is not one of the 10 tasks");
+  const CliResult last =
+      run_cli_env("SLURM_ARRAY_TASK_ID=10 SLURM_ARRAY_TASK_COUNT=10 SLURM_ARRAY_TASK_MIN=1", b);
   EXPECT_EQ(last.status, 0) << last.err;
   EXPECT_NE(last.err.find("(shard 9/10)"), std::string::npos) << last.err;
 }
@@ -63,11 +65,13 @@ TEST(HostileWorkers, AWorkerWithoutAContextIsNamedAndTheSummaryStillWritten) {
   const CliResult one = run_cli_env("SPOTKICK_FAULT_EGL_WORKER=1",
                                     "batch " + s + " --episodes 2 --jobs 2 --out " + a);
   EXPECT_EQ(one.status, 0) << one.err;
-  EXPECT_NE(one.err.find("batch: worker 1 could not create its EGL context"), std::string::npos) << one.err;
+  EXPECT_NE(one.err.find("batch: worker 1 could not create its EGL context"), std::string::npos)
+      << one.err;
   EXPECT_NE(slurp(a + "/summary.json").find("\"episodes\": 2"), std::string::npos);
   // The only worker cannot render: exit 2 naming it, and a summary of what ran (nothing).
   const std::string b = out_dir("worker_b");
-  expect_refused(run_cli_env("SPOTKICK_FAULT_EGL_WORKER=0", "batch " + s + " --episodes 2 --jobs 1 --out " + b),
+  expect_refused(run_cli_env("SPOTKICK_FAULT_EGL_WORKER=0",
+                             "batch " + s + " --episodes 2 --jobs 1 --out " + b),
                  "worker 0 could not create its EGL context");
   EXPECT_FALSE(slurp(b + "/summary.json").empty());
   // Rerun without the fault: it finishes.
@@ -85,10 +89,12 @@ TEST(HostileAssets, DefaultsResolveFromAnyDirectoryAndABadOverrideIsNamed) {
 TEST(NewUser, HelpShowsEveryDefaultAndRecordNamesWhatItWrites) {
   const CliResult batch = run_cli("batch --help");
   EXPECT_EQ(batch.status, 0);
-  for (const char* d : {"--episodes INT=100", "--jobs INT=1", "--seed TEXT=1", "--out TEXT=results", "--behavior"})
+  for (const char* d :
+       {"--episodes INT=100", "--jobs INT=1", "--seed TEXT=1", "--out TEXT=results", "--behavior"})
     EXPECT_NE(batch.out.find(d), std::string::npos) << d << "\n" << batch.out;
   const CliResult run = run_cli("run --help");
-  for (const char* d : {"camera.mp4", "overview.mp4", "trace.jsonl", "camera_kick.png", "overview_kick.png"})
+  for (const char* d :
+       {"camera.mp4", "overview.mp4", "trace.jsonl", "camera_kick.png", "overview_kick.png"})
     EXPECT_NE(run.out.find(d), std::string::npos) << d;
 }
 
@@ -108,10 +114,12 @@ TEST(HostileStats, AbsentScenariosAreNotCheckedAndShownOnce) {
   const std::string d = out_dir("absent");
   ASSERT_EQ(run_cli("batch " + quick_scenario() + " --episodes 1 --out " + d).status, 0);
   const std::string expect = d + "/expect.yaml";
-  std::ofstream(expect) << "scenarios:\n  hostile: {goal_rate: {min: 0.1}}\n  elsewhere: {goal_rate: {min: 0.9}}\n";
+  std::ofstream(expect)
+      << "scenarios:\n  hostile: {goal_rate: {min: 0.1}}\n  elsewhere: {goal_rate: {min: 0.9}}\n";
   const CliResult r = run_cli("stats " + d + "/episodes.jsonl --expect " + expect);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("not checked (no episodes in these results): elsewhere"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not checked (no episodes in these results): elsewhere"), std::string::npos)
+      << r.err;
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ std::string fresh_dir(const std::string& name) {
 // Oracle percepts and no keeper: a few hundred ms per episode, no rendering.
 std::string write_scenario(const std::string& dir, const std::string& extra = "") {
   const std::string path = dir + "/quick.yaml";
-  std::ofstream(path) << "name: quick\nperception: {source: oracle}\nkeeper: {script: none}\n" << extra;
+  std::ofstream(path) << "name: quick\nperception: {source: oracle}\nkeeper: {script: none}\n"
+                      << extra;
   return path;
 }
 
@@ -109,8 +110,10 @@ TEST(Provenance, ResumeAfterEditingTheScenarioIsRefused) {
 TEST(Provenance, StatsRefusesToMergeExperimentsUnlessAllowed) {
   const std::string d = fresh_dir("merge");
   const std::string s = write_scenario(d);
-  ASSERT_EQ(run_cli("batch " + s + " --episodes 2 --seed 1 --shard 0/2 --out " + d + "/a").status, 0);
-  ASSERT_EQ(run_cli("batch " + s + " --episodes 2 --seed 2 --shard 1/2 --out " + d + "/b").status, 0);
+  ASSERT_EQ(run_cli("batch " + s + " --episodes 2 --seed 1 --shard 0/2 --out " + d + "/a").status,
+            0);
+  ASSERT_EQ(run_cli("batch " + s + " --episodes 2 --seed 2 --shard 1/2 --out " + d + "/b").status,
+            0);
   const std::string files = d + "/a/episodes.jsonl " + d + "/b/episodes.jsonl";
   const CliResult r = run_cli("stats " + files);
   EXPECT_EQ(r.status, 2);
@@ -129,7 +132,8 @@ TEST(InputErrors, ATableStateWithoutAnOptionFailsBeforeTheFirstEpisode) {
   const std::string s = write_scenario(d, "behavior: q9.yaml\n");
   const CliResult r = run_cli("batch " + s + " --episodes 2 --out " + d + "/out");
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("q9.yaml:9: key 'states[5].id': state 'q9' names no option"), std::string::npos)
+  EXPECT_NE(r.err.find("q9.yaml:9: key 'states[5].id': state 'q9' names no option"),
+            std::string::npos)
       << r.err;
   EXPECT_TRUE(lines_of(d + "/out/episodes.jsonl").empty());
   EXPECT_EQ(run_cli("run " + s).status, 2);
@@ -146,7 +150,9 @@ TEST(InputErrors, AColourFileWithoutAClassThePerceptsNeedIsRefused) {
   std::ofstream(path) << "name: c\ncolors: no_keeper.yaml\nkeeper: {script: static}\n";
   const CliResult r = run_cli("batch " + path + " --episodes 1 --out " + d + "/out");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("no_keeper.yaml:8: key 'classes': no class named 'keeper'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no_keeper.yaml:8: key 'classes': no class named 'keeper'"),
+            std::string::npos)
+      << r.err;
   // Without a keeper the class is not needed.
   std::ofstream(path) << "name: c\ncolors: no_keeper.yaml\nkeeper: {script: none}\n";
   EXPECT_EQ(run_cli("render " + path).status, 0);
@@ -170,9 +176,11 @@ TEST(InputErrors, ErrorEpisodesRunAgainOnResume) {
 
 TEST(InputErrors, AHugeEpisodeCountIsRefusedAtOnce) {
   const std::string d = fresh_dir("huge");
-  const CliResult r = run_cli("batch " + write_scenario(d) + " --episodes 99999999999 --out " + d + "/out");
+  const CliResult r =
+      run_cli("batch " + write_scenario(d) + " --episodes 99999999999 --out " + d + "/out");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--episodes 99999999999: at most 100000000 per scenario"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--episodes 99999999999: at most 100000000 per scenario"), std::string::npos)
+      << r.err;
 }
 
 TEST(InputErrors, OutputParentsAreCreatedAndABlockedPathIsNamed) {
@@ -183,7 +191,8 @@ TEST(InputErrors, OutputParentsAreCreatedAndABlockedPathIsNamed) {
   std::ofstream(d + "/file") << "x";
   const CliResult r = run_cli("batch " + s + " --episodes 1 --out " + d + "/file/sub");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("/file/sub: cannot create the output directory: Not a directory"), std::string::npos)
+  EXPECT_NE(r.err.find("/file/sub: cannot create the output directory: Not a directory"),
+            std::string::npos)
       << r.err;
 }
 

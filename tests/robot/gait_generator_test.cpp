@@ -83,9 +83,12 @@ TEST(GaitGenerator, WalkFilesDescribeThePlayersGait) {
   p.accel_mps2 = 1e6;
   p.slip_sigma = 0.0;
   p.slip_yaw_sigma_rad = 0.0;
-  const struct { const char* name; WalkRequest v; } cases[] = {
-      {"walk_forward", {p.max_vx_mps, 0, 0}}, {"walk_backward", {p.min_vx_mps, 0, 0}},
-      {"side_left", {0, p.max_vy_mps, 0}},    {"side_right", {0, -p.max_vy_mps, 0}},
+  const struct {
+    const char* name;
+    WalkRequest v;
+  } cases[] = {
+      {"walk_forward", {p.max_vx_mps, 0, 0}},   {"walk_backward", {p.min_vx_mps, 0, 0}},
+      {"side_left", {0, p.max_vy_mps, 0}},      {"side_right", {0, -p.max_vy_mps, 0}},
       {"turn_left", {0, 0, p.max_omega_radps}}, {"turn_right", {0, 0, -p.max_omega_radps}}};
   for (const auto& c : cases) {
     const Motion& mo = lib.get(c.name);
@@ -98,8 +101,8 @@ TEST(GaitGenerator, WalkFilesDescribeThePlayersGait) {
     for (int i = 0; i < 3000; ++i) {
       g.step(0.002, walk, HeadRequest{});
       if (i < 1000 || !g.stepping() || g.step_phase() >= 1.0) continue;  // steady steps only
-      const double t = (g.swing_foot() == Foot::left ? 0.0 : p.step_period_s) +
-                       g.step_phase() * p.step_period_s;
+      const double t =
+          (g.swing_foot() == Foot::left ? 0.0 : p.step_period_s) + g.step_phase() * p.step_period_s;
       JointAngles q = g.joint_angles();
       mo.sample(t, 1.0, q);
       for (int j : mo.joints) worst = std::max(worst, std::abs(q[j] - g.joint_angles()[j]));

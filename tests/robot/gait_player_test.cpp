@@ -155,10 +155,11 @@ TEST(GaitPlayer, SlipScalesEachStepAsDocumented) {
       const double odo = std::hypot(g.odometry().x - odo0.x, g.odometry().y - odo0.y);
       const double real = std::hypot(g.pose().x - pose0.x, g.pose().y - pose0.y);
       if (odo > 0.01) scale.push_back(real / odo);
-      const double yaw_slip = std::remainder(g.pose().yaw - pose0.yaw, 2 * M_PI) -
-                              (g.odometry().yaw - odo0.yaw);
+      const double yaw_slip =
+          std::remainder(g.pose().yaw - pose0.yaw, 2 * M_PI) - (g.odometry().yaw - odo0.yaw);
       if (effort > 0.5)
-        yaw_z.push_back(yaw_slip / (effort * p.slip_yaw_sigma_rad * samples * dt / p.step_period_s));
+        yaw_z.push_back(yaw_slip /
+                        (effort * p.slip_yaw_sigma_rad * samples * dt / p.step_period_s));
       pose0 = g.pose();
       odo0 = g.odometry();
     }
@@ -279,7 +280,8 @@ Playback play_out(GaitPlayer& g, const Motion& mo, double stretch) {
     if (!playing()) break;
     JointAngles q = g.joint_angles();
     mo.sample(p.seconds, stretch, q);
-    for (int j : mo.joints) p.worst_rad = std::max(p.worst_rad, std::abs(q[j] - g.joint_angles()[j]));
+    for (int j : mo.joints)
+      p.worst_rad = std::max(p.worst_rad, std::abs(q[j] - g.joint_angles()[j]));
   }
   return p;
 }

@@ -22,8 +22,8 @@ TEST(KickMotion, StartsAndEndsStandingAndSwingsFarForward) {
     const LegGeometry g = LegGeometry::from_model(m, f == Foot::left ? 'l' : 'r');
     const KickMotion k = KickMotion::make(m, g, f, 0.23, 1.0);
     const KickShape shape;
-    EXPECT_NEAR(k.duration(),
-                shape.wind_up_s + shape.swing_s + shape.follow_s + shape.return_s, 1e-9);
+    EXPECT_NEAR(k.duration(), shape.wind_up_s + shape.swing_s + shape.follow_s + shape.return_s,
+                1e-9);
     const Eigen::Vector3d stand(g.hip_in_root.x(), g.hip_in_root.y(), -(0.23 - 0.035));
     EXPECT_LT((ankle_at(m, k, f, 0.0) - stand).norm(), 1e-9);
     EXPECT_LT((ankle_at(m, k, f, k.duration()) - stand).norm(), 1e-9);

@@ -24,9 +24,9 @@ TEST(ForwardKinematics, StraightLegPutsTheSoleAtTheSumOfTheLinkLengths) {
 TEST(ForwardKinematics, KneeAndHeadRotationsMatchHandComputedPoses) {
   const RobotModel m = RobotModel::load(kKicker);
   JointAngles q(m.joints().size(), 0.0);
-  q[m.joint_index("r_knee")] = M_PI / 2;      // shin swings back to horizontal
-  q[m.joint_index("head_tilt")] = M_PI / 2;   // look straight down
-  q[m.joint_index("head_pan")] = M_PI / 2;    // after panning to the left
+  q[m.joint_index("r_knee")] = M_PI / 2;     // shin swings back to horizontal
+  q[m.joint_index("head_tilt")] = M_PI / 2;  // look straight down
+  q[m.joint_index("head_pan")] = M_PI / 2;   // after panning to the left
   const auto poses = forward_kinematics(m, q, Eigen::Isometry3d::Identity());
   // Knee at (0, -0.045, -0.12); R_y(90deg) * (0, 0, -0.12) = (-0.12, 0, 0).
   const Eigen::Vector3d ankle = poses[m.link_index("r_foot")].translation();

@@ -28,8 +28,8 @@ std::string read(const std::string& path) {
 
 // A scratch copy of assets/motions that a test may break.
 std::string copy_of_motions(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("motions_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("motions_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const auto& e : fs::directory_iterator(kMotions))

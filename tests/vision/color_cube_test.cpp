@@ -19,7 +19,8 @@ TEST(ColorCube, AgreesWithTheTableOnEveryColourAndOnImages) {
   long mismatches = 0;
   for (int r = 0; r < 256; ++r)
     for (int g = 0; g < 256; ++g)
-      for (int b = 0; b < 256; ++b) mismatches += cube.classify(r, g, b) != classify_brute_force(spec, r, g, b);
+      for (int b = 0; b < 256; ++b)
+        mismatches += cube.classify(r, g, b) != classify_brute_force(spec, r, g, b);
   EXPECT_EQ(mismatches, 0);
   std::mt19937 rng(5);
   cv::Mat rgb(97, 131, CV_8UC3), a, b;
@@ -40,15 +41,16 @@ TEST(ColorCube, FastSeedFillEqualsTheExactPath) {
   const ColorCube cube(table);
   std::mt19937 rng(11);
   // A few colours near the class boxes' edges, painted as random rectangles.
-  const cv::Vec3b colours[] = {{250, 115, 13}, {200, 90, 10}, {120, 40, 30}, {240, 215, 25},
-                               {12, 50, 230},  {5, 128, 15}, {4, 60, 9},    {242, 242, 242},
+  const cv::Vec3b colours[] = {{250, 115, 13},  {200, 90, 10},   {120, 40, 30}, {240, 215, 25},
+                               {12, 50, 230},   {5, 128, 15},    {4, 60, 9},    {242, 242, 242},
                                {150, 150, 150}, {140, 153, 166}, {0, 0, 0}};
   for (int trial = 0; trial < 30; ++trial) {
     cv::Mat rgb(90 + trial, 120 + 3 * trial, CV_8UC3, cv::Scalar::all(0));
     for (int k = 0; k < 60; ++k) {
       const cv::Vec3b c = colours[rng() % 11];
       const cv::Point p(rng() % rgb.cols, rng() % rgb.rows);
-      cv::rectangle(rgb, p, p + cv::Point(rng() % 25, rng() % 15), cv::Scalar(c[0], c[1], c[2]), -1);
+      cv::rectangle(rgb, p, p + cv::Point(rng() % 25, rng() % 15), cv::Scalar(c[0], c[1], c[2]),
+                    -1);
     }
     cv::Mat noise(rgb.size(), CV_8UC3);
     cv::randu(noise, cv::Scalar::all(0), cv::Scalar::all(trial % 3 == 0 ? 3 : 1));

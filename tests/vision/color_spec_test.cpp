@@ -148,9 +148,11 @@ TEST(ColorSpec, WrongKindAndMissingKeysAreRejected) {
 }
 
 TEST(ColorSpec, LambdaTableMustAscend) {
-  EXPECT_HAS(error_of(edited("[80, 0.45]", "[30, 0.45]")),
-             "colors.yaml:2: key 'lambda_table[2]': lambda table not ascending: 30 pixels after 40");
-  EXPECT_HAS(error_of(edited("[80, 0.45]", "[80, 1.5]")), "key 'lambda_table[2]': lambda outside [0, 1]: 80 pixels, lambda 1.5");
+  EXPECT_HAS(
+      error_of(edited("[80, 0.45]", "[30, 0.45]")),
+      "colors.yaml:2: key 'lambda_table[2]': lambda table not ascending: 30 pixels after 40");
+  EXPECT_HAS(error_of(edited("[80, 0.45]", "[80, 1.5]")),
+             "key 'lambda_table[2]': lambda outside [0, 1]: 80 pixels, lambda 1.5");
   EXPECT_HAS(error_of(edited("[80, 0.45]", "[80]")), "expected a list of 2 numbers");
   EXPECT_HAS(error_of(edited(kTable, "lambda_table: []\n")), "at least one row");
 }
@@ -176,9 +178,10 @@ TEST(ColorSpec, MissingFileNamesThePath) {
 
 TEST(LambdaThreshold, EveryRowMidpointsAndBothEnds) {
   const ColorSpec spec = parse_color_spec(good_file(), "colors.yaml");
-  const double rows[][2] = {{20, 0.15},  {40, 0.25},   {80, 0.45},   {160, 0.5},  {320, 0.5},
-                            {640, 0.45}, {1280, 0.4},  {2560, 0.4},  {5120, 0.35}, {10240, 0.3}};
-  for (const auto& row : rows) EXPECT_DOUBLE_EQ(lambda_threshold(spec.lambda_table, row[0]), row[1]);
+  const double rows[][2] = {{20, 0.15},  {40, 0.25},  {80, 0.45},  {160, 0.5},   {320, 0.5},
+                            {640, 0.45}, {1280, 0.4}, {2560, 0.4}, {5120, 0.35}, {10240, 0.3}};
+  for (const auto& row : rows)
+    EXPECT_DOUBLE_EQ(lambda_threshold(spec.lambda_table, row[0]), row[1]);
   for (int k = 0; k + 1 < 10; ++k) {
     const double mid_n = 0.5 * (rows[k][0] + rows[k + 1][0]);
     EXPECT_NEAR(lambda_threshold(spec.lambda_table, mid_n), 0.5 * (rows[k][1] + rows[k + 1][1]),

@@ -116,8 +116,8 @@ TEST(ColorTable, AgreesWithBruteForceOnRandomSpecsAndImages) {
 cv::Vec3b lit(const double albedo[3], double ambient, double diffuse, double f, double spot) {
   cv::Vec3b p;
   for (int k = 0; k < 3; ++k)
-    p[k] = static_cast<uchar>(std::floor(
-        255 * std::clamp(albedo[k] * (ambient + diffuse * f) * spot, 0.0, 1.0) + 0.5));
+    p[k] = static_cast<uchar>(
+        std::floor(255 * std::clamp(albedo[k] * (ambient + diffuse * f) * spot, 0.0, 1.0) + 0.5));
   return p;
 }
 

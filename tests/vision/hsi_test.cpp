@@ -42,8 +42,10 @@ void expect_matches_reference(int r, int g, int b) {
   const Hsi8 q = quantize_hsi(r, g, b);
   const Expected e = reference(r, g, b);
   ASSERT_EQ(q.i, e.i) << r << "," << g << "," << b;
-  if (e.s_tie) ASSERT_TRUE(q.s == e.s || q.s == e.s - 1) << r << "," << g << "," << b;
-  else ASSERT_EQ(q.s, e.s) << r << "," << g << "," << b;
+  if (e.s_tie)
+    ASSERT_TRUE(q.s == e.s || q.s == e.s - 1) << r << "," << g << "," << b;
+  else
+    ASSERT_EQ(q.s, e.s) << r << "," << g << "," << b;
   if (e.h_tie) {  // on a bin edge: either neighbouring bin
     ASSERT_TRUE(q.h == e.h || q.h == ((e.h + 255) % 256) || q.h == ((e.h + 1) % 256))
         << r << "," << g << "," << b;
@@ -63,9 +65,11 @@ TEST(QuantizeHsi, BlackWhiteAndGreysHaveNoHueNorSaturation) {
 
 TEST(QuantizeHsi, PrimariesAndSecondariesSitAtSixthsOfATurn) {
   // Hue = k/6 turn: 256 k / 6 = 0, 42.67, 85.33, 128, 170.67, 213.33 -> floor.
-  struct Case { int r, g, b, h, i; };
-  const Case cases[] = {{255, 0, 0, 0, 85},    {255, 255, 0, 42, 170}, {0, 255, 0, 85, 85},
-                        {0, 255, 255, 128, 170}, {0, 0, 255, 170, 85},  {255, 0, 255, 213, 170}};
+  struct Case {
+    int r, g, b, h, i;
+  };
+  const Case cases[] = {{255, 0, 0, 0, 85},      {255, 255, 0, 42, 170}, {0, 255, 0, 85, 85},
+                        {0, 255, 255, 128, 170}, {0, 0, 255, 170, 85},   {255, 0, 255, 213, 170}};
   for (const Case& c : cases) {
     const Hsi8 q = quantize_hsi(c.r, c.g, c.b);
     EXPECT_EQ(q.h, c.h) << c.r << "," << c.g << "," << c.b;

@@ -18,11 +18,17 @@
 namespace spotkick::vision {
 namespace {
 
-const Eigen::Vector3d kField(0.02, 0.50, 0.06), kBall(1.0, 0.45, 0.05),
-    kGoal(0.95, 0.85, 0.10), kKeeper(0.05, 0.20, 0.90), kSky(0.55, 0.60, 0.65);
+const Eigen::Vector3d kField(0.02, 0.50, 0.06), kBall(1.0, 0.45, 0.05), kGoal(0.95, 0.85, 0.10),
+    kKeeper(0.05, 0.20, 0.90), kSky(0.55, 0.60, 0.65);
 
-struct Box { Eigen::Vector3d lo, hi, albedo; };
-struct Sphere { Eigen::Vector3d c; double r; Eigen::Vector3d albedo; };
+struct Box {
+  Eigen::Vector3d lo, hi, albedo;
+};
+struct Sphere {
+  Eigen::Vector3d c;
+  double r;
+  Eigen::Vector3d albedo;
+};
 
 struct Scene {
   std::vector<Box> boxes;
@@ -109,7 +115,8 @@ cv::Mat render(const Scene& scene, const Pinhole& cam, double light_scale = 1.0)
       double best = 1e9;
       Eigen::Vector3d albedo = kSky, n = Eigen::Vector3d::Zero();
       bool lit = false;
-      if (d.z() < 0) best = -o.z() / d.z(), albedo = kField, n = Eigen::Vector3d::UnitZ(), lit = true;
+      if (d.z() < 0)
+        best = -o.z() / d.z(), albedo = kField, n = Eigen::Vector3d::UnitZ(), lit = true;
       for (const Box& b : scene.boxes)
         if (const auto h = hit_box(b, o, d); h && h->first < best)
           best = h->first, albedo = b.albedo, n = h->second, lit = true;
@@ -140,8 +147,8 @@ Pipeline default_pipeline() {
 TEST(Pipeline, BallComesBackWithinAFewPercent) {
   const Pipeline pipeline = default_pipeline();
   const Pinhole cam = camera(0.5, 30.0 * M_PI / 180.0);
-  for (const Eigen::Vector2d& truth : {Eigen::Vector2d(1.5, 0.2), Eigen::Vector2d(0.9, -0.25),
-                                      Eigen::Vector2d(2.5, 0.4)}) {
+  for (const Eigen::Vector2d& truth :
+       {Eigen::Vector2d(1.5, 0.2), Eigen::Vector2d(0.9, -0.25), Eigen::Vector2d(2.5, 0.4)}) {
     Scene scene;
     scene.ball = Sphere{Eigen::Vector3d(truth.x(), truth.y(), 0.07), 0.07, kBall};
     const VisionResult out = pipeline.process(render(scene, cam), cam.model(), 1.25);
@@ -213,7 +220,8 @@ Scene goal_scene(double goal_x, bool with_keeper) {
   s.boxes.push_back({{goal_x - w, 1.3 - w, 0}, {goal_x + w, 1.3 + w, 1.2}, kGoal});
   s.boxes.push_back({{goal_x - w, -1.3 - w, 0}, {goal_x + w, -1.3 + w, 1.2}, kGoal});
   s.boxes.push_back({{goal_x - w, -1.3 - w, 1.2 - 2 * w}, {goal_x + w, 1.3 + w, 1.2}, kGoal});
-  if (with_keeper) s.boxes.push_back({{goal_x - 0.4, -0.45, 0}, {goal_x - 0.25, -0.15, 0.5}, kKeeper});
+  if (with_keeper)
+    s.boxes.push_back({{goal_x - 0.4, -0.45, 0}, {goal_x - 0.25, -0.15, 0.5}, kKeeper});
   return s;
 }
 
@@ -245,8 +253,8 @@ TEST(Pipeline, AKeeperSeenInPiecesIsOneKeeperAndAFarBlueThingIsNotPartOfIt) {
   // a torso on them and two arms hanging clear of the torso (separate regions in the image).
   Scene scene;
   const double x0 = 3.1, x1 = 3.2, yc = 0.2;
-  scene.boxes.push_back({{x0, yc + 0.02, 0}, {x1, yc + 0.07, 0.23}, kKeeper});   // left leg
-  scene.boxes.push_back({{x0, yc - 0.07, 0}, {x1, yc - 0.02, 0.23}, kKeeper});   // right leg
+  scene.boxes.push_back({{x0, yc + 0.02, 0}, {x1, yc + 0.07, 0.23}, kKeeper});     // left leg
+  scene.boxes.push_back({{x0, yc - 0.07, 0}, {x1, yc - 0.02, 0.23}, kKeeper});     // right leg
   scene.boxes.push_back({{x0, yc - 0.07, 0.23}, {x1, yc + 0.07, 0.45}, kKeeper});  // torso
   scene.boxes.push_back({{x0, yc + 0.09, 0.25}, {x1, yc + 0.12, 0.42}, kKeeper});  // left arm
   scene.boxes.push_back({{x0, yc - 0.12, 0.25}, {x1, yc - 0.09, 0.42}, kKeeper});  // right arm
@@ -278,7 +286,8 @@ TEST(Pipeline, ALonePostTakesItsSideFromTheCrossbar) {
 }
 
 TEST(Pipeline, MissingClassesAndEmptyImagesSeeNothing) {
-  ColorSpec spec = load_color_spec(std::string(SPOTKICK_SOURCE_DIR) + "/assets/colors/default.yaml");
+  ColorSpec spec =
+      load_color_spec(std::string(SPOTKICK_SOURCE_DIR) + "/assets/colors/default.yaml");
   spec.classes.erase(spec.classes.begin() + 2);  // no keeper class
   const Pipeline pipeline(spec, SceneGeometry{});
   const Pinhole cam = camera(0.45, 5.0 * M_PI / 180.0);

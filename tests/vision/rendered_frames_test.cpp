@@ -21,7 +21,8 @@
 namespace spotkick::vision {
 namespace {
 
-const std::filesystem::path kData = std::filesystem::path(SPOTKICK_SOURCE_DIR) / "tests/vision/testdata";
+const std::filesystem::path kData =
+    std::filesystem::path(SPOTKICK_SOURCE_DIR) / "tests/vision/testdata";
 // Ball position error bound, as a fraction of the camera-to-ball ground distance
 // (the goal; README.md in assets/colors has the measured figures).
 constexpr double kBallErrorFraction = 0.03;

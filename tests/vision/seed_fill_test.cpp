@@ -14,7 +14,7 @@ namespace {
 
 ColorSpec spec_with(int n_classes) {
   ColorSpec spec;
-  spec.lambda_table = {{20, 0.15}, {40, 0.25}, {80, 0.45}, {160, 0.5}, {320, 0.5},
+  spec.lambda_table = {{20, 0.15},  {40, 0.25},  {80, 0.45},  {160, 0.5},   {320, 0.5},
                        {640, 0.45}, {1280, 0.4}, {2560, 0.4}, {5120, 0.35}, {10240, 0.3}};
   for (int j = 0; j < n_classes; ++j) {
     ColorClass c;
@@ -31,17 +31,15 @@ cv::Mat picture(const std::vector<std::string>& rows) {
   for (int y = 0; y < m.rows; ++y)
     for (int x = 0; x < m.cols; ++x) {
       const char c = rows[y][x];
-      m.at<int>(y, x) = c == 'S' ? static_cast<int>(strict_bit(0) | loose_bit(0))
-                        : c == 'o' ? static_cast<int>(loose_bit(0)) : 0;
+      m.at<int>(y, x) = c == 'S'   ? static_cast<int>(strict_bit(0) | loose_bit(0))
+                        : c == 'o' ? static_cast<int>(loose_bit(0))
+                                   : 0;
     }
   return m;
 }
 
 TEST(SeedFill, DiagonalsJoinAndStrictlessComponentsAreDropped) {
-  const cv::Mat m = picture({"S.....o",
-                             ".o...o.",
-                             "..o....",
-                             "......S"});
+  const cv::Mat m = picture({"S.....o", ".o...o.", "..o....", "......S"});
   const std::vector<Region> regions = seed_fill(m, spec_with(1));
   ASSERT_EQ(regions.size(), 2u);  // the o-pair at the top right has no strict pixel
   EXPECT_EQ(regions[0].n_loose, 3);
@@ -58,9 +56,7 @@ TEST(SeedFill, DiagonalsJoinAndStrictlessComponentsAreDropped) {
 }
 
 TEST(SeedFill, AUShapeMergesIntoOneRegionFirstPixelTopLeft) {
-  const cv::Mat m = picture({"oo...oS",
-                             "oo...oo",
-                             "ooooooo"});
+  const cv::Mat m = picture({"oo...oS", "oo...oo", "ooooooo"});
   const std::vector<Region> regions = seed_fill(m, spec_with(1));
   ASSERT_EQ(regions.size(), 1u);
   EXPECT_EQ(regions[0].n_loose, 15);
@@ -90,8 +86,10 @@ cv::Mat random_masks(std::mt19937& rng, int w, int h, int n_classes, double spec
     cv::Mat loose(h, w, CV_8UC1, cv::Scalar(0));
     for (int k = 0; k < 12; ++k) {
       const cv::Point p(rng() % w, rng() % h);
-      if (rng() % 2) cv::circle(loose, p, 2 + rng() % 25, 255, -1);
-      else cv::rectangle(loose, p, p + cv::Point(rng() % 40, rng() % 40), 255, -1);
+      if (rng() % 2)
+        cv::circle(loose, p, 2 + rng() % 25, 255, -1);
+      else
+        cv::rectangle(loose, p, p + cv::Point(rng() % 40, rng() % 40), 255, -1);
       cv::line(loose, p, cv::Point(rng() % w, rng() % h), 0, 1 + rng() % 3);  // cuts
     }
     for (int y = 0; y < h; ++y)

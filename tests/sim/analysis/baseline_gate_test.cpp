@@ -38,7 +38,8 @@ TEST(Fisher, TailsMatchBruteForceHypergeometricSums) {
           }
           const FisherTails t = fisher_tails(k1, n1, k2, n2);
           EXPECT_NEAR(t.low, std::min(1.0, low), 1e-9) << k1 << "/" << n1 << " " << k2 << "/" << n2;
-          EXPECT_NEAR(t.high, std::min(1.0, high), 1e-9) << k1 << "/" << n1 << " " << k2 << "/" << n2;
+          EXPECT_NEAR(t.high, std::min(1.0, high), 1e-9)
+              << k1 << "/" << n1 << " " << k2 << "/" << n2;
         }
 }
 
@@ -65,7 +66,8 @@ TEST(Binomial, CdfMatchesDirectSum) {
 // Rejection frequency of the gate's goal test by simulation: draws of Bin(n2, p) with the
 // project's RNG, each judged by the two-sided Fisher test. An independent check of the
 // analytic power behind detectable_rate_below.
-double simulated_power(long long k1, long long n1, long long n2, double p, double alpha, int draws) {
+double simulated_power(long long k1, long long n1, long long n2, double p, double alpha,
+                       int draws) {
   Rng rng(99);
   int rejected = 0;
   for (int d = 0; d < draws; ++d) {
@@ -181,7 +183,8 @@ TEST(Gate, UnchangedPassesAModerateDropFailsASmallOneDoesNot) {
   EXPECT_TRUE(compare_with_baseline(gate_samples(run("a", 100, 97)), base).failures.empty());
   const GateReport drop = compare_with_baseline(gate_samples(run("a", 100, 85)), base);
   ASSERT_EQ(drop.failures.size(), 1u);
-  EXPECT_NE(drop.failures[0].find("a goal rate 0.850 differs from the baseline's 1.000"), std::string::npos)
+  EXPECT_NE(drop.failures[0].find("a goal rate 0.850 differs from the baseline's 1.000"),
+            std::string::npos)
       << drop.failures[0];
   // The old fixed bound (min 0.70, whole interval below) would have passed 85 of 100.
   EXPECT_GT(wilson_interval(85, 100).hi, 0.70);
@@ -199,7 +202,8 @@ TEST(Gate, ShotSpeedAndTimeShiftsAreCaughtBeyondTheirSpread) {
   const GateReport fast = compare_with_baseline(gate_samples(run("a", 100, 100, 3.47)), base);
   ASSERT_EQ(fast.failures.size(), 1u);
   EXPECT_NE(fast.failures[0].find("a mean shot speed"), std::string::npos) << fast.failures[0];
-  EXPECT_TRUE(compare_with_baseline(gate_samples(run("a", 100, 100, 3.451)), base).failures.empty());
+  EXPECT_TRUE(
+      compare_with_baseline(gate_samples(run("a", 100, 100, 3.451)), base).failures.empty());
   const GateReport slow = compare_with_baseline(gate_samples(run("a", 100, 100, 3.45, 10.5)), base);
   ASSERT_EQ(slow.failures.size(), 1u);
   EXPECT_NE(slow.failures[0].find("a mean time to shot"), std::string::npos) << slow.failures[0];
@@ -207,7 +211,8 @@ TEST(Gate, ShotSpeedAndTimeShiftsAreCaughtBeyondTheirSpread) {
 
 TEST(Gate, StaleOrMissingBaselinesFailAndSaySo) {
   const Baseline base = baseline_of(run("a", 100, 100));
-  const GateReport other_seed = compare_with_baseline(gate_samples(run("a", 100, 100, 3.45, 10, 7)), base);
+  const GateReport other_seed =
+      compare_with_baseline(gate_samples(run("a", 100, 100, 3.45, 10, 7)), base);
   ASSERT_EQ(other_seed.failures.size(), 1u);
   EXPECT_NE(other_seed.failures[0].find("stale baseline"), std::string::npos);
   const GateReport fewer = compare_with_baseline(gate_samples(run("a", 50, 50)), base);
@@ -253,13 +258,15 @@ TEST(BaselineFile, RoundTripsAndRejectsBadValuesByKey) {
   };
   nlohmann::ordered_json j = baseline_to_json(b);
   j["scenarios"]["a"]["counts"]["goal"] = -1;
-  EXPECT_NE(error_of(j.dump()).find("key 'scenarios.a.counts.goal': expected a count"), std::string::npos);
+  EXPECT_NE(error_of(j.dump()).find("key 'scenarios.a.counts.goal': expected a count"),
+            std::string::npos);
   j = baseline_to_json(b);
   j["scenarios"]["a"]["counts"]["goal"] = 22;
   EXPECT_NE(error_of(j.dump()).find("counts add up to 31, not episodes 30"), std::string::npos);
   j = baseline_to_json(b);
   j["scenarios"]["a"]["shot_speed"] = 1;
-  EXPECT_NE(error_of(j.dump()).find("key 'scenarios.a.shot_speed': unknown key"), std::string::npos);
+  EXPECT_NE(error_of(j.dump()).find("key 'scenarios.a.shot_speed': unknown key"),
+            std::string::npos);
   j = baseline_to_json(b);
   j["scenarios"]["a"]["time_to_shot_s"]["sd"] = -0.5;
   EXPECT_NE(error_of(j.dump()).find("scenarios.a.time_to_shot_s.sd"), std::string::npos);

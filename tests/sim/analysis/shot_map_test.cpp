@@ -9,8 +9,11 @@ namespace {
 
 EpisodeRecord rec(const std::string& scenario, long long index, const std::string& outcome,
                   const nlohmann::ordered_json& extra) {
-  nlohmann::ordered_json j = {{"scenario", scenario}, {"index", index}, {"outcome", outcome},
-                              {"time_to_shot_s", 9.0}, {"shot_speed_mps", 3.0}};
+  nlohmann::ordered_json j = {{"scenario", scenario},
+                              {"index", index},
+                              {"outcome", outcome},
+                              {"time_to_shot_s", 9.0},
+                              {"shot_speed_mps", 3.0}};
   for (const auto& [k, v] : extra.items()) j[k] = v;
   return parse_record(j.dump(), "r.jsonl", 1);
 }
@@ -39,7 +42,8 @@ TEST(ShotMap, BallsThatEndedShortAreDrawnWhereTheyStopped) {
 }
 
 TEST(ShotMap, KeeperTicksAreDrawnAndScenariosGetPanelsOfTheirOwn) {
-  const EpisodeRecord goal = rec("a", 0, "goal", {{"crossing", {0.3, 0.07}}, {"keeper_at_shot", {4.5, -0.2}}});
+  const EpisodeRecord goal =
+      rec("a", 0, "goal", {{"crossing", {0.3, 0.07}}, {"keeper_at_shot", {4.5, -0.2}}});
   const EpisodeRecord other = rec("b", 0, "goal", {{"crossing", {0.3, 0.07}}});
   const EpisodeRecord no_keeper = rec("a", 0, "goal", {{"crossing", {0.3, 0.07}}});
   EXPECT_GT(count_colour(draw({goal}), kKeeper), count_colour(draw({no_keeper}), kKeeper) + 15);

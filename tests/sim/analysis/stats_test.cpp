@@ -45,9 +45,9 @@ EpisodeRecord rec(const std::string& scenario, long long index, const std::strin
 }
 
 TEST(Stats, SummarizeCountsRatesMedianAndMean) {
-  const std::vector<EpisodeRecord> r = {rec("a", 0, "goal", 4.0, 3.0), rec("a", 1, "save", 6.0, 2.0),
-                                        rec("a", 2, "goal", 5.0, 4.0), rec("a", 3, "timeout"),
-                                        rec("b", 0, "miss", 9.0, 1.0)};
+  const std::vector<EpisodeRecord> r = {
+      rec("a", 0, "goal", 4.0, 3.0), rec("a", 1, "save", 6.0, 2.0), rec("a", 2, "goal", 5.0, 4.0),
+      rec("a", 3, "timeout"), rec("b", 0, "miss", 9.0, 1.0)};
   const std::vector<ScenarioStats> s = summarize(r);
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].scenario, "a");
@@ -83,14 +83,20 @@ TEST(Stats, DuplicatesAndGapsAreRefused) {
                   .find(std::string("x.jsonl:3: key 'index': bad value '") + index),
               std::string::npos)
         << index;
-  EXPECT_EQ(error_of(R"({"scenario": "a", "index": 4611686018427387904)" + tail), "accepted");  // 2^62
-  EXPECT_NE(error_of(R"({"scenario": "", "index": 0)" + tail).find("an empty scenario name"), std::string::npos);
-  EXPECT_NE(error_of(R"({"scenario": "a", "index": 0, "outcome": "save", "time_to_shot_s": 1, "shot_speed_mps": -2})")
-                .find("key 'shot_speed_mps': bad value '-2': a speed must not be negative"),
+  EXPECT_EQ(error_of(R"({"scenario": "a", "index": 4611686018427387904)" + tail),
+            "accepted");  // 2^62
+  EXPECT_NE(error_of(R"({"scenario": "", "index": 0)" + tail).find("an empty scenario name"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"scenario": "a", "index": 0, "outcome": "goal", "time_to_shot_s": 1, "shot_speed_mps": 2})")
-                .find("key 'crossing': a goal needs"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(
+          R"({"scenario": "a", "index": 0, "outcome": "save", "time_to_shot_s": 1, "shot_speed_mps": -2})")
+          .find("key 'shot_speed_mps': bad value '-2': a speed must not be negative"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(
+          R"({"scenario": "a", "index": 0, "outcome": "goal", "time_to_shot_s": 1, "shot_speed_mps": 2})")
+          .find("key 'crossing': a goal needs"),
+      std::string::npos);
   EXPECT_THROW(parse_record("not json", "x.jsonl", 3), InputError);
 }
 
@@ -157,8 +163,9 @@ TEST(Stats, CsvQuotesNamesAndTheTableShowsADashWithoutShots) {
 TEST(Stats, ScenariosWithoutEpisodesAreListedAsNotCheckedButStillValidated) {
   const std::vector<ScenarioStats> s = summarize({rec("a", 0, "goal", 1.0, 3.0)});
   const std::string path = ::testing::TempDir() + "/expect_absent.yaml";
-  std::ofstream(path) << "scenarios:\n  a:\n    goal_rate: {min: 0.01}\n  b:\n    goal_rate: {min: 0.9}\n"
-                         "  c:\n    save_rate: {max: 0.5}\n";
+  std::ofstream(path)
+      << "scenarios:\n  a:\n    goal_rate: {min: 0.01}\n  b:\n    goal_rate: {min: 0.9}\n"
+         "  c:\n    save_rate: {max: 0.5}\n";
   std::vector<std::string> not_checked;
   EXPECT_TRUE(check_expectations(s, path, &not_checked).empty());
   EXPECT_EQ(not_checked, (std::vector<std::string>{"b", "c"}));
@@ -174,11 +181,12 @@ TEST(Stats, MedianOfAnEvenCountIsTheMeanOfTheMiddleTwo) {
       summarize({rec("a", 0, "goal", 4.0, 1.0), rec("a", 1, "goal", 9.0, 1.0),
                  rec("a", 2, "goal", 1.0, 1.0), rec("a", 3, "goal", 6.0, 1.0)});
   EXPECT_DOUBLE_EQ(*even[0].median_time_to_shot_s, 5.0);  // sorted 1 4 6 9
-  const std::vector<ScenarioStats> two = summarize({rec("a", 0, "goal", 2.0), rec("a", 1, "goal", 3.0)});
+  const std::vector<ScenarioStats> two =
+      summarize({rec("a", 0, "goal", 2.0), rec("a", 1, "goal", 3.0)});
   EXPECT_DOUBLE_EQ(*two[0].median_time_to_shot_s, 2.5);
   // Episodes without a shot do not count toward the median or the mean speed.
-  const std::vector<ScenarioStats> some =
-      summarize({rec("a", 0, "goal", 2.0, 4.0), rec("a", 1, "timeout"), rec("a", 2, "goal", 3.0, 2.0)});
+  const std::vector<ScenarioStats> some = summarize(
+      {rec("a", 0, "goal", 2.0, 4.0), rec("a", 1, "timeout"), rec("a", 2, "goal", 3.0, 2.0)});
   EXPECT_DOUBLE_EQ(*some[0].median_time_to_shot_s, 2.5);
   EXPECT_DOUBLE_EQ(*some[0].mean_shot_speed_mps, 3.0);
 }

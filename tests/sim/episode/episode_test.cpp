@@ -40,7 +40,8 @@ TEST(Episode, OracleEpisodeScoresOnAnEmptyGoalWithoutRendering) {
   EXPECT_EQ(r.profile.frames_classified, 0);
   EXPECT_GT(r.trace_len, 100u);  // while behaviour ran every tick
   // The same with vision: every tick renders and classifies one frame.
-  const EpisodeModel seeing = EpisodeModel::load(scenario_file("seeing", "keeper: {script: none}\n"));
+  const EpisodeModel seeing =
+      EpisodeModel::load(scenario_file("seeing", "keeper: {script: none}\n"));
   EpisodeOptions options;
   options.max_ticks = 20;
   const EpisodeResult v = run_episode(seeing, 3, *context, options);
@@ -56,7 +57,8 @@ TEST(Episode, OracleEpisodeScoresOnAnEmptyGoalWithoutRendering) {
 }
 
 TEST(Episode, SteppingByHandGivesTheSameResultAsRunEpisode) {
-  const EpisodeModel model = EpisodeModel::load(scenario_file("stepped", "keeper: {script: sway}\n"));
+  const EpisodeModel model =
+      EpisodeModel::load(scenario_file("stepped", "keeper: {script: sway}\n"));
   auto context = EglContext::create();
   const EpisodeResult whole = run_episode(model, 4, *context);
   Episode ep(model, 4, context.get());
@@ -87,21 +89,23 @@ TEST(Episode, SteppingByHandGivesTheSameResultAsRunEpisode) {
   EXPECT_EQ(ep.result().trace_len, r.trace_len);
   // Seven buckets, each used.
   const PhaseProfile& p = r.profile;
-  for (double sec : {p.render_s, p.vision_s, p.behavior_s, p.gait_s, p.keeper_s, p.physics_s, p.referee_s})
+  for (double sec :
+       {p.render_s, p.vision_s, p.behavior_s, p.gait_s, p.keeper_s, p.physics_s, p.referee_s})
     EXPECT_GT(sec, 0.0);
 }
 
 // What the episode gives its behaviour and its referee, checked against the truth: vision's
 // ball percept in the robot frame, and the keeper's position at the shot.
 TEST(Episode, PerceptsAreInTheRobotFrameAndTheKeeperIsWhereTheRefereeSaysAtTheShot) {
-  const EpisodeModel model =
-      EpisodeModel::load(scenario_file("frames", "keeper: {script: static, y_m: 0.3}\nkicker: {start: [2.2, 0.4, -20]}\n"));
+  const EpisodeModel model = EpisodeModel::load(scenario_file(
+      "frames", "keeper: {script: static, y_m: 0.3}\nkicker: {start: [2.2, 0.4, -20]}\n"));
   Episode ep(model, 2);
   ep.step();
   const vision::BallPercept& ball = ep.percepts().percepts.ball;
   ASSERT_EQ(ball.status, vision::SeenStatus::seen);
   // The ball in the robot frame from the truth: the robot stands at (2.2, 0.4), yaw -20 deg.
-  const Eigen::Isometry3d world_from_robot = robot::Pose2{2.2, 0.4, -20.0 * M_PI / 180}.to_isometry();
+  const Eigen::Isometry3d world_from_robot =
+      robot::Pose2{2.2, 0.4, -20.0 * M_PI / 180}.to_isometry();
   const Eigen::Vector3d truth = world_from_robot.inverse() * ep.truth().ball_position;
   EXPECT_NEAR(ball.position_m.x(), truth.x(), 0.03 * truth.head<2>().norm());
   EXPECT_NEAR(ball.position_m.y(), truth.y(), 0.03 * truth.head<2>().norm());
@@ -114,8 +118,8 @@ TEST(Episode, PerceptsAreInTheRobotFrameAndTheKeeperIsWhereTheRefereeSaysAtTheSh
 // An oracle episode needs no EGL at all: run in a fresh process whose Mesa has no driver, it
 // still plays to the end.
 TEST(EpisodeDeathTest, OracleEpisodesNeedNoEglContext) {
-  const EpisodeModel model =
-      EpisodeModel::load(scenario_file("no_egl", "keeper: {script: none}\nperception: {source: oracle}\n"));
+  const EpisodeModel model = EpisodeModel::load(
+      scenario_file("no_egl", "keeper: {script: none}\nperception: {source: oracle}\n"));
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(
       {
@@ -149,10 +153,15 @@ class Blind : public PerceptSource {
 };
 
 TEST(Episode, KickerPoliciesAndPerceptSourcesArePluggedInByName) {
-  register_kicker_policy("test_still", [](const EpisodeModel&, std::uint64_t) { return std::make_unique<StandStill>(); });
-  register_percept_source("test_blind", [](const EpisodeModel&, std::uint64_t) { return std::make_unique<Blind>(); });
-  const EpisodeModel model = EpisodeModel::load(scenario_file(
-      "plugged", "time_limit_s: 3\nkeeper: {script: none}\nkicker: {policy: test_still}\nperception: {source: test_blind}\n"));
+  register_kicker_policy("test_still", [](const EpisodeModel&, std::uint64_t) {
+    return std::make_unique<StandStill>();
+  });
+  register_percept_source(
+      "test_blind", [](const EpisodeModel&, std::uint64_t) { return std::make_unique<Blind>(); });
+  const EpisodeModel model =
+      EpisodeModel::load(scenario_file("plugged",
+                                       "time_limit_s: 3\nkeeper: {script: none}\nkicker: {policy: "
+                                       "test_still}\nperception: {source: test_blind}\n"));
   Episode ep(model, 1);
   while (!ep.done()) ep.step();
   EXPECT_EQ(ep.result().outcome, Outcome::timeout);
@@ -164,14 +173,16 @@ TEST(Episode, KickerPoliciesAndPerceptSourcesArePluggedInByName) {
     EpisodeModel::load(scenario_file("unknown", "kicker: {policy: nobody}\n"));
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown kicker policy 'nobody' (automaton, test_still)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("unknown kicker policy 'nobody' (automaton, test_still)"),
+              std::string::npos)
         << e.what();
   }
   try {
     EpisodeModel::load(scenario_file("unknown_src", "perception: {source: sonar}\n"));
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown source 'sonar' (oracle, test_blind, vision)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("unknown source 'sonar' (oracle, test_blind, vision)"),
+              std::string::npos)
         << e.what();
   }
 }

@@ -38,7 +38,7 @@ struct KeeperRun {
 // Runs the agent for SECONDS with the ball resting on the spot, or rolling at BALL_V from it;
 // checks on every step that the keeper stays on its goal line, facing the field.
 KeeperRun run(const Scenario& s, double seconds, Eigen::Vector3d ball_v = {0, 0, 0},
-        std::uint64_t seed = 1) {
+              std::uint64_t seed = 1) {
   KeeperAgent k = make(s, seed);
   const int foot = model().link_index("l_foot");
   const double line_x = k.pose().translation().x();
@@ -49,7 +49,7 @@ KeeperRun run(const Scenario& s, double seconds, Eigen::Vector3d ball_v = {0, 0,
     k.step(i * 0.002, 0.002, p, ball_v);
     out.y.push_back(k.pose().translation().y());
     out.left_foot.push_back(k.links()[foot].translation().z());
-    EXPECT_NEAR(k.pose().translation().x(), line_x, 1e-9);           // on its line
+    EXPECT_NEAR(k.pose().translation().x(), line_x, 1e-9);                        // on its line
     EXPECT_NEAR((k.pose().linear() * Eigen::Vector3d::UnitX()).x(), -1.0, 1e-9);  // facing -x
   }
   return out;
@@ -109,7 +109,8 @@ TEST(KeeperAgent, SwayFasterThanTheGaitLagsAtTheSideStepLimit) {
 
 TEST(KeeperAgent, RandomWalkStaysInRangeAtItsSpeedAndIsSeeded) {
   const Scenario s = with_keeper("{script: random_walk, amplitude_m: 0.6, speed_mps: 0.25}");
-  const KeeperRun a = run(s, 20, {0, 0, 0}, 3), b = run(s, 20, {0, 0, 0}, 3), c = run(s, 20, {0, 0, 0}, 4);
+  const KeeperRun a = run(s, 20, {0, 0, 0}, 3), b = run(s, 20, {0, 0, 0}, 3),
+                  c = run(s, 20, {0, 0, 0}, 4);
   EXPECT_EQ(a.y, b.y);
   EXPECT_NE(a.y, c.y);
   EXPECT_LE(max_speed(a.y), 0.25 + 1e-9);
@@ -122,7 +123,8 @@ TEST(KeeperAgent, RandomWalkStaysInRangeAtItsSpeedAndIsSeeded) {
 }
 
 TEST(KeeperAgent, TrackBallFollowsTheBallLateAndSpeedLimited) {
-  Scenario s = with_keeper("{script: track_ball, reaction_delay_s: 0.3, max_speed_mps: 0.3, noise_m: 0}");
+  Scenario s =
+      with_keeper("{script: track_ball, reaction_delay_s: 0.3, max_speed_mps: 0.3, noise_m: 0}");
   s.ball.spot = {3.0, 0.0};
   // The ball rolls sideways at 0.2 m/s (slower than the keeper's limit).
   const KeeperRun r = run(s, 3.0, {0.0, 0.2, 0.0});
@@ -164,12 +166,16 @@ void expect_dive(double cross_y, const char* dive_file, double end_s) {
   for (size_t j = 0; j < want.size(); ++j) EXPECT_NEAR(k.joint_angles()[j], want[j], 1e-9) << j;
   // The raised arm reaches past the target: the body covers the ball's path.
   const Eigen::AlignedBox3d box = robot::visual_bounds(model(), k.links());
-  if (cross_y > 0) EXPECT_GT(box.max().y(), cross_y + 0.2);
-  else EXPECT_LT(box.min().y(), cross_y - 0.2);
+  if (cross_y > 0)
+    EXPECT_GT(box.max().y(), cross_y + 0.2);
+  else
+    EXPECT_LT(box.min().y(), cross_y - 0.2);
   EXPECT_NEAR(box.min().z(), 0.0, 1e-6);  // lying on the ground, not through it
 }
 
-TEST(KeeperAgent, DiveTowardPlusYPlaysDiveRightItsOwnRight) { expect_dive(0.45, "dive_right", 1.4); }
+TEST(KeeperAgent, DiveTowardPlusYPlaysDiveRightItsOwnRight) {
+  expect_dive(0.45, "dive_right", 1.4);
+}
 
 TEST(KeeperAgent, DiveTowardMinusYPlaysDiveLeftAndLiesInTheHeldPose) {
   expect_dive(-0.6, "dive_left", 3.0);  // long after the file's end: still lying, arm out
@@ -218,13 +224,15 @@ class MirrorKicker : public KeeperPolicy {
 };
 
 TEST(KeeperPolicy, ARegisteredPolicyDrivesTheKeeperAndSeesWhatItIsGiven) {
-  register_keeper_policy("test_mirror", [](const KeeperDef&, Rng) { return std::make_unique<MirrorKicker>(); });
+  register_keeper_policy("test_mirror",
+                         [](const KeeperDef&, Rng) { return std::make_unique<MirrorKicker>(); });
   const Scenario s = with_keeper("{policy: test_mirror}");
   EXPECT_EQ(s.keeper.script, KeeperScript::custom);
   KeeperAgent k = make(s);
   ASSERT_TRUE(k.present());
   const Eigen::Vector3d ball(s.ball.spot.x(), s.ball.spot.y(), s.ball.radius_m);
-  for (int i = 0; i < 1500; ++i) k.step(i * 0.002, 0.002, ball, Eigen::Vector3d::Zero(), {2.0, 0.3});
+  for (int i = 0; i < 1500; ++i)
+    k.step(i * 0.002, 0.002, ball, Eigen::Vector3d::Zero(), {2.0, 0.3});
   // 3 s at up to 0.30 m/s: it has side-stepped to the mirrored y = -0.3.
   EXPECT_NEAR(k.pose().translation().y(), -0.3, 0.01);
   EXPECT_NEAR(MirrorKicker::last.time_s, 1500 * 0.002, 1e-9);
@@ -246,7 +254,8 @@ TEST(KeeperPolicy, ACustomDiveIsClampedToTheGoal) {
       return c;
     }
   };
-  register_keeper_policy("test_dive_far", [](const KeeperDef&, Rng) { return std::make_unique<DiveFar>(); });
+  register_keeper_policy("test_dive_far",
+                         [](const KeeperDef&, Rng) { return std::make_unique<DiveFar>(); });
   KeeperAgent k = make(with_keeper("{policy: test_dive_far}"));
   const Eigen::Vector3d ball(3.0, 0.0, 0.07);
   for (int i = 0; i < 1000; ++i) k.step(i * 0.002, 0.002, ball, Eigen::Vector3d::Zero());

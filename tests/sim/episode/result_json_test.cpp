@@ -46,9 +46,9 @@ TEST(ResultJson, KeysComeInTheDocumentedOrderWithTheirValues) {
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   const std::vector<std::string> want = {
-      "scenario", "seed",         "outcome",   "sim_time_s",     "time_to_shot_s",
+      "scenario", "seed",           "outcome",   "sim_time_s",     "time_to_shot_s",
       "crossing", "shot_speed_mps", "trace_len", "keeper_at_shot", "keeper_touched",
-      "ball_end", "final_state",  "warnings"};
+      "ball_end", "final_state",    "warnings"};
   EXPECT_EQ(keys, want);
   EXPECT_EQ(j["scenario"], "keeper_sway");
   EXPECT_EQ(j["seed"].get<std::uint64_t>(), r.seed);

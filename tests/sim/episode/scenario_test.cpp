@@ -53,8 +53,10 @@ TEST(Scenario, BadInputNamesFileLineAndKey) {
   EXPECT_EQ(error_of("ball:\n  radius_m: -0.1\n"),
             "s.yaml:2: key 'ball.radius_m': value '-0.1' outside [0.01, 1]");
   // The list names every registered policy (other tests in this binary register more).
-  EXPECT_EQ(error_of("keeper: {script: dance}\n").rfind(
-                "s.yaml:1: key 'keeper.script': unknown keeper script 'dance' (none, dive, random_walk, static, sway", 0),
+  EXPECT_EQ(error_of("keeper: {script: dance}\n")
+                .rfind("s.yaml:1: key 'keeper.script': unknown keeper script 'dance' (none, dive, "
+                       "random_walk, static, sway",
+                       0),
             0u);
   EXPECT_NE(error_of("keeper: {y_m: 2.0}\n").find("keeper would leave the goal"),
             std::string::npos);

@@ -85,7 +85,7 @@ TEST(EglContext, TwoContextsOnOneThreadSwitchAndAgree) {
   Renderer ra(*a, 320, 240), rb(*b, 320, 240);
   cv::Mat ia, ib, ia2;
   ra.render(scene(), view(), ia);
-  rb.render(scene(), view(), ib);  // switches context
+  rb.render(scene(), view(), ib);   // switches context
   ra.render(scene(), view(), ia2);  // and back
   EXPECT_TRUE(same_bytes(ia, ib));
   EXPECT_TRUE(same_bytes(ia, ia2));

@@ -115,9 +115,10 @@ TEST_F(RendererTest, BackgroundIsClearColourRoundedExactly) {
   ASSERT_EQ(image_.size(), cv::Size(320, 240));
   const cv::Vec3b expected = bytes(scene.background_rgb);
   EXPECT_EQ(expected, cv::Vec3b(140, 153, 166));
-  EXPECT_EQ(cv::countNonZero(image_.reshape(1) != cv::Mat(image_.rows, image_.cols, CV_8UC3,
-                                                           cv::Scalar(expected)).reshape(1)),
-            0);
+  EXPECT_EQ(
+      cv::countNonZero(image_.reshape(1) !=
+                       cv::Mat(image_.rows, image_.cols, CV_8UC3, cv::Scalar(expected)).reshape(1)),
+      0);
 }
 
 TEST_F(RendererTest, BoxEdgesLandOnProjectedPixelBoundaries) {
@@ -303,8 +304,8 @@ TEST_F(LightingTest, SpotDarkensQuadraticallyWithDistance) {
   int last_green = 256;
   for (int u = 0; u < 320; u += 16) {
     const Eigen::Vector3d p = *cam.intersect_plane_z(Eigen::Vector2d(u, 120), 0.0);
-    const double t = std::min(1.0, (p.head<2>() - scene_.light.spot_center).norm() /
-                                       scene_.light.spot_radius_m);
+    const double t =
+        std::min(1.0, (p.head<2>() - scene_.light.spot_center).norm() / scene_.light.spot_radius_m);
     const float spot = static_cast<float>(1.0 - scene_.light.spot_strength * t * t);
     EXPECT_TRUE(within_1lsb(at(u), bytes(albedo_ * spot))) << "u " << u;
     // Image right is world -y here; along this row the distance to the spot centre grows
@@ -320,8 +321,7 @@ TEST_F(LightingTest, SpotDarkensQuadraticallyWithDistance) {
 DrawList busy_scene() {
   DrawList s;
   s.items.push_back(item(ShapeKind::box, {9, 6, 0.02},
-                         Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.01)),
-                         {0.1f, 0.5f, 0.1f}));
+                         Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.01)), {0.1f, 0.5f, 0.1f}));
   for (int i = 0; i < 6; ++i) {
     Eigen::Isometry3d pose(Eigen::Translation3d(1.0 + 0.4 * i, 0.3 * i - 0.8, 0.2 + 0.05 * i));
     pose.rotate(Eigen::AngleAxisd(0.3 * i, Eigen::Vector3d(1, 2, 3).normalized()));

@@ -79,8 +79,8 @@ KickResult kick(const Rig& rig, robot::Foot foot, const Eigen::Vector2d& ball_xy
       if (v > r.speed_mps) {
         r.speed_mps = v;
         // The kicking foot points along the robot's x axis (hip yaw 0 in the kick).
-        r.direction_rad = std::remainder(std::atan2(b.velocity.y(), b.velocity.x()) - start.yaw,
-                                         2.0 * M_PI);
+        r.direction_rad =
+            std::remainder(std::atan2(b.velocity.y(), b.velocity.x()) - start.yaw, 2.0 * M_PI);
       }
     }
     if (b.position.x() > s.goal_line_x() + s.ball.radius_m &&
@@ -133,8 +133,8 @@ TEST(KickWorld, DefaultKickSpeedAndDirectionOver20Seeds) {
     }
     const Stats v = stats(speed), d = stats(dir);
     std::cout << "[kick_world] " << (foot == robot::Foot::right ? "right" : "left")
-              << " foot, 500 Hz, ball +-1 cm, yaw +-5 deg, " << kSeeds << " seeds: speed mean " << v.mean
-              << " m/s, sd " << v.sd << " (min " << v.min << ", max " << v.max
+              << " foot, 500 Hz, ball +-1 cm, yaw +-5 deg, " << kSeeds << " seeds: speed mean "
+              << v.mean << " m/s, sd " << v.sd << " (min " << v.min << ", max " << v.max
               << "); direction error mean " << d.mean << " deg, sd " << d.sd << " (min " << d.min
               << ", max " << d.max << ")\n";
     // Measured (Release build, both feet alike: the ball leaves along the flat toe face's
@@ -175,8 +175,8 @@ TEST(KickWorld, BallSpeedChangesAtMost10PercentBetween240And480Hz) {
       v480.push_back(kick(rig, foot, {3.0, 0.0}, jitter_of(seed), 480.0, 0.3).speed_mps);
     }
     const double a = stats(v240).mean, b = stats(v480).mean;
-    std::cout << "[kick_world] " << (foot == robot::Foot::right ? "right" : "left")
-              << " foot, " << kSeeds << " seeds: mean speed " << a << " m/s at 240 Hz, " << b
+    std::cout << "[kick_world] " << (foot == robot::Foot::right ? "right" : "left") << " foot, "
+              << kSeeds << " seeds: mean speed " << a << " m/s at 240 Hz, " << b
               << " m/s at 480 Hz (" << 100.0 * (a - b) / b << " %)\n";
     EXPECT_LT(std::abs(a - b) / b, 0.10);
     for (int i = 0; i < kSeeds; ++i) EXPECT_LT(std::abs(v240[i] - v480[i]) / v480[i], 0.10) << i;

@@ -30,7 +30,8 @@ struct Fixture {
 
 TEST(World, BallRestsOnItsSpot) {
   Fixture f;
-  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(), f.keeper_links());
+  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(),
+          f.keeper_links());
   for (int i = 0; i < 500; ++i) w.step(0.002);
   const BallState b = w.ball();
   EXPECT_NEAR(b.position.x(), 3.0, 1e-3);
@@ -40,7 +41,8 @@ TEST(World, BallRestsOnItsSpot) {
 
 TEST(World, RollingBallSlowsDownAndStops) {
   Fixture f;
-  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(), f.keeper_links());
+  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(),
+          f.keeper_links());
   const double r = f.scenario.ball.radius_m;
   w.set_ball({0.0, 0.0, r}, {1.0, 0.0, 0.0}, {0.0, 1.0 / r, 0.0});  // rolling without slip
   double x_prev = 0.0;
@@ -55,7 +57,8 @@ TEST(World, RollingBallSlowsDownAndStops) {
 
 TEST(World, BallShotAtTheKeeperBouncesBackAndReportsTheTouch) {
   Fixture f;
-  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(), f.keeper_links());
+  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(),
+          f.keeper_links());
   w.set_ball({3.8, 0.0, 0.2}, {4.0, 0.0, 0.0});
   bool touched = false;
   for (int i = 0; i < 300; ++i) {
@@ -83,7 +86,6 @@ TEST(World, MovingKinematicFootPushesTheBall) {
   }
   EXPECT_GT(w.ball().velocity.x(), 1.0);
 }
-
 
 // --- Rolling resistance against the closed form -------------------------------------------
 //
@@ -124,7 +126,8 @@ double closed_form_roll_distance(const Scenario& s, double v0) {
 // under 1 mm/s); the distance. (Once its spin is gone Bullet leaves a creep of ~0.3 mm/s that
 // neither friction row removes; it is far below the referee's 3 cm/s "stopped".)
 double measured_roll_distance(const Fixture& f, double v0, double* seconds = nullptr) {
-  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(), f.keeper_links());
+  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(),
+          f.keeper_links());
   const double r = f.scenario.ball.radius_m, x0 = -2.0, dt = 0.002;
   w.set_ball({x0, 2.0, r}, {v0, 0.0, 0.0}, {0.0, v0 / r, 0.0});
   int i = 0;
@@ -167,7 +170,8 @@ constexpr double kPostRestitution = 0.6;
 
 TEST(World, BallShotAtAPostBouncesBackOffIt) {
   Fixture f("keeper: {script: none}\n");
-  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(), f.keeper_links());
+  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(),
+          f.keeper_links());
   const double gx = f.scenario.goal_line_x();
   const double post_y = 0.5 * f.scenario.goal.width_m + 0.5 * f.scenario.goal.post_diameter_m;
   const double v_in = 5.0;
@@ -179,7 +183,7 @@ TEST(World, BallShotAtAPostBouncesBackOffIt) {
   }
   const BallState b = w.ball();
   const double e = f.scenario.ball.restitution * kPostRestitution;
-  EXPECT_LT(b.velocity.x(), -0.1 * v_in);                 // it came back
+  EXPECT_LT(b.velocity.x(), -0.1 * v_in);                  // it came back
   EXPECT_LT(b.velocity.head<2>().norm(), e * v_in + 0.5);  // not faster than e allows
   EXPECT_LT(max_x, gx - f.scenario.ball.radius_m + 0.01);  // it never got into the post
   EXPECT_LT(b.position.x(), gx - 0.2);
@@ -193,7 +197,8 @@ struct NetShot {
 };
 NetShot shoot_into_the_net(double speed, double height) {
   Fixture f("keeper: {script: none}\n");
-  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(), f.keeper_links());
+  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(),
+          f.keeper_links());
   w.set_ball({f.scenario.goal_line_x() - 1.0, 0.5, height}, {speed, 0.0, 0.0});
   NetShot shot;
   for (int i = 0; i < 2000; ++i) {
@@ -223,7 +228,8 @@ TEST(World, BallShotIntoTheGoalComesToRestInTheNet) {
     for (double z : {0.1, 0.4, 0.9}) {
       const NetShot shot = shoot_into_the_net(v, z);
       // Still wholly over the goal line and at rest after 4 s: the net took the ball's energy.
-      EXPECT_GT(shot.end.position.x(), s.goal_line_x() + s.ball.radius_m) << v << " m/s at " << z << " m";
+      EXPECT_GT(shot.end.position.x(), s.goal_line_x() + s.ball.radius_m)
+          << v << " m/s at " << z << " m";
       EXPECT_LT(shot.end.velocity.head<2>().norm(), 0.05) << v << " m/s at " << z << " m";
     }
 }
