@@ -58,9 +58,11 @@ struct BehaviorParams {
   double kick_strength = 1.0;      ///< 0.3..1
   ShotPlannerParams shot;
   BeliefParams belief;
-  /// Not a threshold: each sole's lateral offset from the robot origin (the hips' y offset),
-  /// which sim sets from the robot model; never read from the params file.
+  /// Not thresholds: the kicker's body, which sim sets from the robot model (never read from
+  /// the params file). Each sole's lateral offset from the robot origin (the hips' y offset):
   double foot_y_m = 0.045;
+  /// The camera's height above the ground, standing with the head at zero:
+  double camera_height_m = 0.465;
 };
 
 struct BehaviorInput {

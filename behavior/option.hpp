@@ -48,11 +48,13 @@ class Option {
   double child_since_ = 0.0;
 };
 
-/// Head angles that look at a field point at height Z_M (camera about 0.465 m up).
+/// Head angles that look at a field point at height Z_M from a camera CAMERA_HEIGHT_M up
+/// (BehaviorParams::camera_height_m, from the robot model).
 robot::HeadRequest look_at(const WorldBelief& belief, const Eigen::Vector2d& field_point,
-                           double z_m);
+                           double z_m, double camera_height_m);
 /// Head angles that look at the believed ball.
-robot::HeadRequest look_at_ball(const WorldBelief& belief, const FieldInfo& field);
+robot::HeadRequest look_at_ball(const WorldBelief& belief, const FieldInfo& field,
+                                double camera_height_m);
 robot::MotionRequest stand();
 robot::MotionRequest walk(const robot::WalkRequest& w);
 

@@ -22,7 +22,7 @@ OptionOutput AdjustDirection::tick(OptionContext& ctx) {
     const Eigen::Vector2d at = child() == "look_left_post"    ? b.left_post
                                : child() == "look_right_post" ? b.right_post
                                                               : b.goal_mid();
-    out.head = look_at(b, at, 0.0);
+    out.head = look_at(b, at, 0.0, ctx.params.camera_height_m);
     if (child_time(now) < look_s) return out;
     if (child() == "look_left_post") {
       go("look_right_post", now);

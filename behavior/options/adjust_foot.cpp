@@ -8,7 +8,7 @@ namespace spotkick::behavior {
 OptionOutput AdjustFoot::tick(OptionContext& ctx) {
   WorldBelief& b = ctx.belief;
   OptionOutput out;
-  out.head = look_at_ball(b, ctx.field);
+  out.head = look_at_ball(b, ctx.field, ctx.params.camera_height_m);
   if (!b.ball) return out;
   if (child() == "choose_foot") {
     b.foot = b.to_robot(*b.ball).y() >= 0 ? robot::Foot::left : robot::Foot::right;

@@ -9,7 +9,7 @@ void Shoot::enter(const OptionContext& ctx) {
 
 OptionOutput Shoot::tick(OptionContext& ctx) {
   OptionOutput out;
-  out.head = look_at_ball(ctx.belief, ctx.field);
+  out.head = look_at_ball(ctx.belief, ctx.field, ctx.params.camera_height_m);
   if (child() == "kick") {
     if (ctx.in.kicks_done > kicks_at_enter_) {
       go("watch", ctx.in.time_s);
@@ -24,7 +24,7 @@ OptionOutput Shoot::tick(OptionContext& ctx) {
 
 OptionOutput Done::tick(OptionContext& ctx) {
   OptionOutput out;
-  out.head = look_at_ball(ctx.belief, ctx.field);
+  out.head = look_at_ball(ctx.belief, ctx.field, ctx.params.camera_height_m);
   return out;
 }
 

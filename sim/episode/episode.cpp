@@ -95,6 +95,20 @@ CameraView overview_camera(const Scenario& s, int width, int height, const Eigen
   return view;
 }
 
+namespace {
+
+// Height of the camera link standing (pelvis at HIP_HEIGHT_M, every joint at zero).
+double standing_camera_height(const robot::RobotModel& kicker, double hip_height_m) {
+  Eigen::Isometry3d world_from_root = Eigen::Isometry3d::Identity();
+  world_from_root.translation().z() = hip_height_m;
+  const robot::JointAngles zero(kicker.joints().size(), 0.0);
+  return robot::forward_kinematics(kicker, zero, world_from_root)[kicker.link_index("camera")]
+      .translation()
+      .z();
+}
+
+}  // namespace
+
 EpisodeModel EpisodeModel::load(const std::string& scenario_path,
                                 const std::string& behavior_table) {
   Scenario scenario = load_scenario(scenario_path);
@@ -108,6 +122,7 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   behavior::Automaton automaton = behavior::Automaton::load(scenario.behavior_file);
   behavior::BehaviorParams params = behavior::load_behavior_params(scenario.kicker.params_file);
   params.foot_y_m = robot::LegGeometry::from_model(kicker, 'l').hip_in_root.y();
+  params.camera_height_m = standing_camera_height(kicker, scenario.kicker.gait.hip_height_m);
   // Every state needs its option: found now, not as an error outcome of every episode.
   const behavior::PenaltyBehavior check(automaton, field_info_of(scenario), params);
   vision::SceneGeometry geometry;

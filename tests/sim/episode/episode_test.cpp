@@ -193,15 +193,19 @@ TEST(Episode, KickerPoliciesAndPerceptSourcesArePluggedInByName) {
 namespace spotkick::sim {
 namespace {
 
-// The behaviour's foot offset comes from the robot model, not from a literal: a kicker with
-// wider hips kicks with its feet 6 cm out, and the shipped one with 4.5 cm.
-TEST(Episode, TheFootOffsetOfTheBehaviourComesFromTheRobotModel) {
+// The behaviour's body numbers come from the robot model, not from literals: a kicker with
+// wider hips kicks with its feet 6 cm out (the shipped one 4.5 cm), one with a 5 cm longer
+// neck looks from 5 cm higher (the shipped camera: hip 0.23 + neck 0.19 + mount 0.045).
+TEST(Episode, TheBodyNumbersOfTheBehaviourComeFromTheRobotModel) {
   const std::string assets = std::string(SPOTKICK_SOURCE_DIR) + "/assets";
-  EXPECT_EQ(EpisodeModel::load(assets + "/scenarios/default.yaml").behavior_params.foot_y_m, 0.045);
+  const EpisodeModel shipped = EpisodeModel::load(assets + "/scenarios/default.yaml");
+  EXPECT_EQ(shipped.behavior_params.foot_y_m, 0.045);
+  EXPECT_NEAR(shipped.behavior_params.camera_height_m, 0.23 + 0.19 + 0.045, 1e-12);
   std::ifstream in(assets + "/robot/kicker.urdf");
   std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"0 0.045 0", "0 0.06 0"},
-                                 std::pair<std::string, std::string>{"0 -0.045 0", "0 -0.06 0"}}) {
+                                 std::pair<std::string, std::string>{"0 -0.045 0", "0 -0.06 0"},
+                                 std::pair<std::string, std::string>{"0 0 0.19", "0 0 0.24"}}) {
     const size_t at = urdf.find("<origin xyz=\"" + from + "\"/>");
     ASSERT_NE(at, std::string::npos) << from;
     urdf.replace(at + 13, from.size(), to);
@@ -210,7 +214,9 @@ TEST(Episode, TheFootOffsetOfTheBehaviourComesFromTheRobotModel) {
   std::ofstream(wide) << urdf;
   const std::string scenario = scenario_file(
       "wide_hips", "kicker:\n  urdf: " + wide + "\n  motions: " + assets + "/motions\n");
-  EXPECT_EQ(EpisodeModel::load(scenario).behavior_params.foot_y_m, 0.06);
+  const EpisodeModel built = EpisodeModel::load(scenario);
+  EXPECT_EQ(built.behavior_params.foot_y_m, 0.06);
+  EXPECT_NEAR(built.behavior_params.camera_height_m, 0.23 + 0.24 + 0.045, 1e-12);
 }
 
 }  // namespace
