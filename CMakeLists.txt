@@ -47,6 +47,8 @@ find_package(urdfdom REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)   # image files without OpenCV imgcodecs (common/image_io.cpp)
+find_package(JPEG REQUIRED)
 
 # Modules; the dependency direction is common -> vision, robot -> behavior -> sim -> app
 # (sim/CMakeLists.txt splits sim into render, world, analysis, episode and batch),
@@ -80,6 +82,7 @@ endforeach()
 install(TARGETS ${spotkick_library_targets} spotkick_all
         EXPORT spotkickTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS spotkick RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS spotkick_video LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/spotkick)
 install(FILES include/spotkick/spotkick.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spotkick)
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/spotkick/assets)
 install(EXPORT spotkickTargets NAMESPACE spotkick:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/spotkick)

@@ -1,6 +1,6 @@
 #include "app/image_files.hpp"
 
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/image_io.hpp"
 
 namespace spotkick::app {
 
@@ -33,14 +34,13 @@ void check_png_output(const std::string& flag, const std::string& path) {
 
 void write_png(const std::string& flag, const std::string& path, const cv::Mat& bgr) {
   check_png_output(flag, path);
-  bool ok = false;
+  if (bgr.depth() != CV_8U || (bgr.channels() != 3 && bgr.channels() != 1))
+    throw InputError(flag + " '" + path + "': cannot write the PNG: not an 8-bit image");
   try {
-    ok = cv::imwrite(path, bgr);
-  } catch (const cv::Exception& e) {
-    throw InputError(flag + " '" + path + "': cannot write the PNG: " + e.what());
+    write_png_file(path, bgr.cols, bgr.rows, bgr.channels(), bgr.data, bgr.step, true);
+  } catch (const InputError& e) {
+    throw InputError(flag + " " + e.what());
   }
-  if (!ok)
-    throw InputError(flag + " '" + path + "': cannot write the PNG (is the folder writable?)");
 }
 
 namespace {
@@ -88,13 +88,9 @@ cv::Mat read_image(const std::string& path) {
     throw InputError(path + ": the header says " + std::to_string(w) + "x" + std::to_string(h) +
                      " pixels; at most " + std::to_string(kMaxImageSide) + " per side and " +
                      std::to_string(kMaxImagePixels) + " in all");
+  Image8 rgb = read_rgb_image(path);
   cv::Mat bgr;
-  try {
-    bgr = cv::imread(path, cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    throw InputError(path + ": cannot decode the image: " + e.what());
-  }
-  if (bgr.empty()) throw InputError(path + ": cannot decode the image (broken or truncated)");
+  cv::cvtColor(cv::Mat(rgb.height, rgb.width, CV_8UC3, rgb.pixels.data()), bgr, cv::COLOR_RGB2BGR);
   return bgr;
 }
 

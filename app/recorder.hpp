@@ -5,9 +5,9 @@
 
 #include <fstream>
 #include <memory>
-#include <opencv2/videoio.hpp>
 #include <string>
 
+#include "app/video_file.hpp"
 #include "sim/episode/episode.hpp"
 
 namespace spotkick::app {
@@ -25,7 +25,7 @@ class Recorder {
   std::string dir_;
   double fps_;
   const vision::ColorSpec& spec_;
-  cv::VideoWriter camera_, overview_;
+  VideoFile camera_, overview_;
   std::ofstream trace_;
   bool still_written_ = false;
 };

@@ -8,6 +8,7 @@ add_custom_target(spotkick_version_file
 
 add_library(spotkick_common
   error.cpp
+  image_io.cpp
   input_file.cpp
   outcome.cpp
   rng.cpp
@@ -19,4 +20,4 @@ add_dependencies(spotkick_common spotkick_version_file)
 add_library(spotkick::common ALIAS spotkick_common)
 target_include_directories(spotkick_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/spotkick>)
-target_link_libraries(spotkick_common PUBLIC yaml-cpp PRIVATE PkgConfig::CRYPTO)
+target_link_libraries(spotkick_common PUBLIC yaml-cpp PRIVATE PkgConfig::CRYPTO PNG::PNG JPEG::JPEG)

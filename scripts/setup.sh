@@ -12,6 +12,7 @@ SPOTKICK_PACKAGES=(
   libopencv-dev libeigen3-dev liburdfdom-dev libyaml-cpp-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
   libssl-dev  # SHA-256 (libcrypto) for the provenance of results
+  libpng-dev libjpeg62-turbo-dev  # image files without OpenCV imgcodecs (start-up time)
   git python3  # git describe in the provenance; scripts/mutants.py
   clang libclang-rt-14-dev  # the asan preset and the libFuzzer targets
   clang-format-14  # scripts/check_format.sh (the committed .clang-format)

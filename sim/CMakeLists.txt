@@ -19,7 +19,7 @@ target_link_libraries(spotkick_world PUBLIC spotkick::robot Eigen3::Eigen PRIVAT
 add_library(spotkick_analysis analysis/stats.cpp analysis/shot_map.cpp analysis/baseline_gate.cpp)
 target_link_libraries(spotkick_analysis
   PUBLIC spotkick::common nlohmann_json::nlohmann_json
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE opencv_core opencv_imgproc)
 
 add_library(spotkick_episode
   episode/asset_dir.cpp

@@ -1,6 +1,5 @@
 #include "sim/analysis/shot_map.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 #include <map>
 
 #include "common/error.hpp"
+#include "common/image_io.hpp"
 
 namespace spotkick::sim {
 
@@ -119,7 +119,7 @@ void write_shot_map(const std::vector<EpisodeRecord>& records, double goal_width
               cv::Point(lx + 10, ly), cv::FONT_HERSHEY_SIMPLEX, 0.45, kBlack);
   cv::putText(img, "| keeper at shot", cv::Point(img.cols - 150, ly), cv::FONT_HERSHEY_SIMPLEX,
               0.45, kKeeper);
-  if (!cv::imwrite(path, img)) throw InputError(path + ": cannot write PNG");
+  write_png_file(path, img.cols, img.rows, img.channels(), img.data, img.step, true);
 }
 
 }  // namespace spotkick::sim

@@ -28,7 +28,7 @@ const char* kGolden =
     "b3b7d0e9f42246eaf1ce9bf109e5f52c79a903c271364c93998b9d6f6ca45a9f";  // clang 14, asan preset
 #else
 const char* kGolden =
-    "b6b578373195a22b2f4cc4c9b58182d9bcf84b2de06502ce269d958e524b3570";  // gcc 12, release
+    "801f9fe9856e2708d10e49c7eda5c72beffa664bc46305ba857b6782c1c8f822";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {

@@ -128,6 +128,9 @@ TEST(InputErrors, ATableStateWithoutAnOptionFailsBeforeTheFirstEpisode) {
   std::ifstream in(asset("behavior/paper.yaml"));
   std::string table((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (size_t at; (at = table.find("q5")) != std::string::npos;) table.replace(at, 2, "q9");
+  // q9 is not one of the paper's ids, and without `option:` it names none.
+  const std::string named = ", option: done}";
+  table.replace(table.find(named), named.size(), "}");
   std::ofstream(d + "/q9.yaml") << table;
   const std::string s = write_scenario(d, "behavior: q9.yaml\n");
   const CliResult r = run_cli("batch " + s + " --episodes 2 --out " + d + "/out");
