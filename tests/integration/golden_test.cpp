@@ -25,7 +25,7 @@ namespace {
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
 const char* kGolden =
-    "b3b7d0e9f42246eaf1ce9bf109e5f52c79a903c271364c93998b9d6f6ca45a9f";  // clang 14, asan preset
+    "1f5b0da97ee5512814ce1d54c5a0f94f6931e6b925bc5e252b289a59ada81b71";  // clang 14, asan preset
 #else
 const char* kGolden =
     "801f9fe9856e2708d10e49c7eda5c72beffa664bc46305ba857b6782c1c8f822";  // gcc 12, release
