@@ -107,8 +107,7 @@ Image8 read_jpeg(const std::string& path) {
 Image8 read_rgb_image(const std::string& path) {
   unsigned char magic[8] = {0};
   {
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"),
-                                                      &std::fclose);
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!f) throw InputError(path + ": cannot open: " + std::strerror(errno));
     if (std::fread(magic, 1, sizeof magic, f.get()) < 2)
       throw InputError(path + ": not a PNG or JPEG image");

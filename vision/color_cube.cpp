@@ -1,36 +1,93 @@
 #include "vision/color_cube.hpp"
 
+#include <algorithm>
 #include <cstring>
+#include <thread>
 #include <unordered_map>
 
 #include "common/error.hpp"
 
 namespace spotkick::vision {
 
-// One pass over the cube; masks are interned into the palette as they appear (neighbouring
-// colours mostly share a mask, so the last one is checked before the hash map).
-ColorCube::ColorCube(const ColorTable& table) : cube_(std::size_t{1} << 24) {
+namespace {
+
+constexpr std::uint32_t kColors = 1u << 24;
+
+// Classifies colours [BEGIN, END) into CUBE as indices into PALETTE, which collects the
+// slice's masks in order of first appearance (neighbouring colours mostly share a mask, so
+// the last one is checked before the hash map). False beyond 256 masks.
+bool build_slice(const ColorTable& table, std::uint32_t begin, std::uint32_t end,
+                 std::uint8_t* cube, std::vector<std::uint32_t>& palette) {
   const HsiLut& lut = HsiLut::instance();
   std::unordered_map<std::uint32_t, std::uint8_t> index;
   std::uint32_t last_mask = 0;
   std::uint8_t last_index = 0;
   bool any = false;
-  for (std::uint32_t rgb = 0; rgb < (1u << 24); ++rgb) {
+  for (std::uint32_t rgb = begin; rgb < end; ++rgb) {
     const std::uint32_t m = table.classify(lut.quantize(rgb >> 16, (rgb >> 8) & 255, rgb & 255));
     if (!any || m != last_mask) {
       auto it = index.find(m);
       if (it == index.end()) {
-        if (palette_.size() == 256)
-          throw InputError("ColorCube: more than 256 distinct class masks; use ColorTable");
-        it = index.emplace(m, static_cast<std::uint8_t>(palette_.size())).first;
-        palette_.push_back(m);
+        if (palette.size() == 256) return false;
+        it = index.emplace(m, static_cast<std::uint8_t>(palette.size())).first;
+        palette.push_back(m);
       }
       last_mask = m;
       last_index = it->second;
       any = true;
     }
-    cube_[rgb] = last_index;
+    cube[rgb] = last_index;
   }
+  return true;
+}
+
+[[noreturn]] void too_many_masks() {
+  throw InputError("ColorCube: more than 256 distinct class masks; use ColorTable");
+}
+
+}  // namespace
+
+// Slices of the cube are classified in parallel, then their palettes are merged in slice
+// order, which is the order of first appearance over the whole cube: the result is the
+// same for any thread count.
+ColorCube::ColorCube(const ColorTable& table, unsigned threads) : cube_(new std::uint8_t[kColors]) {
+  if (threads == 0) threads = std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
+  std::vector<std::vector<std::uint32_t>> palettes(threads);
+  std::vector<char> ok(threads, 1);
+  const auto slice = [&](unsigned t) {
+    return static_cast<std::uint32_t>((std::uint64_t{kColors} * t) / threads);
+  };
+  {
+    std::vector<std::thread> workers;
+    for (unsigned t = 1; t < threads; ++t)
+      workers.emplace_back(
+          [&, t] { ok[t] = build_slice(table, slice(t), slice(t + 1), cube_.get(), palettes[t]); });
+    ok[0] = build_slice(table, 0, slice(1), cube_.get(), palettes[0]);
+    for (std::thread& w : workers) w.join();
+  }
+  if (std::find(ok.begin(), ok.end(), 0) != ok.end()) too_many_masks();
+  palette_ = palettes[0];
+  std::vector<std::vector<std::uint8_t>> remap(threads);
+  bool identity = true;
+  for (unsigned t = 1; t < threads; ++t) {
+    for (std::uint32_t m : palettes[t]) {
+      auto at = std::find(palette_.begin(), palette_.end(), m);
+      if (at == palette_.end()) {
+        if (palette_.size() == 256) too_many_masks();
+        at = palette_.insert(palette_.end(), m);
+      }
+      remap[t].push_back(static_cast<std::uint8_t>(at - palette_.begin()));
+      identity &= remap[t].back() == remap[t].size() - 1;
+    }
+  }
+  if (identity) return;
+  std::vector<std::thread> workers;
+  for (unsigned t = 1; t < threads; ++t)
+    workers.emplace_back([&, t] {
+      const std::vector<std::uint8_t>& r = remap[t];
+      for (std::uint32_t rgb = slice(t); rgb < slice(t + 1); ++rgb) cube_[rgb] = r[cube_[rgb]];
+    });
+  for (std::thread& w : workers) w.join();
 }
 
 // Row by row so that non-continuous (ROI) images work too.

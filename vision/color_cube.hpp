@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -20,9 +21,11 @@ namespace spotkick::vision {
 
 class ColorCube {
  public:
-  /// Classifies all 2^24 colours through TABLE (HsiLut lookups: tens of milliseconds).
+  /// Classifies all 2^24 colours through TABLE (HsiLut lookups: tens of milliseconds, split
+  /// over up to 4 threads; the cube is the same for any thread count).
   /// Throws InputError when the spec yields more than 256 distinct masks.
-  explicit ColorCube(const ColorTable& table);
+  /// THREADS 0: the core count, at most 4.
+  explicit ColorCube(const ColorTable& table, unsigned threads = 0);
 
   std::uint32_t classify(std::uint8_t r, std::uint8_t g, std::uint8_t b) const {
     return palette_[index(r, g, b)];
@@ -42,8 +45,8 @@ class ColorCube {
   size_t palette_size() const { return palette_.size(); }
 
  private:
-  std::vector<std::uint8_t> cube_;      // palette index per RGB colour
-  std::vector<std::uint32_t> palette_;  // distinct class masks
+  std::unique_ptr<std::uint8_t[]> cube_;  // palette index per RGB colour (2^24, not zeroed first)
+  std::vector<std::uint32_t> palette_;    // distinct class masks
 };
 
 /// Regions of an 8-bit RGB image through CUBE: the same list as

@@ -20,9 +20,9 @@ cv::Mat test_image(int w, int h, std::uint64_t seed) {
   cv::Mat img(h, w, CV_8UC3);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      img.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>((x * 255) / w),
-                                          static_cast<uchar>((y * 255) / h),
-                                          static_cast<uchar>(rng.uniform() * 255.0));
+      img.at<cv::Vec3b>(y, x) =
+          cv::Vec3b(static_cast<uchar>((x * 255) / w), static_cast<uchar>((y * 255) / h),
+                    static_cast<uchar>(rng.uniform() * 255.0));
   return img;
 }
 
@@ -52,7 +52,8 @@ TEST(ImageIo, PngAndJpegFromOpenCvReadToTheSameRgb) {
     const Image8 rgb = read_rgb_image(temp(name));
     ASSERT_EQ(rgb.width, 41) << name;
     ASSERT_EQ(rgb.height, 29) << name;
-    const cv::Mat mine(rgb.height, rgb.width, CV_8UC3, const_cast<std::uint8_t*>(rgb.pixels.data()));
+    const cv::Mat mine(rgb.height, rgb.width, CV_8UC3,
+                       const_cast<std::uint8_t*>(rgb.pixels.data()));
     cv::Mat theirs;
     cv::cvtColor(cv::imread(temp(name), cv::IMREAD_COLOR), theirs, cv::COLOR_BGR2RGB);
     // Both decode with the same libjpeg-turbo; PNG is lossless.

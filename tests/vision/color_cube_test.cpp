@@ -101,5 +101,24 @@ TEST(ColorCube, SegmentRowCutsWhereTheMaskChanges) {
   EXPECT_EQ(index[4], index[5]);
 }
 
+// The cube is built in slices on several threads and their palettes merged: any thread
+// count gives the same palette (first appearance over the whole cube) and the same index for
+// every colour, and a single thread is the plain serial pass.
+TEST(ColorCube, EveryThreadCountBuildsTheSameCube) {
+  const ColorSpec spec =
+      load_color_spec(std::string(SPOTKICK_SOURCE_DIR) + "/assets/colors/dim.yaml");
+  const ColorTable table(spec);
+  const ColorCube serial(table, 1);
+  for (unsigned threads : {2u, 3u, 4u, 7u}) {
+    const ColorCube cube(table, threads);
+    ASSERT_EQ(cube.palette(), serial.palette()) << threads;
+    long differ = 0;
+    for (int r = 0; r < 256; ++r)
+      for (int g = 0; g < 256; ++g)
+        for (int b = 0; b < 256; ++b) differ += cube.index(r, g, b) != serial.index(r, g, b);
+    EXPECT_EQ(differ, 0) << threads;
+  }
+}
+
 }  // namespace
 }  // namespace spotkick::vision

@@ -70,7 +70,9 @@ TEST(Episode, SteppingByHandGivesTheSameResultAsRunEpisode) {
     // Between ticks: the frame, the percepts, the state path and the truth are there.
     ASSERT_EQ(ep.camera_frame().cols, model.scenario.camera.width);
     ASSERT_FALSE(ep.last_trace().state_path.empty());
-    if (!ep.done()) ASSERT_GT(ep.time_s(), last_t);  // the deciding tick shows the outcome only
+    if (!ep.done()) {  // the deciding tick shows the outcome only
+      ASSERT_GT(ep.time_s(), last_t);
+    }
     last_t = ep.time_s();
     EXPECT_TRUE(ep.truth().ball_position.allFinite());
   }
