@@ -67,78 +67,87 @@ TEST(Scenario, BadInputNamesFileLineAndKey) {
   EXPECT_NE(error_of("field: [1, 2\n").find("YAML syntax error"), std::string::npos);
 }
 
+// The keeper keys of a scenario file, with their unit conversion and default
+// (assets/scenarios/README.md).
+struct KeeperKey {
+  const char* key;
+  double KeeperDef::*field;
+  double scale;  // file unit -> SI
+  double fallback;
+};
+const KeeperKey kKeeperKeys[] = {{"y_m", &KeeperDef::y_m, 1.0, 0.0},
+                                 {"amplitude_m", &KeeperDef::amplitude_m, 1.0, 0.6},
+                                 {"period_s", &KeeperDef::period_s, 1.0, 4.0},
+                                 {"phase_deg", &KeeperDef::phase_rad, M_PI / 180.0, 0.0},
+                                 {"speed_mps", &KeeperDef::speed_mps, 1.0, 0.2},
+                                 {"reaction_delay_s", &KeeperDef::reaction_delay_s, 1.0, 0.3},
+                                 {"max_speed_mps", &KeeperDef::max_speed_mps, 1.0, 0.3},
+                                 {"noise_m", &KeeperDef::noise_m, 1.0, 0.05},
+                                 {"dive_speed_mps", &KeeperDef::dive_speed_mps, 1.0, 1.5},
+                                 {"reaction_jitter_s", &KeeperDef::reaction_jitter_s, 1.0, 0.0}};
+
+// One shipped file's scenario S against the file Y read by yaml-cpp; counts the keys the
+// file declares into DECLARED.
+void expect_scenario_matches(const Scenario& s, const YAML::Node& y,
+                             const std::filesystem::path& path, int& declared) {
+  static const std::map<std::string, KeeperScript> scripts = {
+      {"none", KeeperScript::none},
+      {"static", KeeperScript::static_pose},
+      {"sway", KeeperScript::sway},
+      {"random_walk", KeeperScript::random_walk},
+      {"track_ball", KeeperScript::track_ball},
+      {"dive", KeeperScript::dive}};
+  const auto has = [&](const char* section, const char* key) {
+    const bool h = y[section] && y[section][key];
+    declared += h;
+    return h;
+  };
+  EXPECT_EQ(s.name, y["name"] ? y["name"].as<std::string>() : path.stem().string());
+  EXPECT_DOUBLE_EQ(s.time_limit_s, y["time_limit_s"] ? y["time_limit_s"].as<double>() : 60.0);
+  // The ball lies on the penalty mark unless the file moves it; the kicker starts 1 m behind it.
+  Eigen::Vector2d spot(0.5 * s.field.length_m - s.field.penalty_mark_m, 0.0);
+  if (has("ball", "spot"))
+    spot = {y["ball"]["spot"][0].as<double>(), y["ball"]["spot"][1].as<double>()};
+  EXPECT_DOUBLE_EQ(s.ball.spot.x(), spot.x());
+  EXPECT_DOUBLE_EQ(s.ball.spot.y(), spot.y());
+  Eigen::Vector3d start(spot.x() - 1.0, spot.y(), 0.0);
+  if (has("kicker", "start"))
+    start = {y["kicker"]["start"][0].as<double>(), y["kicker"]["start"][1].as<double>(),
+             y["kicker"]["start"][2].as<double>() * M_PI / 180.0};
+  EXPECT_DOUBLE_EQ(s.kicker.start.x, start.x());
+  EXPECT_DOUBLE_EQ(s.kicker.start.y, start.y());
+  EXPECT_DOUBLE_EQ(s.kicker.start.yaw, start.z());
+  EXPECT_EQ(
+      s.keeper.script,
+      scripts.at(has("keeper", "script") ? y["keeper"]["script"].as<std::string>() : "static"));
+  for (const KeeperKey& k : kKeeperKeys) {
+    const double want =
+        (has("keeper", k.key) ? y["keeper"][k.key].as<double>() : k.fallback) * k.scale;
+    EXPECT_NEAR(s.keeper.*k.field, want, 1e-12) << "keeper." << k.key;
+  }
+  EXPECT_EQ(s.lighting.profile,
+            has("lighting", "profile") ? y["lighting"]["profile"].as<std::string>() : "uniform");
+  // A relative colour file resolves against the scenario's folder.
+  const std::filesystem::path colors =
+      y["colors"] ? path.parent_path() / y["colors"].as<std::string>()
+                  : std::filesystem::path(SPOTKICK_SOURCE_DIR) / "assets/colors/default.yaml";
+  EXPECT_EQ(std::filesystem::weakly_canonical(s.colors_file),
+            std::filesystem::weakly_canonical(colors));
+  EXPECT_TRUE(std::filesystem::is_regular_file(s.colors_file)) << s.colors_file;
+}
+
 // Every shipped file against what it declares, read independently with yaml-cpp (not the
 // project's reader); keys a file leaves out must take the defaults of assets/scenarios/README.md.
 TEST(Scenario, ShippedScenariosLoad) {
   const std::filesystem::path dir = std::filesystem::path(SPOTKICK_SOURCE_DIR) / "assets/scenarios";
-  const std::map<std::string, KeeperScript> scripts = {{"none", KeeperScript::none},
-                                                       {"static", KeeperScript::static_pose},
-                                                       {"sway", KeeperScript::sway},
-                                                       {"random_walk", KeeperScript::random_walk},
-                                                       {"track_ball", KeeperScript::track_ball},
-                                                       {"dive", KeeperScript::dive}};
-  struct KeeperKey {
-    const char* key;
-    double KeeperDef::*field;
-    double scale;  // file unit -> SI
-    double fallback;
-  };
-  const KeeperKey keeper_keys[] = {{"y_m", &KeeperDef::y_m, 1.0, 0.0},
-                                   {"amplitude_m", &KeeperDef::amplitude_m, 1.0, 0.6},
-                                   {"period_s", &KeeperDef::period_s, 1.0, 4.0},
-                                   {"phase_deg", &KeeperDef::phase_rad, M_PI / 180.0, 0.0},
-                                   {"speed_mps", &KeeperDef::speed_mps, 1.0, 0.2},
-                                   {"reaction_delay_s", &KeeperDef::reaction_delay_s, 1.0, 0.3},
-                                   {"max_speed_mps", &KeeperDef::max_speed_mps, 1.0, 0.3},
-                                   {"noise_m", &KeeperDef::noise_m, 1.0, 0.05},
-                                   {"dive_speed_mps", &KeeperDef::dive_speed_mps, 1.0, 1.5},
-                                   {"reaction_jitter_s", &KeeperDef::reaction_jitter_s, 1.0, 0.0}};
   int files = 0, declared = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".yaml") continue;
-    const std::string path = entry.path().string();
-    SCOPED_TRACE(path);
+    SCOPED_TRACE(entry.path().string());
     Scenario s;
-    ASSERT_NO_THROW(s = load_scenario(path));
-    const YAML::Node y = YAML::LoadFile(path);
+    ASSERT_NO_THROW(s = load_scenario(entry.path().string()));
+    expect_scenario_matches(s, YAML::LoadFile(entry.path().string()), entry.path(), declared);
     ++files;
-    const auto has = [&](const char* section, const char* key) {
-      const bool h = y[section] && y[section][key];
-      declared += h;
-      return h;
-    };
-    EXPECT_EQ(s.name, y["name"] ? y["name"].as<std::string>() : entry.path().stem().string());
-    EXPECT_DOUBLE_EQ(s.time_limit_s, y["time_limit_s"] ? y["time_limit_s"].as<double>() : 60.0);
-    // The ball lies on the penalty mark unless the file moves it; the kicker starts 1 m behind it.
-    Eigen::Vector2d spot(0.5 * s.field.length_m - s.field.penalty_mark_m, 0.0);
-    if (has("ball", "spot"))
-      spot = {y["ball"]["spot"][0].as<double>(), y["ball"]["spot"][1].as<double>()};
-    EXPECT_DOUBLE_EQ(s.ball.spot.x(), spot.x());
-    EXPECT_DOUBLE_EQ(s.ball.spot.y(), spot.y());
-    Eigen::Vector3d start(spot.x() - 1.0, spot.y(), 0.0);
-    if (has("kicker", "start"))
-      start = {y["kicker"]["start"][0].as<double>(), y["kicker"]["start"][1].as<double>(),
-               y["kicker"]["start"][2].as<double>() * M_PI / 180.0};
-    EXPECT_DOUBLE_EQ(s.kicker.start.x, start.x());
-    EXPECT_DOUBLE_EQ(s.kicker.start.y, start.y());
-    EXPECT_DOUBLE_EQ(s.kicker.start.yaw, start.z());
-    EXPECT_EQ(
-        s.keeper.script,
-        scripts.at(has("keeper", "script") ? y["keeper"]["script"].as<std::string>() : "static"));
-    for (const KeeperKey& k : keeper_keys) {
-      const double want =
-          (has("keeper", k.key) ? y["keeper"][k.key].as<double>() : k.fallback) * k.scale;
-      EXPECT_NEAR(s.keeper.*k.field, want, 1e-12) << "keeper." << k.key;
-    }
-    EXPECT_EQ(s.lighting.profile,
-              has("lighting", "profile") ? y["lighting"]["profile"].as<std::string>() : "uniform");
-    // A relative colour file resolves against the scenario's folder.
-    const std::filesystem::path colors =
-        y["colors"] ? dir / y["colors"].as<std::string>()
-                    : std::filesystem::path(SPOTKICK_SOURCE_DIR) / "assets/colors/default.yaml";
-    EXPECT_EQ(std::filesystem::weakly_canonical(s.colors_file),
-              std::filesystem::weakly_canonical(colors));
-    EXPECT_TRUE(std::filesystem::is_regular_file(s.colors_file)) << s.colors_file;
   }
   EXPECT_GE(files, 10);     // the ten scenarios of the README's table
   EXPECT_GE(declared, 20);  // and the comparisons above saw the keys the files declare
