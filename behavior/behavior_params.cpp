@@ -16,16 +16,6 @@ std::string text_of(double v) {
   return out.str();
 }
 
-// Reads the mapping at KEY of TOP, if present, with READ; refuses keys READ did not take.
-template <typename F>
-void section(YamlMap& top, const std::string& key, F read) {
-  if (std::optional<YamlValue> v = top.maybe(key)) {
-    YamlMap m = v->as_map();
-    read(m);
-    m.finish();
-  }
-}
-
 void read_symbolizer(YamlMap& m, BehaviorParams& p) {
   p.lost_frames = static_cast<int>(m.get_int("lost_frames", p.lost_frames, 1, 1000));
   p.near_m = m.get_double("near_m", p.near_m, 0.05, 5.0);
@@ -62,20 +52,20 @@ void read_belief(YamlMap& m, BeliefParams& b) {
 BehaviorParams from_document(const YamlDocument& doc) {
   BehaviorParams p;
   YamlMap top = doc.root_map();
-  section(top, "symbolizer", [&](YamlMap& m) { read_symbolizer(m, p); });
-  section(top, "kick", [&](YamlMap& m) { read_kick(m, p); });
-  section(top, "approach", [&](YamlMap& m) {
+  read_section(top, "symbolizer", [&](YamlMap& m) { read_symbolizer(m, p); });
+  read_section(top, "kick", [&](YamlMap& m) { read_kick(m, p); });
+  read_section(top, "approach", [&](YamlMap& m) {
     p.approach_standoff_m = m.get_double("standoff_m", p.approach_standoff_m, 0.05, 2.0);
     p.ball_clearance_m = m.get_double("ball_clearance_m", p.ball_clearance_m, 0.05, 2.0);
   });
-  section(top, "timing", [&](YamlMap& m) {
+  read_section(top, "timing", [&](YamlMap& m) {
     p.look_goal_s = m.get_double("look_goal_s", p.look_goal_s, 0.1, 30.0);
     p.scan_turn_after_s = m.get_double("scan_turn_after_s", p.scan_turn_after_s, 0.1, 60.0);
   });
-  section(top, "shot_planner", [&](YamlMap& m) {
+  read_section(top, "shot_planner", [&](YamlMap& m) {
     p.shot.aim_error_m = m.get_double("aim_error_m", p.shot.aim_error_m, 0.0, 1.0);
   });
-  section(top, "belief", [&](YamlMap& m) { read_belief(m, p.belief); });
+  read_section(top, "belief", [&](YamlMap& m) { read_belief(m, p.belief); });
   top.finish();
   return p;
 }

@@ -109,6 +109,17 @@ class YamlMap {
   std::set<std::string> used_;
 };
 
+/// Reads the optional sub-mapping KEY of TOP with READ(YamlMap&), then refuses the keys
+/// READ did not take (every loader's `section: {...}` blocks).
+template <typename F>
+void read_section(YamlMap& top, const std::string& key, F read) {
+  if (std::optional<YamlValue> v = top.maybe(key)) {
+    YamlMap m = v->as_map();
+    read(m);
+    m.finish();
+  }
+}
+
 /// Throws via V.fail unless lo <= x <= hi; returns x.
 double require_range(const YamlValue& v, double x, double lo, double hi);
 

@@ -33,16 +33,6 @@ std::string stem_of(const std::string& path) {
   return dot == std::string::npos ? name : name.substr(0, dot);
 }
 
-// Reads an optional sub-mapping KEY with READ, then rejects its unknown keys.
-template <typename F>
-void section(YamlMap& top, const std::string& key, F read) {
-  if (std::optional<YamlValue> v = top.maybe(key)) {
-    YamlMap m = v->as_map();
-    read(m);
-    m.finish();
-  }
-}
-
 void read_field(YamlMap& m, FieldDef& f) {
   f.length_m = m.get_double("length_m", f.length_m, 1.0, 100.0);
   f.width_m = m.get_double("width_m", f.width_m, 1.0, 100.0);
@@ -209,25 +199,26 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   s.file = file_name;
   s.name = top.get_string("name", stem_of(file_name));
   if (s.name.empty()) top.at("name").fail("an empty name (results are keyed by it)");
-  section(top, "field", [&](YamlMap& m) { read_field(m, s.field); });
-  section(top, "goal", [&](YamlMap& m) { read_goal(m, s.goal); });
+  read_section(top, "field", [&](YamlMap& m) { read_field(m, s.field); });
+  read_section(top, "goal", [&](YamlMap& m) { read_goal(m, s.goal); });
   bool spot_given = false;
-  section(top, "ball", [&](YamlMap& m) { read_ball(m, s.ball, spot_given); });
+  read_section(top, "ball", [&](YamlMap& m) { read_ball(m, s.ball, spot_given); });
   if (!spot_given) s.ball.spot = {s.goal_line_x() - s.field.penalty_mark_m, 0.0};
   s.kicker.start = {s.ball.spot.x() - 1.0, s.ball.spot.y(), 0.0};
   s.kicker.urdf = asset_dir() + "/robot/kicker.urdf";
   s.kicker.motions_dir = asset_dir() + "/motions";
   s.kicker.params_file = asset_dir() + "/behavior/params.yaml";
-  section(top, "kicker", [&](YamlMap& m) { read_kicker(m, base_dir, s.kicker); });
-  section(top, "keeper", [&](YamlMap& m) { read_keeper(m, s.keeper); });
-  section(top, "camera", [&](YamlMap& m) { read_camera(m, s.camera); });
-  section(top, "lighting", [&](YamlMap& m) { read_lighting(m, s.lighting); });
-  section(top, "perception", [&](YamlMap& m) { read_perception(m, s.perception); });
-  section(top, "fault", [&](YamlMap& m) {
+  read_section(top, "kicker", [&](YamlMap& m) { read_kicker(m, base_dir, s.kicker); });
+  read_section(top, "keeper", [&](YamlMap& m) { read_keeper(m, s.keeper); });
+  read_section(top, "camera", [&](YamlMap& m) { read_camera(m, s.camera); });
+  read_section(top, "lighting", [&](YamlMap& m) { read_lighting(m, s.lighting); });
+  read_section(top, "perception", [&](YamlMap& m) { read_perception(m, s.perception); });
+  read_section(top, "fault", [&](YamlMap& m) {
     s.fault_corrupt_ball_at_s = m.get_double("corrupt_ball_at_s", -1.0, -1.0, 3600.0);
   });
-  section(top, "physics",
-          [&](YamlMap& m) { s.physics_rate_hz = m.get_double("rate_hz", 500.0, 60.0, 5000.0); });
+  read_section(top, "physics", [&](YamlMap& m) {
+    s.physics_rate_hz = m.get_double("rate_hz", 500.0, 60.0, 5000.0);
+  });
   s.time_limit_s = top.get_double("time_limit_s", s.time_limit_s, 1.0, 3600.0);
   s.colors_file = resolve(base_dir, top.get_string("colors", asset_dir() + "/colors/default.yaml"));
   s.behavior_file =
