@@ -35,11 +35,13 @@ const Module& module() {
   static Module m;
   static std::once_flag once;
   std::call_once(once, [] {
+    // SPOTKICK_VIDEO_MODULE, when set, is the only place tried.
     std::vector<std::string> candidates;
-    if (const char* env = std::getenv("SPOTKICK_VIDEO_MODULE")) candidates.push_back(env);
     const std::string dir = program_dir();
-    candidates.push_back(dir + "/libspotkick_video.so");
-    candidates.push_back(dir + "/../lib/spotkick/libspotkick_video.so");
+    if (const char* env = std::getenv("SPOTKICK_VIDEO_MODULE"))
+      candidates = {env};
+    else
+      candidates = {dir + "/libspotkick_video.so", dir + "/../lib/spotkick/libspotkick_video.so"};
     std::string tried;
     for (const std::string& path : candidates) {
       void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);

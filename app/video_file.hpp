@@ -1,7 +1,7 @@
 // An MP4 file written through libspotkick_video.so (app/video_module.h), which is loaded on
 // the first open: only `run --record` loads OpenCV's videoio and FFmpeg. The module is
-// looked up at SPOTKICK_VIDEO_MODULE, next to the program (the build tree) and in
-// ../lib/spotkick/ beside it (an installed tree).
+// looked up next to the program (the build tree), then in ../lib/spotkick/ beside it (an
+// installed tree); SPOTKICK_VIDEO_MODULE, when set, is the only path tried.
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <set>
 
 #include "tests/integration/cli_runner.hpp"
@@ -77,6 +78,28 @@ TEST(Episode, RecordWritesOneTraceLinePerTick) {
   EXPECT_EQ(n, j["trace_len"].get<size_t>());
   EXPECT_TRUE(top_states.count("q1"));
   EXPECT_TRUE(top_states.count("q4"));
+  // Both videos are MP4 files (an 'ftyp' box first), written through the dlopened module,
+  // and the stills are PNGs of the camera's and the overview's size.
+  for (const char* video : {"/camera.mp4", "/overview.mp4"}) {
+    std::ifstream v(dir + video, std::ios::binary);
+    char head[8] = {0};
+    v.read(head, 8);
+    EXPECT_EQ(std::string(head + 4, 4), "ftyp") << video;
+  }
+  EXPECT_EQ(cv::imread(dir + "/camera_kick.png").size(), cv::Size(320, 240));
+  EXPECT_EQ(cv::imread(dir + "/overview_kick.png").size(), cv::Size(640, 360));
+}
+
+// Without its video module, --record is a clear error naming the module (exit 2).
+TEST(Episode, RecordWithoutTheVideoModuleSaysWhatIsMissing) {
+  const std::string dir = ::testing::TempDir() + "/rec_nomod_" + std::to_string(::getpid());
+  const CliResult r = run_cli_env("SPOTKICK_VIDEO_MODULE=/nonexistent/libspotkick_video.so",
+                                  "run " + asset("scenarios/default.yaml") + " --record " + dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("camera.mp4: cannot write a video: the video module "
+                       "libspotkick_video.so was not found (/nonexistent/libspotkick_video.so"),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace
