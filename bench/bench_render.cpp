@@ -107,6 +107,24 @@ void BM_RenderFrame(benchmark::State& state) {
   state.counters["items"] = static_cast<double>(scene.items.size());
 }
 
+/// Baseline: the same 43 items moved behind the camera, so every one is clipped away: the
+/// per-draw cost (uniforms, draw call, vertex work) without a single pixel.
+void BM_RenderCulledItems(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  Renderer renderer(*g_context, w, h);
+  DrawList scene = penalty_scene();
+  const CameraView camera = head_camera(w, h);
+  const Eigen::Vector3d back = -camera.world_from_camera.linear().col(2);  // behind the camera
+  for (DrawItem& item : scene.items)
+    item.world_from_shape.translation() = camera.world_from_camera.translation() + 50.0 * back;
+  cv::Mat img;
+  for (auto _ : state) {
+    renderer.render(scene, camera, img);
+    benchmark::DoNotOptimize(img.data);
+  }
+  state.counters["items"] = static_cast<double>(scene.items.size());
+}
+
 /// Baseline: an empty scene (clear, readback, conversion; no geometry).
 void BM_RenderEmpty(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
@@ -157,6 +175,7 @@ SPOTKICK_SIZES(BM_RenderFrame)
     ->ComputeStatistics("min", min_of)
     ->ReportAggregatesOnly(true);
 SPOTKICK_SIZES(BM_RenderEmpty);
+SPOTKICK_SIZES(BM_RenderCulledItems);
 SPOTKICK_SIZES(BM_ReadPixels);
 SPOTKICK_SIZES(BM_MemcpyFrame);
 
