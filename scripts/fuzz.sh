@@ -3,7 +3,7 @@
 # object has ASan, UBSan and coverage hooks) and runs them for a while.
 #
 #   scripts/fuzz.sh TARGET SECONDS [libFuzzer flags...]   one target, e.g. scenario 600
-#   scripts/fuzz.sh all SECONDS                           each target in turn (CI: all 30)
+#   scripts/fuzz.sh all SECONDS                           every target, one per core at a time (CI: all 30)
 #   scripts/fuzz.sh list                                  the target names
 #
 # Targets: scenario color_spec motion automaton urdf vision (binaries fuzz_<name>).
@@ -43,22 +43,40 @@ cmake --build "$build" --target "${run[@]/#/fuzz_}" >&2
 bin_dir=$build/fuzz  # add_subdirectory(fuzz): the targets land in build/asan/fuzz/
 # Known leaks of third-party code (each explained in the file).
 export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-status=0
-for t in "${run[@]}"; do
-  corpus=$work/corpus/$t
-  crashes=$work/crashes/$t
+# One fuzzer per core at a time (each is single-threaded; SPOTKICK_JOBS sets how many), each
+# into its own log, printed in target order once all have run.
+jobs=${SPOTKICK_JOBS:-$(nproc)}
+logs=$work/logs
+mkdir -p "$logs"
+run_one() {
+  local t=$1
+  shift
+  local corpus=$work/corpus/$t crashes=$work/crashes/$t max_len=4096
   mkdir -p "$corpus" "$crashes"
-  dict=()
+  local dict=()
   [[ -f $root/fuzz/$t.dict ]] && dict=(-dict="$root/fuzz/$t.dict")
   case $t in
     motion | urdf) max_len=20000 ;;
-    *) max_len=4096 ;;
   esac
-  echo "== fuzz_$t for ${seconds}s" >&2
-  if ! "$bin_dir/fuzz_$t" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 \
-      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$crashes/" "${dict[@]}" "$@" \
-      "$corpus" "$root/fuzz/corpus/$t"; then
-    echo "fuzz.sh: fuzz_$t FAILED; reproducers in $crashes/" >&2
+  echo "== fuzz_$t for ${seconds}s"
+  "$bin_dir/fuzz_$t" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 \
+    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$crashes/" "${dict[@]}" "$@" \
+    "$corpus" "$root/fuzz/corpus/$t"
+}
+pids=()
+for t in "${run[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 0.2; done
+  run_one "$t" "$@" >"$logs/fuzz_$t.log" 2>&1 &
+  pids+=($!)
+done
+status=0
+for i in "${!run[@]}"; do
+  t=${run[$i]}
+  if wait "${pids[$i]}"; then
+    cat "$logs/fuzz_$t.log" >&2
+  else
+    cat "$logs/fuzz_$t.log" >&2
+    echo "fuzz.sh: fuzz_$t FAILED; reproducers in $work/crashes/$t/" >&2
     status=1
   fi
 done
