@@ -18,12 +18,21 @@ export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTI
 # The integration tests run the same way (they start the asan spotkick for each case).
 logs="${SPOTKICK_LOG_DIR:-build/asan}"
 mkdir -p "$logs"
-unit=(integration vision sim robot behavior common analysis)
-binary() { [ "$1" = analysis ] && echo tests/sim/analysis_tests || echo "tests/$1/$1_tests"; }
+# The integration tests are the long pole (each starts sanitized spotkick processes): they
+# run as two gtest shards, first, beside the unit binaries.
+unit=(integration.0 integration.1 vision sim robot behavior common analysis)
+binary() {
+  local t=${1%.*}
+  [ "$t" = analysis ] && echo tests/sim/analysis_tests || echo "tests/$t/${t}_tests"
+}
 pids=()
 for t in "${unit[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 0.2; done
-  "build/asan/$(binary "$t")" >"$logs/asan_$t.log" 2>&1 &
+  if [ "$t" != "${t%.*}" ]; then
+    GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=${t##*.} "build/asan/$(binary "$t")" >"$logs/asan_$t.log" 2>&1 &
+  else
+    "build/asan/$(binary "$t")" >"$logs/asan_$t.log" 2>&1 &
+  fi
   pids+=($!)
 done
 failed=0
@@ -32,7 +41,7 @@ for i in "${!unit[@]}"; do
     echo "asan ${unit[$i]}: $(grep -E '^\[  PASSED  \]' "$logs/asan_${unit[$i]}.log")"
   else
     tail -40 "$logs/asan_${unit[$i]}.log" >&2
-    echo "sanitize.sh: ${unit[$i]}_tests FAILED under asan ($logs/asan_${unit[$i]}.log)" >&2
+    echo "sanitize.sh: $(binary "${unit[$i]}") (${unit[$i]}) FAILED under asan ($logs/asan_${unit[$i]}.log)" >&2
     failed=1
   fi
 done
