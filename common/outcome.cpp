@@ -22,9 +22,14 @@ std::string to_string(Outcome o) {
   return "?";
 }
 
+namespace {
+// Every outcome in report order; `stopped` last (it never appears in results files).
+constexpr Outcome kAll[] = {Outcome::goal,    Outcome::save,  Outcome::miss,   Outcome::out,
+                            Outcome::timeout, Outcome::error, Outcome::stopped};
+}  // namespace
+
 std::optional<Outcome> outcome_from_string(const std::string& name) {
-  for (Outcome o : {Outcome::goal, Outcome::save, Outcome::miss, Outcome::out, Outcome::timeout,
-                    Outcome::error, Outcome::stopped})
+  for (Outcome o : kAll)
     if (to_string(o) == name) return o;
   return std::nullopt;
 }
@@ -32,9 +37,8 @@ std::optional<Outcome> outcome_from_string(const std::string& name) {
 const std::vector<std::string>& outcome_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
-    for (Outcome o : {Outcome::goal, Outcome::save, Outcome::miss, Outcome::out, Outcome::timeout,
-                      Outcome::error})
-      n.push_back(to_string(o));
+    for (Outcome o : kAll)
+      if (o != Outcome::stopped) n.push_back(to_string(o));
     return n;
   }();
   return names;

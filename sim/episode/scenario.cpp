@@ -33,6 +33,13 @@ std::string stem_of(const std::string& path) {
   return dot == std::string::npos ? name : name.substr(0, dot);
 }
 
+// "a, b, c" of NAMES.
+std::string list(const std::vector<std::string>& names) {
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  return known;
+}
+
 void read_field(YamlMap& m, FieldDef& f) {
   f.length_m = m.get_double("length_m", f.length_m, 1.0, 100.0);
   f.width_m = m.get_double("width_m", f.width_m, 1.0, 100.0);
@@ -90,9 +97,8 @@ void read_keeper(YamlMap& m, KeeperDef& k) {
     } else if (find_keeper_policy(k.policy)) {
       k.script = KeeperScript::custom;
     } else {
-      std::string known = "none";
-      for (const std::string& n : keeper_policy_names()) known += ", " + n;
-      v->fail(std::string("unknown keeper ") + word + " '" + k.policy + "' (" + known + ")");
+      v->fail(std::string("unknown keeper ") + word + " '" + k.policy + "' (none, " +
+              list(keeper_policy_names()) + ")");
     }
   }
   k.y_m = m.get_double("y_m", k.y_m);
@@ -155,13 +161,6 @@ void validate(Scenario& s, YamlMap& top) {
     fail("keeper.y_m", "keeper would leave the goal (|y_m| + amplitude_m > goal width / 2)");
   if (s.physics_rate_hz < s.camera.rate_hz)
     fail("physics.rate_hz", "physics rate below the camera rate");
-}
-
-// "a, b, c" of NAMES.
-std::string list(const std::vector<std::string>& names) {
-  std::string known;
-  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-  return known;
 }
 
 void read_kicker(YamlMap& m, const std::string& base_dir, KickerDef& k) {
