@@ -1,5 +1,7 @@
+#include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <iostream>
 
 #include "app/commands.hpp"
@@ -11,8 +13,20 @@
 namespace spotkick::app {
 
 int cmd_run(const RunArgs& args) {
+  // Start-up: everything before the first tick (model and colour files, colour cube, EGL
+  // and driver, episode set-up), from here; the loader's share before main() is apart.
+  const auto start = std::chrono::steady_clock::now();
+  // The graphics driver loads (most of EGL's start, ~60 ms on llvmpipe) while the model
+  // files are read. The scenario is read first so that a bad one fails before any driver
+  // work; a later load error waits for the driver thread before it is reported.
+  sim::load_scenario(args.scenario);
+  std::future<std::unique_ptr<sim::EglContext>> egl = std::async(std::launch::async, [] {
+    std::unique_ptr<sim::EglContext> c = sim::EglContext::create();
+    c->release_current();
+    return c;
+  });
   const sim::EpisodeModel model = sim::EpisodeModel::load(args.scenario);
-  std::unique_ptr<sim::EglContext> context = sim::EglContext::create();
+  std::unique_ptr<sim::EglContext> context = egl.get();
   sim::EpisodeOptions options;
   std::unique_ptr<Recorder> recorder;
   if (!args.record_dir.empty()) {
@@ -22,7 +36,11 @@ int cmd_run(const RunArgs& args) {
     options.overview_height = Recorder::kOverviewHeight;
     options.on_frame = [&](const sim::FrameInfo& f) { recorder->add(f); };
   }
-  const sim::EpisodeResult result = sim::run_episode(model, args.seed, *context, options);
+  sim::Episode episode(model, args.seed, context.get(), options);
+  const double startup_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  while (!episode.done()) episode.step();
+  const sim::EpisodeResult result = episode.result();
   nlohmann::ordered_json j = sim::result_to_json(result);
   const sim::PhaseProfile& p = result.profile;
   const std::pair<const char*, double> phases[] = {
@@ -32,6 +50,7 @@ int cmd_run(const RunArgs& args) {
   if (args.profile) {
     j["profile_s"] = nlohmann::ordered_json::object();
     for (const auto& [name, sec] : phases) j["profile_s"][name] = sec;
+    j["profile_s"]["startup"] = startup_s;
     j["profile_s"]["renderer"] = context->renderer();
   }
   if (args.json) {
@@ -45,6 +64,7 @@ int cmd_run(const RunArgs& args) {
     std::cout << ", shot " << result.shot.shot_speed_mps << " m/s\n";
     if (args.profile) {
       const double total = p.total_s();
+      std::printf("start-up before the first tick: %.3f s\n", startup_s);
       std::printf("wall time per phase (%s):\n", context->renderer().c_str());
       for (const auto& [name, sec] : phases)
         std::printf("  %-9s %8.3f s  %5.1f%%\n", name, sec, total > 0 ? 100 * sec / total : 0.0);

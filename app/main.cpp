@@ -1,7 +1,9 @@
 // spotkick: a headless penalty-kick bench for a kid-size humanoid. Thin: parse, call, print.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
+#include <thread>
 
 #include "app/cli_values.hpp"
 #include "app/commands.hpp"
@@ -56,7 +58,10 @@ void add_batch(Cli& c) {
       c.app.add_subcommand("batch", "Run many seeded episodes in parallel");
   cmd->add_option("scenarios", c.batch.scenarios, "Scenario YAML files")->required();
   cmd->add_option("--episodes", c.batch.episodes, "Episodes per scenario");
-  cmd->add_option("--jobs", c.batch.jobs, "Worker threads");
+  // One worker per core: each rasterises on its own thread (LP_NUM_THREADS=0), so jobs
+  // beyond the cores only add contention.
+  c.batch.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  cmd->add_option("--jobs", c.batch.jobs, "Worker threads (default: this machine's cores)");
   cmd->add_option("--seed", c.batch_seed, "Batch seed (0 .. 2^64-1)");
   cmd->add_option("--out", c.batch.out_dir, "Output directory (resumable)");
   cmd->add_option("--shard", c.batch.shard,

@@ -3,6 +3,7 @@
 add_library(spotkick_vision
   camera_model.cpp
   color_cube.cpp
+  color_cube_cache.cpp
   color_spec.cpp
   color_table.cpp
   hsi.cpp

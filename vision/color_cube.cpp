@@ -50,7 +50,12 @@ bool build_slice(const ColorTable& table, std::uint32_t begin, std::uint32_t end
 // Slices of the cube are classified in parallel, then their palettes are merged in slice
 // order, which is the order of first appearance over the whole cube: the result is the
 // same for any thread count.
-ColorCube::ColorCube(const ColorTable& table, unsigned threads) : cube_(new std::uint8_t[kColors]) {
+ColorCube::ColorCube(const ColorTable& table, unsigned threads) {
+  // Not zeroed first: every byte is written by build_slice.
+  std::shared_ptr<std::uint8_t[]> buffer(new std::uint8_t[kColors]);
+  std::uint8_t* cube = buffer.get();
+  storage_ = buffer;
+  cube_ = cube;
   if (threads == 0) threads = std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
   std::vector<std::vector<std::uint32_t>> palettes(threads);
   std::vector<char> ok(threads, 1);
@@ -61,8 +66,8 @@ ColorCube::ColorCube(const ColorTable& table, unsigned threads) : cube_(new std:
     std::vector<std::thread> workers;
     for (unsigned t = 1; t < threads; ++t)
       workers.emplace_back(
-          [&, t] { ok[t] = build_slice(table, slice(t), slice(t + 1), cube_.get(), palettes[t]); });
-    ok[0] = build_slice(table, 0, slice(1), cube_.get(), palettes[0]);
+          [&, t] { ok[t] = build_slice(table, slice(t), slice(t + 1), cube, palettes[t]); });
+    ok[0] = build_slice(table, 0, slice(1), cube, palettes[0]);
     for (std::thread& w : workers) w.join();
   }
   if (std::find(ok.begin(), ok.end(), 0) != ok.end()) too_many_masks();
@@ -85,7 +90,7 @@ ColorCube::ColorCube(const ColorTable& table, unsigned threads) : cube_(new std:
   for (unsigned t = 1; t < threads; ++t)
     workers.emplace_back([&, t] {
       const std::vector<std::uint8_t>& r = remap[t];
-      for (std::uint32_t rgb = slice(t); rgb < slice(t + 1); ++rgb) cube_[rgb] = r[cube_[rgb]];
+      for (std::uint32_t rgb = slice(t); rgb < slice(t + 1); ++rgb) cube[rgb] = r[cube[rgb]];
     });
   for (std::thread& w : workers) w.join();
 }

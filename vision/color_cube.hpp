@@ -6,12 +6,15 @@
 // rows that SeedFill consumes, so the fast path never builds a 32-bit mask image.
 //
 // Immutable after construction: share one cube between threads (Pipeline holds it through
-// a shared_ptr to const).
+// a shared_ptr to const). Building takes tens of milliseconds, so processes keep the cube
+// in a cache folder (ColorCube::cached, color_cube_cache.cpp) named by a digest of every
+// table the classification reads; a later process maps the file instead of building.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "vision/color_table.hpp"
@@ -26,6 +29,22 @@ class ColorCube {
   /// Throws InputError when the spec yields more than 256 distinct masks.
   /// THREADS 0: the core count, at most 4.
   explicit ColorCube(const ColorTable& table, unsigned threads = 0);
+
+  /// The cube of TABLE mapped from CACHE_DIR when a valid file for it is there (a few ms),
+  /// else built and saved there (atomically: written aside, then renamed) for the next
+  /// process. CACHE_DIR empty: built, no cache. The cache never makes this fail: a
+  /// missing, truncated or corrupt file is rebuilt and an unwritable folder only means the
+  /// next process builds too. Throws InputError as the constructor does.
+  static std::shared_ptr<const ColorCube> cached(const ColorTable& table,
+                                                 const std::string& cache_dir);
+  /// The cache folder: $SPOTKICK_CACHE_DIR when set ("" or "off": no cache), else
+  /// $XDG_CACHE_HOME/spotkick, else $HOME/.cache/spotkick, else none.
+  static std::string default_cache_dir();
+  /// 64 hex digits naming TABLE's cube: SHA-256 of the file format version and the
+  /// fingerprints of TABLE and HsiLut.
+  static std::string cache_key(const ColorTable& table);
+  /// True when this cube was mapped from a cache file rather than built.
+  bool from_cache() const { return from_cache_; }
 
   std::uint32_t classify(std::uint8_t r, std::uint8_t g, std::uint8_t b) const {
     return palette_[index(r, g, b)];
@@ -45,8 +64,12 @@ class ColorCube {
   size_t palette_size() const { return palette_.size(); }
 
  private:
-  std::unique_ptr<std::uint8_t[]> cube_;  // palette index per RGB colour (2^24, not zeroed first)
-  std::vector<std::uint32_t> palette_;    // distinct class masks
+  ColorCube() = default;  // for cached(): fields set there
+
+  std::shared_ptr<const void> storage_;  // owns cube_: a heap buffer or a file mapping
+  const std::uint8_t* cube_ = nullptr;   // palette index per RGB colour (2^24)
+  std::vector<std::uint32_t> palette_;   // distinct class masks
+  bool from_cache_ = false;
 };
 
 /// Regions of an 8-bit RGB image through CUBE: the same list as

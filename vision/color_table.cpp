@@ -88,4 +88,22 @@ std::uint32_t classify_brute_force(const ColorSpec& spec, std::uint8_t r, std::u
   return m;
 }
 
+namespace {
+template <class T>
+void append_bytes(std::string& out, const T& value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+}  // namespace
+
+std::string ColorTable::fingerprint() const {
+  std::string out;
+  append_bytes(out, h_class_);
+  append_bytes(out, s_class_);
+  append_bytes(out, i_class_);
+  append_bytes(out, chroma_threshold_);
+  append_bytes(out, chromatic_bits_);
+  append_bytes(out, achromatic_bits_);
+  return out;
+}
+
 }  // namespace spotkick::vision

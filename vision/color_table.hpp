@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "vision/color_spec.hpp"
 #include "vision/hsi.hpp"
@@ -36,6 +37,9 @@ class ColorTable {
   const std::array<std::uint32_t, 256>& h_class() const { return h_class_; }
   const std::array<std::uint32_t, 256>& s_class() const { return s_class_; }
   const std::array<std::uint32_t, 256>& i_class() const { return i_class_; }
+  /// Every table and bit mask that classify reads, as bytes: two tables classify alike
+  /// exactly when their fingerprints (and HsiLut's) are equal. Keys the ColorCube cache.
+  std::string fingerprint() const;
 
  private:
   const HsiLut& lut_ = HsiLut::instance();

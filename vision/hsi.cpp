@@ -66,4 +66,11 @@ HsiLut::HsiLut() : hue_(511 * 511), sat_(256 * kSums, 0), int_(kSums) {
   }
 }
 
+std::string HsiLut::fingerprint() const {
+  std::string out(hue_.begin(), hue_.end());
+  out.append(sat_.begin(), sat_.end());
+  out.append(int_.begin(), int_.end());
+  return out;
+}
+
 }  // namespace spotkick::vision

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace spotkick::vision {
@@ -28,6 +29,9 @@ bool is_chromatic(const Hsi8& hsi, double a);
 class HsiLut {
  public:
   static const HsiLut& instance();
+
+  /// The three tables as bytes (keys the ColorCube cache together with ColorTable's).
+  std::string fingerprint() const;
 
   Hsi8 quantize(std::uint8_t r, std::uint8_t g, std::uint8_t b) const {
     const int sum = r + g + b;

@@ -206,7 +206,7 @@ Pipeline::Pipeline(ColorSpec spec, SceneGeometry geometry, ClassifierPath path)
   keeper_class_ = spec_.index_of("keeper");
   if (path == ClassifierPath::fast) {
     try {
-      cube_ = std::make_shared<const ColorCube>(table_);
+      cube_ = ColorCube::cached(table_, ColorCube::default_cache_dir());
     } catch (const InputError&) {
       cube_.reset();  // more than 256 distinct masks: the exact path serves
     }

@@ -38,7 +38,8 @@ enum class ClassifierPath {
 /// share the cube.
 class Pipeline {
  public:
-  /// PATH fast compiles a 16 MiB ColorCube (about 0.1 s on one core).
+  /// PATH fast compiles a 16 MiB ColorCube (about 0.1 s on one core), or maps it from the
+  /// cache folder (ColorCube::default_cache_dir) where an earlier process left it.
   Pipeline(ColorSpec spec, SceneGeometry geometry, ClassifierPath path = ClassifierPath::fast);
 
   /// RGB is 8-bit, 3 channels, row 0 on top; CAMERA is in the robot frame. Fast path when

@@ -8,6 +8,7 @@
 #include <GLES3/gl3.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -249,6 +250,13 @@ Opened try_surfaceless(const char* client_exts) {
 
 // Tries the device platform, then surfaceless; collects each one's failure for the message.
 std::unique_ptr<EglContext> EglContext::create() {
+  // llvmpipe rasterises on the calling thread unless the user chose otherwise: one job is
+  // then one core, which is what batches scale with (measured in bench_episode: 2 jobs on
+  // 2 cores run 1.5x the episodes per second of Mesa's default, one rasteriser thread per
+  // core and context). Set before the first driver load, which reads it; the first call
+  // takes the lock, so concurrent first calls do not race on the environment.
+  static std::once_flag rasteriser_threads;
+  std::call_once(rasteriser_threads, [] { ::setenv("LP_NUM_THREADS", "0", /*overwrite=*/0); });
   // Client extensions come from EGL_NO_DISPLAY; a null result means EGL 1.4 without them.
   const char* client_exts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (client_exts == nullptr) {
@@ -292,6 +300,14 @@ void EglContext::make_current() {
   }
   if (eglMakeCurrent(display_, surface_, surface_, context_) != EGL_TRUE) {
     throw RenderError("EGL (" + platform_ + "): " + egl_failed("eglMakeCurrent"));
+  }
+}
+
+// Unbinds this context from the calling thread, so that another thread can make it current.
+void EglContext::release_current() {
+  if (eglGetCurrentContext() != context_) return;
+  if (eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT) != EGL_TRUE) {
+    throw RenderError("EGL (" + platform_ + "): " + egl_failed("eglMakeCurrent (release)"));
   }
 }
 

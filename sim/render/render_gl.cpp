@@ -3,11 +3,15 @@
 // blending, back faces culled, one fixed draw order (the list's).
 #include "sim/render/render_gl.hpp"
 
+#include "sim/render/unit_meshes.hpp"
+
 #include <GLES3/gl3.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -20,7 +24,8 @@ namespace {
 // ---------------------------------------------------------------------------------------
 
 // projection() takes OpenCV camera coordinates straight to clip space: no axis flip here.
-constexpr const char* kVertexShader = R"(#version 300 es
+// Both programs share these uniforms (a program ignores those it does not use).
+constexpr const char* kVertexHeader = R"(#version 300 es
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_clip_from_shape;
@@ -28,19 +33,50 @@ uniform mat4 u_world_from_shape;
 uniform mat3 u_normal_to_world;
 uniform vec2 u_spot_center;
 uniform float u_inv_spot_radius;
+uniform vec3 u_to_sun;
+uniform float u_ambient;
+uniform float u_diffuse;
 out highp vec2 v_spot;  // (p.xy - spot_center) / spot_radius: affine, so exact per fragment
+)";
+
+// Fast mode: the sun term per vertex (exact on the flat faces of boxes and caps, Gouraud on
+// the round sides), one float to interpolate instead of a normal, no normalize per pixel.
+// The spot stays per fragment: it is quadratic in position, so per vertex it would vanish
+// from the field's four corners.
+constexpr const char* kFastVertexBody = R"(
+out highp float v_light;
+void main() {
+  v_spot = ((u_world_from_shape * vec4(a_position, 1.0)).xy - u_spot_center) * u_inv_spot_radius;
+  vec3 n = normalize(u_normal_to_world * a_normal);
+  v_light = u_ambient + u_diffuse * max(0.0, dot(n, u_to_sun));
+  gl_Position = u_clip_from_shape * vec4(a_position, 1.0);
+}
+)";
+constexpr const char* kFastFragment = R"(#version 300 es
+precision highp float;
+in highp vec2 v_spot;
+in highp float v_light;
+uniform vec3 u_color;          // albedo * tint
+uniform float u_spot_strength;
+out vec4 o_color;
+void main() {
+  float spot = 1.0 - u_spot_strength * min(1.0, dot(v_spot, v_spot));
+  o_color = vec4(clamp(u_color * (v_light * spot), 0.0, 1.0), 1.0);
+}
+)";
+
+// Reference mode: the lighting documented on sim::Lighting evaluated per fragment, as the
+// renderer did before the fast mode; min(1, t)^2 is taken as min(1, t^2), which spares a
+// square root per pixel.
+constexpr const char* kReferenceVertexBody = R"(
 out highp vec3 v_normal;
 void main() {
-  vec2 world_xy = (u_world_from_shape * vec4(a_position, 1.0)).xy;
-  v_spot = (world_xy - u_spot_center) * u_inv_spot_radius;
+  v_spot = ((u_world_from_shape * vec4(a_position, 1.0)).xy - u_spot_center) * u_inv_spot_radius;
   v_normal = u_normal_to_world * a_normal;
   gl_Position = u_clip_from_shape * vec4(a_position, 1.0);
 }
 )";
-
-// Lighting exactly as documented on sim::Lighting, evaluated per fragment; min(1, t)^2 is
-// taken as min(1, t^2), which spares a square root per pixel.
-constexpr const char* kFragmentShader = R"(#version 300 es
+constexpr const char* kReferenceFragment = R"(#version 300 es
 precision highp float;
 in highp vec2 v_spot;
 in highp vec3 v_normal;
@@ -86,10 +122,11 @@ void check_gl(const char* what) {
   throw RenderError(std::string("GL: ") + what + " failed (glGetError " + buf + ")");
 }
 
-/// Compiles one shader stage; throws with the info log.
-GLuint compile(GLenum stage, const char* source) {
+/// Compiles one shader stage from the concatenation of PARTS; throws with the info log.
+GLuint compile(GLenum stage, std::initializer_list<const char*> parts) {
   const GLuint shader = glCreateShader(stage);
-  glShaderSource(shader, 1, &source, nullptr);
+  const std::vector<const char*> sources(parts);
+  glShaderSource(shader, static_cast<GLsizei>(sources.size()), sources.data(), nullptr);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -102,10 +139,12 @@ GLuint compile(GLenum stage, const char* source) {
   return shader;
 }
 
-/// Links the renderer's program; throws with the info log.
-GLuint link_program() {
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+/// Links the program of MODE; throws with the info log.
+GLuint link_program(RenderMode mode) {
+  const bool fast = mode == RenderMode::fast;
+  const GLuint vs =
+      compile(GL_VERTEX_SHADER, {kVertexHeader, fast ? kFastVertexBody : kReferenceVertexBody});
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, {fast ? kFastFragment : kReferenceFragment});
   const GLuint program = glCreateProgram();
   glAttachShader(program, vs);
   glAttachShader(program, fs);
@@ -121,105 +160,6 @@ GLuint link_program() {
     throw RenderError(std::string("GL: program link failed: ") + log);
   }
   return program;
-}
-
-// ---------------------------------------------------------------------------------------
-// Unit meshes: interleaved position + normal, indexed triangles
-// ---------------------------------------------------------------------------------------
-
-struct MeshData {
-  std::vector<float> vertices;  // x y z nx ny nz
-  std::vector<GLushort> indices;
-  /// Appends one vertex, returns its index.
-  GLushort add(const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
-    vertices.insert(vertices.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
-    return static_cast<GLushort>(vertices.size() / 6 - 1);
-  }
-  /// Appends triangles (a, b, c) and (a, c, d).
-  void quad(GLushort a, GLushort b, GLushort c, GLushort d) {
-    indices.insert(indices.end(), {a, b, c, a, c, d});
-  }
-};
-
-constexpr float kPi = 3.14159265358979323846f;
-constexpr int kSphereSlices = 32;  // around z
-constexpr int kSphereStacks = 24;  // pole to pole
-constexpr int kCylinderSlices = 32;
-
-/// Cube [-0.5, 0.5]^3 with one flat normal per face.
-MeshData unit_box() {
-  MeshData m;
-  for (int axis = 0; axis < 3; ++axis) {
-    for (float sign : {-1.0f, 1.0f}) {
-      Eigen::Vector3f n = Eigen::Vector3f::Zero();
-      n[axis] = sign;
-      const Eigen::Vector3f u = Eigen::Vector3f::Unit((axis + 1) % 3) * 0.5f;
-      const Eigen::Vector3f v = Eigen::Vector3f::Unit((axis + 2) % 3) * 0.5f;
-      const Eigen::Vector3f c = n * 0.5f;
-      // Counter-clockwise seen from outside: u x v = +axis, so swap u for the - face.
-      const Eigen::Vector3f su = sign * u;
-      m.quad(m.add(c - su - v, n), m.add(c + su - v, n), m.add(c + su + v, n),
-             m.add(c - su + v, n));
-    }
-  }
-  return m;
-}
-
-/// UV sphere of radius 1 with smooth (radial) normals.
-MeshData unit_sphere() {
-  MeshData m;
-  for (int i = 0; i <= kSphereStacks; ++i) {
-    const float theta = kPi * static_cast<float>(i) / kSphereStacks;  // from +z
-    for (int j = 0; j <= kSphereSlices; ++j) {
-      const float phi = 2.0f * kPi * static_cast<float>(j) / kSphereSlices;
-      const Eigen::Vector3f p(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                              std::cos(theta));
-      m.add(p, p);
-    }
-  }
-  const int row = kSphereSlices + 1;
-  for (int i = 0; i < kSphereStacks; ++i) {
-    for (int j = 0; j < kSphereSlices; ++j) {
-      const auto at = [&](int a, int b) { return static_cast<GLushort>(a * row + b); };
-      m.quad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  }
-  return m;
-}
-
-/// Cylinder of radius 1 and length 1 along z, centred, smooth side and flat caps.
-MeshData unit_cylinder() {
-  MeshData m;
-  const auto ring = [](int j) {
-    const float phi = 2.0f * kPi * static_cast<float>(j) / kCylinderSlices;
-    return Eigen::Vector3f(std::cos(phi), std::sin(phi), 0.0f);
-  };
-  const GLushort side0 = static_cast<GLushort>(m.vertices.size() / 6);
-  for (int j = 0; j <= kCylinderSlices; ++j) {
-    const Eigen::Vector3f r = ring(j);
-    m.add(r - Eigen::Vector3f(0, 0, 0.5f), r);
-    m.add(r + Eigen::Vector3f(0, 0, 0.5f), r);
-  }
-  for (int j = 0; j < kCylinderSlices; ++j) {
-    const auto b = static_cast<GLushort>(side0 + 2 * j);
-    m.quad(b, static_cast<GLushort>(b + 2), static_cast<GLushort>(b + 3),
-           static_cast<GLushort>(b + 1));
-  }
-  for (float sign : {-1.0f, 1.0f}) {
-    const Eigen::Vector3f n(0, 0, sign);
-    const GLushort centre = m.add(n * 0.5f, n);
-    for (int j = 0; j <= kCylinderSlices; ++j) m.add(ring(j) + n * 0.5f, n);
-    for (int j = 0; j < kCylinderSlices; ++j) {
-      const auto a = static_cast<GLushort>(centre + 1 + j);
-      const auto b = static_cast<GLushort>(a + 1);
-      // Counter-clockwise seen from outside on either cap.
-      if (sign > 0)
-        m.indices.insert(m.indices.end(), {centre, a, b});
-      else
-        m.indices.insert(m.indices.end(), {centre, b, a});
-    }
-  }
-  return m;
 }
 
 /// The projection, OpenCV camera frame (x right, y down, z forward) -> clip space, chosen
@@ -247,21 +187,41 @@ Eigen::Matrix4d projection(const vision::CameraIntrinsics& k, double near_m, dou
 // GL objects
 // ---------------------------------------------------------------------------------------
 
+namespace {
+
+constexpr int kLevels = static_cast<int>(kRoundSlices.size());
+constexpr int kMeshCount = 1 + 2 * kLevels;  // the box, then each level of sphere and cylinder
+
+/// Slot of the mesh for KIND at detail LEVEL (ignored for boxes).
+int mesh_slot(ShapeKind kind, int level) {
+  switch (kind) {
+    case ShapeKind::box:
+      return 0;
+    case ShapeKind::sphere:
+      return 1 + level;
+    case ShapeKind::cylinder:
+      break;
+  }
+  return 1 + kLevels + level;
+}
+
+}  // namespace
+
 struct Renderer::Gl {
   GLuint program = 0;
   GLuint fbo = 0;
   GLuint color_rb = 0;
   GLuint depth_rb = 0;
-  std::array<GLuint, 3> vao{};  // indexed by ShapeKind
-  std::array<GLuint, 3> vbo{};
-  std::array<GLuint, 3> ibo{};
-  std::array<GLsizei, 3> index_count{};
+  std::array<GLuint, kMeshCount> vao{};  // indexed by mesh_slot()
+  std::array<GLuint, kMeshCount> vbo{};
+  std::array<GLuint, kMeshCount> ibo{};
+  std::array<GLsizei, kMeshCount> index_count{};
   std::array<GLint, kUniformCount> uniform{};  // locations
   cv::Mat rgba;                                // readback target, width x height CV_8UC4
 
-  /// Uploads MESH as shape KIND's VAO.
-  void upload(ShapeKind kind, const MeshData& mesh) {
-    const auto i = static_cast<size_t>(kind);
+  /// Uploads MESH into SLOT's VAO.
+  void upload(int slot, const MeshData& mesh) {
+    const auto i = static_cast<size_t>(slot);
     glGenVertexArrays(1, &vao[i]);
     glGenBuffers(1, &vbo[i]);
     glGenBuffers(1, &ibo[i]);
@@ -284,9 +244,9 @@ struct Renderer::Gl {
 
   /// Deletes every GL object (names of 0 are ignored by GL).
   void release() {
-    glDeleteVertexArrays(3, vao.data());
-    glDeleteBuffers(3, vbo.data());
-    glDeleteBuffers(3, ibo.data());
+    glDeleteVertexArrays(kMeshCount, vao.data());
+    glDeleteBuffers(kMeshCount, vbo.data());
+    glDeleteBuffers(kMeshCount, ibo.data());
     glDeleteFramebuffers(1, &fbo);
     glDeleteRenderbuffers(1, &color_rb);
     glDeleteRenderbuffers(1, &depth_rb);
@@ -294,9 +254,9 @@ struct Renderer::Gl {
   }
 };
 
-// Builds the program, the three unit meshes and the framebuffer once.
-Renderer::Renderer(EglContext& context, int width, int height)
-    : context_(context), width_(width), height_(height), gl_(std::make_unique<Gl>()) {
+// Builds the program, the unit meshes at every level of detail and the framebuffer once.
+Renderer::Renderer(EglContext& context, int width, int height, RenderMode mode)
+    : context_(context), width_(width), height_(height), mode_(mode), gl_(std::make_unique<Gl>()) {
   context_.make_current();
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
@@ -306,13 +266,15 @@ Renderer::Renderer(EglContext& context, int width, int height)
   }
   Gl& g = *gl_;
   try {
-    g.program = link_program();
+    g.program = link_program(mode);
     for (int i = 0; i < kUniformCount; ++i) {
       g.uniform[i] = glGetUniformLocation(g.program, kUniformNames[i]);
     }
-    g.upload(ShapeKind::box, unit_box());
-    g.upload(ShapeKind::sphere, unit_sphere());
-    g.upload(ShapeKind::cylinder, unit_cylinder());
+    g.upload(mesh_slot(ShapeKind::box, 0), unit_box());
+    for (int level = 0; level < kLevels; ++level) {
+      g.upload(mesh_slot(ShapeKind::sphere, level), unit_sphere(kRoundSlices[level]));
+      g.upload(mesh_slot(ShapeKind::cylinder, level), unit_cylinder(kRoundSlices[level]));
+    }
     check_gl("mesh upload");
 
     glGenRenderbuffers(1, &g.color_rb);
@@ -383,9 +345,22 @@ void set_lighting(const Renderer::Gl& g, const Lighting& light) {
   glUniform1f(g.uniform[kSpotStrength], light.spot_strength);
 }
 
+/// Detail level for a round item of radius R (m) whose bounding sphere of radius BOUND has
+/// its centre at CENTRE in the camera frame: judged at the nearest depth the shape can
+/// reach, so never too coarse; the finest when it may reach the near plane.
+int level_for(const CameraView& camera, const Eigen::Vector3d& centre, double r, double bound) {
+  const double nearest = centre.z() - bound;
+  if (!(nearest > camera.near_m)) return kLevels - 1;
+  const double f = std::max(camera.intrinsics.fx, camera.intrinsics.fy);
+  return detail_level(f * r / nearest);
+}
+
 // One draw call per item; matrices are composed in double and rounded to float once.
-void draw_items(const Renderer::Gl& g, const DrawList& scene,
-                const Eigen::Matrix4d& clip_from_world) {
+void draw_items(const Renderer::Gl& g, const DrawList& scene, const CameraView& camera,
+                RenderMode mode) {
+  const Eigen::Isometry3d camera_from_world = camera.world_from_camera.inverse();
+  const Eigen::Matrix4d clip_from_world =
+      projection(camera.intrinsics, camera.near_m, camera.far_m) * camera_from_world.matrix();
   int bound = -1;
   for (const DrawItem& item : scene.items) {
     const Eigen::Vector3d& s = item.size;
@@ -394,6 +369,13 @@ void draw_items(const Renderer::Gl& g, const DrawList& scene,
     if (item.kind == ShapeKind::cylinder) scale = Eigen::Vector3d(s.x(), s.x(), s.z());
     // Degenerate (or NaN) sizes cover nothing, and would break the normal matrix.
     if (!(scale.minCoeff() > 0.0)) continue;
+    int level = kLevels - 1;
+    if (mode == RenderMode::fast && item.kind != ShapeKind::box) {
+      const double r = scale.x();
+      const double half = item.kind == ShapeKind::sphere ? 0.0 : 0.5 * scale.z();
+      level = level_for(camera, camera_from_world * item.world_from_shape.translation(), r,
+                        std::hypot(r, half));
+    }
     Eigen::Matrix4d world_from_shape = item.world_from_shape.matrix();
     world_from_shape.topLeftCorner<3, 3>() *= scale.asDiagonal();
     const Eigen::Matrix3d normal_to_world =
@@ -407,12 +389,12 @@ void draw_items(const Renderer::Gl& g, const DrawList& scene,
     glUniformMatrix4fv(g.uniform[kWorldFromShape], 1, GL_FALSE, world_f.data());
     glUniformMatrix3fv(g.uniform[kNormalToWorld], 1, GL_FALSE, normal_f.data());
     glUniform3fv(g.uniform[kColor], 1, color.data());
-    const int kind = static_cast<int>(item.kind);
-    if (kind != bound) {
-      glBindVertexArray(g.vao[static_cast<size_t>(kind)]);
-      bound = kind;
+    const int slot = mesh_slot(item.kind, level);
+    if (slot != bound) {
+      glBindVertexArray(g.vao[static_cast<size_t>(slot)]);
+      bound = slot;
     }
-    glDrawElements(GL_TRIANGLES, g.index_count[static_cast<size_t>(kind)], GL_UNSIGNED_SHORT,
+    glDrawElements(GL_TRIANGLES, g.index_count[static_cast<size_t>(slot)], GL_UNSIGNED_SHORT,
                    nullptr);
   }
   glBindVertexArray(0);
@@ -437,9 +419,7 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
   set_frame_state(g, width_, height_, scene.background_rgb);
   glUseProgram(g.program);
   set_lighting(g, scene.light);
-  draw_items(
-      g, scene,
-      projection(k, camera.near_m, camera.far_m) * camera.world_from_camera.inverse().matrix());
+  draw_items(g, scene, camera, mode_);
 
   // RGBA/UNSIGNED_BYTE is the one read format ES guarantees and llvmpipe's fast path; the
   // alpha is dropped with OpenCV's SIMD conversion.

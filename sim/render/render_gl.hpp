@@ -10,10 +10,20 @@
 
 namespace spotkick::sim {
 
+/// How the renderer trades exactness for speed. Both are deterministic.
+enum class RenderMode {
+  /// Sun lighting per vertex (exact on flat faces) and round shapes tessellated for their
+  /// size on screen (outline within kMaxSilhouetteErrorPx): about 1.5x faster on llvmpipe.
+  fast,
+  /// Lighting per fragment and the finest tessellation everywhere: the renderer's original
+  /// image, kept as the baseline the fast mode is compared with (tests, bench_render).
+  reference
+};
+
 class Renderer {
  public:
   /// A renderer on CONTEXT (made current here) for images of WIDTH x HEIGHT.
-  Renderer(EglContext& context, int width, int height);
+  Renderer(EglContext& context, int width, int height, RenderMode mode = RenderMode::fast);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -24,6 +34,7 @@ class Renderer {
 
   int width() const { return width_; }
   int height() const { return height_; }
+  RenderMode mode() const { return mode_; }
 
   struct Gl;  // GL object names, defined in render_gl.cpp only (no GL header here)
 
@@ -31,6 +42,7 @@ class Renderer {
   EglContext& context_;
   int width_;
   int height_;
+  RenderMode mode_;
   std::unique_ptr<Gl> gl_;
 };
 

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
+#include <string>
+#include <thread>
 
 #include "tests/integration/cli_runner.hpp"
 
@@ -89,8 +92,10 @@ TEST(HostileAssets, DefaultsResolveFromAnyDirectoryAndABadOverrideIsNamed) {
 TEST(NewUser, HelpShowsEveryDefaultAndRecordNamesWhatItWrites) {
   const CliResult batch = run_cli("batch --help");
   EXPECT_EQ(batch.status, 0);
-  for (const char* d :
-       {"--episodes INT=100", "--jobs INT=1", "--seed TEXT=1", "--out TEXT=results", "--behavior"})
+  const std::string jobs =
+      "--jobs INT=" + std::to_string(std::max(1u, std::thread::hardware_concurrency()));
+  for (const std::string& d : {std::string("--episodes INT=100"), jobs, std::string("--seed TEXT=1"),
+                               std::string("--out TEXT=results"), std::string("--behavior")})
     EXPECT_NE(batch.out.find(d), std::string::npos) << d << "\n" << batch.out;
   const CliResult run = run_cli("run --help");
   for (const char* d :
