@@ -60,16 +60,15 @@ std::shared_ptr<const void> map_file(const std::string& path) {
     at = ::mmap(nullptr, kFileBytes, PROT_READ, MAP_PRIVATE, fd, 0);
   ::close(fd);  // the mapping keeps the file
   if (at == MAP_FAILED) return nullptr;
-  return std::shared_ptr<const void>(at, [](const void* p) {
-    ::munmap(const_cast<void*>(p), kFileBytes);
-  });
+  return std::shared_ptr<const void>(
+      at, [](const void* p) { ::munmap(const_cast<void*>(p), kFileBytes); });
 }
 
 /// Writes BYTES pieces to PATH through a temporary file and a rename; false on any error.
 bool write_atomically(const std::string& path, std::initializer_list<std::string_view> pieces) {
   std::random_device entropy;  // only names the temporary file
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid()) + "-" +
-                          std::to_string(entropy());
+  const std::string tmp =
+      path + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(entropy());
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) return false;
   bool ok = true;
@@ -112,8 +111,7 @@ std::shared_ptr<const ColorCube> ColorCube::cached(const ColorTable& table,
     const std::uint8_t* cube = bytes + kCubeOffset;
     const bool valid = std::memcmp(bytes, kMagic, sizeof kMagic) == 0 &&
                        std::memcmp(bytes + sizeof kMagic, key.data(), kKeyBytes) == 0 &&
-                       size >= 1 && size <= 256 &&
-                       largest(cube, kColors) < size;
+                       size >= 1 && size <= 256 && largest(cube, kColors) < size;
     if (valid) {
       std::shared_ptr<ColorCube> c(new ColorCube());
       c->palette_.resize(size);

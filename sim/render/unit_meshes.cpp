@@ -1,6 +1,6 @@
 #include "sim/render/unit_meshes.hpp"
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace spotkick::sim {
@@ -56,7 +56,8 @@ MeshData unit_sphere(int slices) {
   const int row = slices + 1;
   const auto at = [&](int a, int b) { return static_cast<Index>(a * row + b); };
   for (int i = 0; i < stacks; ++i) {
-    for (int j = 0; j < slices; ++j) quad(m, at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+    for (int j = 0; j < slices; ++j)
+      quad(m, at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
   }
   return m;
 }

@@ -15,7 +15,7 @@
 namespace spotkick::sim {
 
 struct MeshData {
-  std::vector<float> vertices;  ///< x y z nx ny nz per vertex
+  std::vector<float> vertices;         ///< x y z nx ny nz per vertex
   std::vector<std::uint16_t> indices;  ///< counter-clockwise triangles seen from outside
 };
 

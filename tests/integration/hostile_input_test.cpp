@@ -94,8 +94,9 @@ TEST(NewUser, HelpShowsEveryDefaultAndRecordNamesWhatItWrites) {
   EXPECT_EQ(batch.status, 0);
   const std::string jobs =
       "--jobs INT=" + std::to_string(std::max(1u, std::thread::hardware_concurrency()));
-  for (const std::string& d : {std::string("--episodes INT=100"), jobs, std::string("--seed TEXT=1"),
-                               std::string("--out TEXT=results"), std::string("--behavior")})
+  for (const std::string& d :
+       {std::string("--episodes INT=100"), jobs, std::string("--seed TEXT=1"),
+        std::string("--out TEXT=results"), std::string("--behavior")})
     EXPECT_NE(batch.out.find(d), std::string::npos) << d << "\n" << batch.out;
   const CliResult run = run_cli("run --help");
   for (const char* d :

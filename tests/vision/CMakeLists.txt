@@ -1,5 +1,6 @@
 add_executable(vision_tests
   camera_model_test.cpp
+  color_cube_cache_test.cpp
   color_cube_test.cpp
   color_spec_test.cpp
   color_table_test.cpp

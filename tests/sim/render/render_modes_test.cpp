@@ -1,0 +1,140 @@
+// The fast render mode against the reference mode (sim/render/render_gl.hpp) on the
+// episode's own scenes: field, lines, goal, ball and both humanoids from the default
+// scenario, seen from the kicker's start, over the ball at the kick, and beside the goal.
+// The difference is printed and bounded: exact (1 level of rounding) where every surface is
+// flat, a small fraction of pixels on the round shapes' shading and outlines otherwise.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <memory>
+#include <opencv2/core.hpp>
+
+#include "robot/kinematics.hpp"
+#include "sim/episode/scenario.hpp"
+#include "sim/episode/scene_draw.hpp"
+#include "sim/render/render_gl.hpp"
+
+namespace spotkick::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() << x, z.cross(x), z;
+  t.translation() = eye;
+  return t;
+}
+
+/// Per-pixel largest channel difference of two RGB images, summarised.
+struct Difference {
+  double mean = 0;           ///< levels, over all pixels
+  double over_2 = 0;         ///< fraction of pixels differing by more than 2 levels
+  double over_16 = 0;        ///< ... by more than 16
+  int max = 0;
+};
+Difference compare(const cv::Mat& a, const cv::Mat& b) {
+  Difference d;
+  long over_2 = 0, over_16 = 0;
+  double sum = 0;
+  for (int y = 0; y < a.rows; ++y)
+    for (int x = 0; x < a.cols; ++x) {
+      const cv::Vec3b p = a.at<cv::Vec3b>(y, x), q = b.at<cv::Vec3b>(y, x);
+      int m = 0;
+      for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(p[c] - q[c]));
+      sum += m;
+      over_2 += m > 2;
+      over_16 += m > 16;
+      d.max = std::max(d.max, m);
+    }
+  const double n = static_cast<double>(a.total());
+  d.mean = sum / n;
+  d.over_2 = over_2 / n;
+  d.over_16 = over_16 / n;
+  return d;
+}
+
+class RenderModes : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scenario_ = load_scenario(std::string(SPOTKICK_SOURCE_DIR) + "/assets/scenarios/default.yaml");
+    model_ = std::make_unique<robot::RobotModel>(robot::RobotModel::load(scenario_.kicker.urdf));
+    context_ = EglContext::create();
+    fast_ = std::make_unique<Renderer>(*context_, 320, 240, RenderMode::fast);
+    reference_ = std::make_unique<Renderer>(*context_, 320, 240, RenderMode::reference);
+    camera_.intrinsics = vision::CameraIntrinsics::from_hfov(320, 240, 60.0 * kPi / 180.0);
+  }
+  /// Links of a humanoid standing (all joints 0) at (X, Y) facing YAW.
+  std::vector<Eigen::Isometry3d> robot_at(double x, double y, double yaw) const {
+    Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+    root.translate(Eigen::Vector3d(x, y, 0.33)).rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    return robot::forward_kinematics(*model_, robot::JointAngles(model_->joints().size(), 0.0), root);
+  }
+  /// Both images of the scene with the ball at BALL from EYE toward TARGET.
+  Difference render_both(const Eigen::Vector3d& ball, const Eigen::Vector3d& eye,
+                         const Eigen::Vector3d& target, bool only_boxes = false) {
+    const std::vector<Eigen::Isometry3d> kicker = robot_at(ball.x() - 0.6, ball.y(), 0.0);
+    const std::vector<Eigen::Isometry3d> keeper = robot_at(4.3, 0.1, kPi);
+    DynamicScene dyn;
+    dyn.ball_position = ball;
+    dyn.model = model_.get();
+    dyn.kicker_links = &kicker;
+    dyn.keeper_links = &keeper;
+    dyn.skip_link = model_->link_index("head");
+    DrawList list = build_draw_list(scenario_, static_scene(scenario_), dyn);
+    if (only_boxes)
+      list.items.erase(std::remove_if(list.items.begin(), list.items.end(),
+                                      [](const DrawItem& d) { return d.kind != ShapeKind::box; }),
+                       list.items.end());
+    camera_.world_from_camera = look_at(eye, target);
+    fast_->render(list, camera_, fast_image_);
+    reference_->render(list, camera_, reference_image_);
+    const Difference d = compare(fast_image_, reference_image_);
+    std::printf("fast vs reference%s: mean %.3f levels, %.3f%% of pixels > 2, %.3f%% > 16, max %d\n",
+                only_boxes ? " (boxes only)" : "", d.mean, 100 * d.over_2, 100 * d.over_16, d.max);
+    return d;
+  }
+
+  Scenario scenario_;
+  std::unique_ptr<robot::RobotModel> model_;
+  std::unique_ptr<EglContext> context_;
+  std::unique_ptr<Renderer> fast_, reference_;
+  CameraView camera_;
+  cv::Mat fast_image_, reference_image_;
+};
+
+TEST_F(RenderModes, FlatSurfacesRenderTheSameInBothModes) {
+  const Difference d = render_both({3.0, 0.0, 0.07}, {1.6, 0.0, 0.46}, {3.5, 0.0, 0.0}, true);
+  EXPECT_LE(d.max, 1);  // vertex lighting is exact on a flat face, up to float rounding
+}
+
+TEST_F(RenderModes, TheEpisodesViewsDifferOnlyOnRoundShapes) {
+  const struct {
+    const char* what;
+    Eigen::Vector3d ball, eye, target;
+  } views[] = {
+      {"kicker's start", {3.0, 0.0, 0.07}, {1.6, 0.0, 0.46}, {3.5, 0.0, 0.0}},
+      {"over the ball at the kick", {3.0, 0.0, 0.07}, {2.8, 0.0, 0.46}, {3.1, 0.0, 0.0}},
+      {"beside the goal", {4.0, 0.5, 0.07}, {3.0, -1.5, 0.46}, {4.5, 0.5, 0.4}},
+  };
+  for (const auto& v : views) {
+    SCOPED_TRACE(v.what);
+    const Difference d = render_both(v.ball, v.eye, v.target);
+    EXPECT_LT(d.mean, 0.2);
+    EXPECT_LT(d.over_2, 0.01);    // under 1 % of the pixels differ visibly
+    EXPECT_LT(d.over_16, 0.002);  // outline pixels of round shapes
+  }
+}
+
+TEST_F(RenderModes, BothModesAreDeterministic) {
+  render_both({3.0, 0.0, 0.07}, {2.8, 0.0, 0.46}, {3.1, 0.0, 0.0});
+  const cv::Mat fast = fast_image_.clone(), reference = reference_image_.clone();
+  render_both({3.0, 0.0, 0.07}, {2.8, 0.0, 0.46}, {3.1, 0.0, 0.0});
+  EXPECT_EQ(cv::norm(fast, fast_image_, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(reference, reference_image_, cv::NORM_INF), 0.0);
+}
+
+}  // namespace
+}  // namespace spotkick::sim
