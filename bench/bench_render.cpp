@@ -1,7 +1,11 @@
 // Head-camera frame cost of sim::Renderer, readback included, on a representative penalty
-// scene; baselines in the same run: an empty scene (clear + readback + RGB conversion),
-// glReadPixels alone, and a memcpy of one frame. Run with LP_NUM_THREADS=1 for the target
-// (<= 1 ms per 320x240 frame on llvmpipe) and without it for Mesa's default.
+// scene (43 items) and on the episode's own scene (the default scenario's field, goal, ball
+// and both humanoids: 68 items); baselines in the same run: the reference render mode (per
+// pixel lighting, finest meshes: the renderer before the fast mode), an empty scene (clear
+// + readback + RGB conversion), the items culled (per-draw cost without pixels),
+// glReadPixels alone, and a memcpy of one frame. llvmpipe draws on the calling thread
+// (LP_NUM_THREADS=0, what EglContext sets unless the environment says otherwise); the
+// target is <= 0.5 ms per 320x240 frame there.
 #include <GLES3/gl3.h>
 #include <benchmark/benchmark.h>
 
@@ -9,8 +13,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "robot/kinematics.hpp"
+#include "sim/episode/scenario.hpp"
+#include "sim/episode/scene_draw.hpp"
 #include "sim/render/render_gl.hpp"
 
 namespace spotkick::sim {
@@ -93,11 +101,34 @@ CameraView head_camera(int width, int height) {
   return v;
 }
 
-/// Full frame: draw + readback + RGB conversion.
-void BM_RenderFrame(benchmark::State& state) {
+/// The episode's scene: the default scenario's field and goal, the ball on the penalty
+/// mark, the kicker standing where the head camera is and the keeper in the goal (all
+/// joints at 0).
+DrawList episode_scene() {
+  const Scenario s =
+      load_scenario(std::string(SPOTKICK_SOURCE_DIR) + "/assets/scenarios/default.yaml");
+  static const robot::RobotModel model = robot::RobotModel::load(s.kicker.urdf);
+  const auto standing = [&](double x, double y, double yaw) {
+    Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+    root.translate(Eigen::Vector3d(x, y, 0.33))
+        .rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    return robot::forward_kinematics(model, robot::JointAngles(model.joints().size(), 0.0), root);
+  };
+  const std::vector<Eigen::Isometry3d> kicker = standing(1.75, 0.0, 0.0);  // under the camera
+  const std::vector<Eigen::Isometry3d> keeper = standing(4.3, 0.1, 3.14159265358979);
+  DynamicScene dyn;
+  dyn.ball_position = Eigen::Vector3d(3.0, 0.0, s.ball.radius_m);
+  dyn.model = &model;
+  dyn.kicker_links = &kicker;
+  dyn.skip_link = model.link_index("head");
+  dyn.keeper_links = &keeper;
+  return build_draw_list(s, static_scene(s), dyn);
+}
+
+/// Full frame of SCENE in MODE: draw + readback + RGB conversion.
+void render_frames(benchmark::State& state, const DrawList& scene, RenderMode mode) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
-  Renderer renderer(*g_context, w, h);
-  const DrawList scene = penalty_scene();
+  Renderer renderer(*g_context, w, h, mode);
   const CameraView camera = head_camera(w, h);
   cv::Mat img;
   for (auto _ : state) {
@@ -105,6 +136,19 @@ void BM_RenderFrame(benchmark::State& state) {
     benchmark::DoNotOptimize(img.data);
   }
   state.counters["items"] = static_cast<double>(scene.items.size());
+}
+void BM_RenderFrame(benchmark::State& state) {
+  render_frames(state, penalty_scene(), RenderMode::fast);
+}
+/// Baseline: the reference mode on the same scene.
+void BM_RenderFrameReference(benchmark::State& state) {
+  render_frames(state, penalty_scene(), RenderMode::reference);
+}
+void BM_RenderEpisodeScene(benchmark::State& state) {
+  render_frames(state, episode_scene(), RenderMode::fast);
+}
+void BM_RenderEpisodeSceneReference(benchmark::State& state) {
+  render_frames(state, episode_scene(), RenderMode::reference);
 }
 
 /// Baseline: the same 43 items moved behind the camera, so every one is clipped away: the
@@ -165,12 +209,25 @@ void BM_MemcpyFrame(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * n));
 }
 
-// Real time: llvmpipe rasterises on its own threads, which CPU time of this one misses.
+// Real time: with LP_NUM_THREADS > 0 llvmpipe rasterises on its own threads, which CPU time
+// of this one misses.
 #define SPOTKICK_SIZES(b) \
   BENCHMARK(b)->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime()
 /// Smallest of the repetitions: on a shared machine the least disturbed one.
 double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 SPOTKICK_SIZES(BM_RenderFrame)
+    ->Repetitions(7)
+    ->ComputeStatistics("min", min_of)
+    ->ReportAggregatesOnly(true);
+SPOTKICK_SIZES(BM_RenderFrameReference)
+    ->Repetitions(7)
+    ->ComputeStatistics("min", min_of)
+    ->ReportAggregatesOnly(true);
+SPOTKICK_SIZES(BM_RenderEpisodeScene)
+    ->Repetitions(7)
+    ->ComputeStatistics("min", min_of)
+    ->ReportAggregatesOnly(true);
+SPOTKICK_SIZES(BM_RenderEpisodeSceneReference)
     ->Repetitions(7)
     ->ComputeStatistics("min", min_of)
     ->ReportAggregatesOnly(true);
@@ -185,11 +242,14 @@ SPOTKICK_SIZES(BM_MemcpyFrame);
 // Creates the one context first so the run's context can name platform and renderer.
 int main(int argc, char** argv) {
   using spotkick::sim::g_context;
+  const bool lp_given = std::getenv("LP_NUM_THREADS") != nullptr;
   g_context = spotkick::sim::EglContext::create();
   const char* lp = std::getenv("LP_NUM_THREADS");
   benchmark::AddCustomContext("egl_platform", g_context->platform());
   benchmark::AddCustomContext("gl_renderer", g_context->renderer());
-  benchmark::AddCustomContext("LP_NUM_THREADS", lp ? lp : "(unset: Mesa default)");
+  benchmark::AddCustomContext("LP_NUM_THREADS",
+                              std::string(lp ? lp : "(unset)") +
+                                  (lp_given ? " (from the environment)" : " (set by EglContext)"));
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

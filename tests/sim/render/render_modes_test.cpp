@@ -30,9 +30,9 @@ Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& tar
 
 /// Per-pixel largest channel difference of two RGB images, summarised.
 struct Difference {
-  double mean = 0;           ///< levels, over all pixels
-  double over_2 = 0;         ///< fraction of pixels differing by more than 2 levels
-  double over_16 = 0;        ///< ... by more than 16
+  double mean = 0;     ///< levels, over all pixels
+  double over_2 = 0;   ///< fraction of pixels differing by more than 2 levels
+  double over_16 = 0;  ///< ... by more than 16
   int max = 0;
 };
 Difference compare(const cv::Mat& a, const cv::Mat& b) {
@@ -69,8 +69,10 @@ class RenderModes : public ::testing::Test {
   /// Links of a humanoid standing (all joints 0) at (X, Y) facing YAW.
   std::vector<Eigen::Isometry3d> robot_at(double x, double y, double yaw) const {
     Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
-    root.translate(Eigen::Vector3d(x, y, 0.33)).rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-    return robot::forward_kinematics(*model_, robot::JointAngles(model_->joints().size(), 0.0), root);
+    root.translate(Eigen::Vector3d(x, y, 0.33))
+        .rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    return robot::forward_kinematics(*model_, robot::JointAngles(model_->joints().size(), 0.0),
+                                     root);
   }
   /// Both images of the scene with the ball at BALL from EYE toward TARGET.
   Difference render_both(const Eigen::Vector3d& ball, const Eigen::Vector3d& eye,
@@ -92,8 +94,9 @@ class RenderModes : public ::testing::Test {
     fast_->render(list, camera_, fast_image_);
     reference_->render(list, camera_, reference_image_);
     const Difference d = compare(fast_image_, reference_image_);
-    std::printf("fast vs reference%s: mean %.3f levels, %.3f%% of pixels > 2, %.3f%% > 16, max %d\n",
-                only_boxes ? " (boxes only)" : "", d.mean, 100 * d.over_2, 100 * d.over_16, d.max);
+    std::printf(
+        "fast vs reference%s: mean %.3f levels, %.3f%% of pixels > 2, %.3f%% > 16, max %d\n",
+        only_boxes ? " (boxes only)" : "", d.mean, 100 * d.over_2, 100 * d.over_16, d.max);
     return d;
   }
 
