@@ -1,6 +1,8 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "common/error.hpp"
@@ -20,10 +22,30 @@ std::pair<int, int> parse_shard(const std::string& text) {
   return {k, n};
 }
 
+// This program again, as a batch-worker with the batch's scenarios, table and seed.
+std::vector<std::string> worker_command(const BatchArgs& args) {
+  std::vector<std::string> cmd = {"/proc/self/exe", "batch-worker", "--seed",
+                                  std::to_string(args.seed)};
+  if (!args.behavior.empty()) cmd.insert(cmd.end(), {"--behavior", args.behavior});
+  cmd.push_back("--");
+  cmd.insert(cmd.end(), args.scenarios.begin(), args.scenarios.end());
+  return cmd;
+}
+
 }  // namespace
+
+int cmd_batch_worker(const BatchArgs& args) {
+  sim::BatchOptions opt;
+  opt.scenario_files = args.scenarios;
+  opt.seed = args.seed;
+  opt.behavior_table = args.behavior;
+  return sim::serve_batch_worker(opt, args.worker_id);
+}
 
 int cmd_batch(const BatchArgs& args) {
   sim::BatchOptions opt;
+  // Worker processes, not threads: llvmpipe serialises the threads' rasterisation.
+  opt.worker_command = worker_command(args);
   opt.scenario_files = args.scenarios;
   opt.episodes = args.episodes;
   opt.jobs = args.jobs;

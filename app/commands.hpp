@@ -52,8 +52,12 @@ struct BatchArgs {
   int shards = -1;       ///< N for Kubernetes' JOB_COMPLETION_INDEX (-1: not given)
   std::string behavior;  ///< behaviour table replacing the scenarios' own
   bool json = false;
+  int worker_id = -1;  ///< batch-worker only: this worker's number
 };
 int cmd_batch(const BatchArgs& args);
+/// The hidden `batch-worker` subcommand: one worker process of a batch (sim/batch/
+/// worker_process.hpp), started by `batch` itself.
+int cmd_batch_worker(const BatchArgs& args);
 
 struct StatsArgs {
   std::vector<std::string> results;

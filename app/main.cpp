@@ -29,7 +29,7 @@ struct Cli {
   bool fsm_json = false;
   CLI::App *run_cmd = nullptr, *render_cmd = nullptr, *batch_cmd = nullptr, *stats_cmd = nullptr,
            *vision_cmd = nullptr, *gaitgen_cmd = nullptr, *check_cmd = nullptr,
-           *fsm_run_cmd = nullptr;
+           *fsm_run_cmd = nullptr, *batch_worker_cmd = nullptr;
 };
 
 void add_run(Cli& c) {
@@ -61,7 +61,8 @@ void add_batch(Cli& c) {
   // One worker per core: each rasterises on its own thread (LP_NUM_THREADS=0), so jobs
   // beyond the cores only add contention.
   c.batch.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  cmd->add_option("--jobs", c.batch.jobs, "Worker threads (default: this machine's cores)");
+  cmd->add_option("--jobs", c.batch.jobs,
+                  "Worker processes, one episode at a time each (default: this machine's cores)");
   cmd->add_option("--seed", c.batch_seed, "Batch seed (0 .. 2^64-1)");
   cmd->add_option("--out", c.batch.out_dir, "Output directory (resumable)");
   cmd->add_option("--shard", c.batch.shard,
@@ -72,6 +73,13 @@ void add_batch(Cli& c) {
   cmd->add_option("--behavior", c.batch.behavior,
                   "Behaviour table replacing each scenario's (compare variants)");
   cmd->add_flag("--json", c.batch.json, "Print the summary as JSON");
+  // What `batch --jobs J` starts J of (J > 1): not for people, so not in --help.
+  CLI::App* worker = c.batch_worker_cmd = c.app.add_subcommand("batch-worker", "");
+  worker->group("");
+  worker->add_option("scenarios", c.batch.scenarios)->required();
+  worker->add_option("--seed", c.batch_seed);
+  worker->add_option("--behavior", c.batch.behavior);
+  worker->add_option("--worker-id", c.batch.worker_id)->required();
 }
 
 void add_stats(Cli& c) {
@@ -125,6 +133,7 @@ int dispatch(Cli& c) {
   if (*c.run_cmd) return cmd_run(c.run);
   if (*c.render_cmd) return cmd_render(c.render);
   if (*c.batch_cmd) return cmd_batch(c.batch);
+  if (*c.batch_worker_cmd) return cmd_batch_worker(c.batch);
   if (*c.stats_cmd) return cmd_stats(c.stats);
   if (*c.vision_cmd) return cmd_vision(c.vision);
   if (*c.gaitgen_cmd) return cmd_gaitgen(c.gaitgen);

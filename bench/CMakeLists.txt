@@ -9,4 +9,6 @@ target_compile_definitions(bench_render PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_S
 
 add_executable(bench_episode bench_episode.cpp)
 target_link_libraries(bench_episode PRIVATE spotkick::sim benchmark::benchmark)
-target_compile_definitions(bench_episode PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(bench_episode PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SPOTKICK_PROGRAM="$<TARGET_FILE:spotkick>")
+add_dependencies(bench_episode spotkick)  # its process workers are the program

@@ -1,7 +1,7 @@
 // Episode speed: real-time factor of one episode (320x240 head camera at 30 Hz, one
-// thread) with the wall time split by phase, and batch throughput with 1 and 2 jobs. The
-// baselines printed beside them: real time (factor 1) for the episode, the 1-job batch for
-// the 2-job batch.
+// thread) with the wall time split by phase, and batch throughput with 1 and 2 jobs, as
+// threads and as worker processes. The baselines printed beside them: real time (factor 1)
+// for the episode, the 1-job batch for the 2-job batches.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -48,9 +48,11 @@ void BM_Episode(benchmark::State& state) {
 }
 BENCHMARK(BM_Episode)->Unit(benchmark::kMillisecond)->Iterations(6);
 
-void BM_Batch(benchmark::State& state) {
+/// Batch of 16 episodes with JOBS workers, threads or (PROCESSES) copies of the spotkick
+/// program started as batch-workers (what `spotkick batch` uses for --jobs > 1).
+void batch(benchmark::State& state, bool processes) {
   const int jobs = static_cast<int>(state.range(0));
-  const long long episodes = 8;
+  const long long episodes = 16;
   double wall_s = 0;
   int run = 0;
   for (auto _ : state) {
@@ -58,6 +60,8 @@ void BM_Batch(benchmark::State& state) {
     opt.scenario_files = {kScenario};
     opt.episodes = episodes;
     opt.jobs = jobs;
+    if (processes)
+      opt.worker_command = {SPOTKICK_PROGRAM, "batch-worker", "--seed", "1", "--", kScenario};
     opt.out_dir = "/tmp/spotkick_bench_batch_" + std::to_string(jobs) + "_" + std::to_string(run++);
     std::system(("rm -rf " + opt.out_dir).c_str());
     const auto t0 = std::chrono::steady_clock::now();
@@ -66,8 +70,13 @@ void BM_Batch(benchmark::State& state) {
     std::system(("rm -rf " + opt.out_dir).c_str());
   }
   state.counters["episodes_per_s"] = episodes * state.iterations() / wall_s;
+  state.counters["episodes_per_s_per_job"] = episodes * state.iterations() / wall_s / jobs;
 }
+/// Threads; one job is the baseline of both.
+void BM_Batch(benchmark::State& state) { batch(state, false); }
+void BM_BatchProcesses(benchmark::State& state) { batch(state, true); }
 BENCHMARK(BM_Batch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_BatchProcesses)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace
 

@@ -41,7 +41,7 @@ target_link_libraries(spotkick_episode
   PUBLIC spotkick::world spotkick::render spotkick::behavior spotkick::vision spotkick::robot
          spotkick::common Eigen3::Eigen opencv_core nlohmann_json::nlohmann_json)
 
-add_library(spotkick_batch batch/batch.cpp batch/provenance.cpp)
+add_library(spotkick_batch batch/batch.cpp batch/provenance.cpp batch/worker_process.cpp)
 target_link_libraries(spotkick_batch PUBLIC spotkick::episode spotkick::analysis Threads::Threads)
 
 add_library(spotkick_sim INTERFACE)

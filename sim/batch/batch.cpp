@@ -25,6 +25,7 @@
 #include "sim/analysis/shot_map.hpp"
 #include "sim/analysis/stats.hpp"
 #include "sim/batch/provenance.hpp"
+#include "sim/batch/worker_process.hpp"
 #include "sim/episode/episode.hpp"
 #include "sim/episode/result_json.hpp"
 
@@ -331,8 +332,9 @@ long long count_done(const std::set<std::pair<std::string, long long>>& done,
   return n;
 }
 
-// The worker threads: each takes the next task, runs it on its own EGL context and appends
-// its line to the open results file FD.
+// The workers: each takes the next task, runs it on its own EGL context (in this process,
+// or in a worker process that a thread here feeds) and appends its line to the open results
+// file FD.
 struct WorkerPool {
   WorkerPool(const BatchOptions& o, const std::vector<BatchModel>& m, const TaskSpace& s,
              const std::set<std::pair<std::string, long long>>& d, const std::string& file,
@@ -353,39 +355,86 @@ struct WorkerPool {
   // the tests can show what a batch does when one worker cannot render.
   const char* fault = std::getenv("SPOTKICK_FAULT_EGL_WORKER");
 
-  void work(int id) {
+  /// The next task of this shard not done yet, or false when none is left.
+  bool next_task(Task& task) {
+    for (long long t = next++; t < space.total; t = next++) {
+      task = space.at(t);
+      if (!done.count({models[task.scenario].model->scenario.name, task.index})) return true;
+    }
+    return false;
+  }
+
+  /// Appends one result line and counts it.
+  void record(const std::string& line, const std::string& outcome) {
+    const std::string text = line + "\n";
+    ++ran;
+    if (outcome == "error") ++errors;
+    {
+      std::lock_guard<std::mutex> lock(write_mutex);
+      // One write() per line with O_APPEND: a kill leaves at most one torn line.
+      if (::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
+        write_error = jsonl + ": write failed: " + std::strerror(errno);
+    }
+    progress.done(outcome);
+  }
+
+  void fail(const std::string& message) {
+    std::lock_guard<std::mutex> lock(write_mutex);
+    worker_errors.push_back(message);
+  }
+
+  // A worker thread: its own EGL context, episodes run here.
+  void work_in_thread(int id) {
     std::unique_ptr<EglContext> context;
     try {
       if (fault && std::to_string(id) == fault)
         throw RenderError("injected by SPOTKICK_FAULT_EGL_WORKER");
       context = EglContext::create();
     } catch (const RenderError& e) {
-      std::lock_guard<std::mutex> lock(write_mutex);
-      worker_errors.push_back("worker " + std::to_string(id) +
-                              " could not create its EGL context: " + e.what());
+      fail("worker " + std::to_string(id) + " could not create its EGL context: " + e.what());
       return;
     }
-    for (long long t = next++; t < space.total; t = next++) {
-      const Task task = space.at(t);
-      const BatchModel& m = models[task.scenario];
-      if (done.count({m.model->scenario.name, task.index})) continue;
-      const nlohmann::ordered_json line = run_one(m, opt, task.index, *context, errors);
-      const std::string text = line.dump() + "\n";
-      ++ran;
-      {
-        std::lock_guard<std::mutex> lock(write_mutex);
-        // One write() per line with O_APPEND: a kill leaves at most one torn line.
-        if (::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
-          write_error = jsonl + ": write failed: " + std::strerror(errno);
+    std::atomic<long long> unused_errors{0};  // counted by record()
+    for (Task task; next_task(task);) {
+      const nlohmann::ordered_json line =
+          run_one(models[task.scenario], opt, task.index, *context, unused_errors);
+      record(line.dump(), line["outcome"].get<std::string>());
+    }
+  }
+
+  // A thread that feeds one worker process (worker_process.hpp) and records its answers.
+  void work_in_process(int id) {
+    try {
+      WorkerProcess worker(opt.worker_command, id);
+      const std::string failure = worker.handshake();
+      if (!failure.empty()) return fail("worker " + std::to_string(id) + " " + failure);
+      for (Task task; next_task(task);) {
+        const std::optional<std::string> line = worker.run(task.scenario, task.index);
+        if (!line)
+          return fail("worker " + std::to_string(id) + " ended during episode " +
+                      std::to_string(task.index) + " of scenario '" +
+                      models[task.scenario].model->scenario.name + "'");
+        std::string outcome = "error";
+        try {
+          outcome = nlohmann::json::parse(*line).at("outcome").get<std::string>();
+        } catch (const std::exception& e) {
+          return fail("worker " + std::to_string(id) +
+                      " answered a line that is not a result: " + e.what());
+        }
+        record(*line, outcome);
       }
-      progress.done(line["outcome"].get<std::string>());
+    } catch (const RenderError& e) {
+      fail("worker " + std::to_string(id) + ": " + e.what());
     }
   }
 
   void run(long long to_run) {
     std::vector<std::thread> threads;
     const int n_threads = static_cast<int>(std::max(1LL, std::min<long long>(opt.jobs, to_run)));
-    for (int j = 0; j < n_threads && to_run > 0; ++j) threads.emplace_back([this, j] { work(j); });
+    const bool processes = n_threads > 1 && !opt.worker_command.empty();
+    for (int j = 0; j < n_threads && to_run > 0; ++j)
+      threads.emplace_back(
+          [this, j, processes] { processes ? work_in_process(j) : work_in_thread(j); });
     for (std::thread& th : threads) th.join();
   }
 };
@@ -403,7 +452,7 @@ BatchReport run_batch(const BatchOptions& opt) {
   report.skipped = count_done(done, models, opt);
   const long long to_run = space.total - report.skipped;
 
-  const int fd = ::open(jsonl.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  const int fd = ::open(jsonl.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(jsonl + ": cannot open for writing: " + std::strerror(errno));
   Progress progress(to_run, opt.progress_bar);
   WorkerPool pool(opt, models, space, done, jsonl, fd, progress);
@@ -420,6 +469,47 @@ BatchReport run_batch(const BatchOptions& opt) {
                       std::to_string(to_run) +
                       " episodes ran (summary written), rerun the same command to finish");
   return report;
+}
+
+int serve_batch_worker(const BatchOptions& opt, int worker_id) {
+  const std::vector<BatchModel> models = load_models(opt);
+  std::unique_ptr<EglContext> context;
+  const auto say = [](const std::string& text) {
+    const std::string line = text + "\n";
+    return ::write(STDOUT_FILENO, line.data(), line.size()) == static_cast<ssize_t>(line.size());
+  };
+  try {
+    const char* fault = std::getenv("SPOTKICK_FAULT_EGL_WORKER");
+    if (fault && std::to_string(worker_id) == fault)
+      throw RenderError("injected by SPOTKICK_FAULT_EGL_WORKER");
+    context = EglContext::create();
+  } catch (const RenderError& e) {
+    say("error could not create its EGL context: " + std::string(e.what()));
+    return 2;
+  }
+  if (!say("ready")) return 2;
+  std::atomic<long long> errors{0};
+  // Test hook: SPOTKICK_FAULT_WORKER_EXIT=ID makes this worker die on its first task, as a
+  // crash or a kill would.
+  const char* quit = std::getenv("SPOTKICK_FAULT_WORKER_EXIT");
+  const bool dies = quit && std::to_string(worker_id) == quit;
+  std::string task;
+  for (int c = std::getchar(); c != EOF; c = std::getchar()) {
+    if (dies) std::_Exit(3);
+    if (c != '\n') {
+      task.push_back(static_cast<char>(c));
+      continue;
+    }
+    size_t scenario = 0;
+    long long index = -1;
+    char extra = 0;
+    if (std::sscanf(task.c_str(), "%zu %lld%c", &scenario, &index, &extra) != 2 ||
+        scenario >= models.size() || index < 0)
+      throw InputError("batch worker: bad task line '" + task + "'");
+    task.clear();
+    if (!say(run_one(models[scenario], opt, index, *context, errors).dump())) return 2;
+  }
+  return 0;
 }
 
 }  // namespace spotkick::sim

@@ -18,7 +18,13 @@ struct BatchOptions {
   std::vector<std::string> scenario_files;
   std::string behavior_table;  ///< replaces every scenario's behaviour table when set
   long long episodes = 100;    ///< per scenario
-  int jobs = 1;                ///< worker threads
+  int jobs = 1;                ///< workers
+  /// When set and jobs > 1, each worker is a process started with this command (plus
+  /// "--worker-id J" after its first two words; it must
+  /// end in serve_batch_worker with the same scenarios, behaviour table and seed) instead of
+  /// a thread: the spotkick program sets it (see worker_process.hpp for why). Library users
+  /// whose policies are registered in their own program keep threads.
+  std::vector<std::string> worker_command;
   std::uint64_t seed = 1;
   std::string out_dir = "results";
   int shard_index = 0;  ///< this process runs indices i with i % shard_count == shard_index
@@ -42,6 +48,12 @@ struct BatchReport {
 /// Runs the batch and writes episodes.jsonl, summary.json, summary.csv and shotmap.png.
 /// Throws InputError for bad scenarios or an unwritable DIR.
 BatchReport run_batch(const BatchOptions& options);
+
+/// The worker side of BatchOptions::worker_command: loads the scenarios of OPTIONS, creates
+/// an EGL context, says "ready" on stdout (or "error MESSAGE" and returns 2), then answers
+/// each task line on stdin with the episode's result line until EOF; returns 0. WORKER_ID
+/// is the worker's number (SPOTKICK_FAULT_EGL_WORKER=ID makes its context fail, for tests).
+int serve_batch_worker(const BatchOptions& options, int worker_id);
 
 /// Shard (K, N) from the environment: SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT (minus
 /// SLURM_ARRAY_TASK_MIN, divided by SLURM_ARRAY_TASK_STEP), or JOB_COMPLETION_INDEX with
