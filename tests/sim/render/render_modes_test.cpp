@@ -131,6 +131,30 @@ TEST_F(RenderModes, TheEpisodesViewsDifferOnlyOnRoundShapes) {
   }
 }
 
+// A cylinder 4 m long pointing at the camera, its near cap 0.3 m away (radius ~50 px) and
+// its centre 2.3 m away: the level of detail must follow the near end, so under ambient
+// light (the same in both modes) the fast image is the reference image.
+TEST_F(RenderModes, ALongShapeTowardTheCameraIsTessellatedForItsNearEnd) {
+  DrawList list;
+  list.light.ambient = 1.0f;
+  list.light.diffuse = 0.0f;
+  DrawItem rod;
+  rod.kind = ShapeKind::cylinder;
+  rod.size = {0.06, 0.06, 4.0};
+  rod.rgb = {0.9f, 0.8f, 0.1f};
+  rod.world_from_shape.translation() = Eigen::Vector3d(2.3, 0.0, 0.5);
+  rod.world_from_shape.linear() =
+      Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // along x
+  list.items.push_back(rod);
+  camera_.world_from_camera = look_at({0.0, 0.0, 0.5}, {1.0, 0.0, 0.5});
+  fast_->render(list, camera_, fast_image_);
+  reference_->render(list, camera_, reference_image_);
+  const Difference d = compare(fast_image_, reference_image_);
+  std::printf("rod toward the camera, fast vs reference: %.3f%% of pixels > 2, max %d\n",
+              100 * d.over_2, d.max);
+  EXPECT_EQ(d.over_2, 0.0);
+}
+
 TEST_F(RenderModes, BothModesAreDeterministic) {
   render_both({3.0, 0.0, 0.07}, {2.8, 0.0, 0.46}, {3.1, 0.0, 0.0});
   const cv::Mat fast = fast_image_.clone(), reference = reference_image_.clone();
