@@ -84,6 +84,7 @@ DrawList penalty_scene() {
       shape(ShapeKind::sphere, Eigen::Vector3d::Constant(0.07), {2.9, 0.1, 0.07}, orange));
   add_robot(items, 4.3, 0.2, {0.2f, 0.3f, 0.9f});   // keeper
   add_robot(items, 3.3, -0.6, {0.9f, 0.2f, 0.2f});  // team-mate
+  s.static_count = 16;  // field, lines and goal: what the episode marks static
   s.light.spot_strength = 0.2f;
   s.light.spot_radius_m = 4.0;
   return s;

@@ -24,8 +24,9 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 "$build/bench/bench_render" --benchmark_filter='RenderFrame/|RenderEpisodeScene/|Empty|ReadPixels' \
   --benchmark_format=json --benchmark_out="$out/render.json" --benchmark_out_format=json >/dev/null
+# The batches' progress lines go to a log, shown only when the benchmark fails.
 "$build/bench/bench_episode" --benchmark_format=json --benchmark_out="$out/episode.json" \
-  --benchmark_out_format=json >/dev/null
+  --benchmark_out_format=json >/dev/null 2>"$out/episode.log" || { cat "$out/episode.log" >&2; exit 1; }
 
 python3 - "$out/render.json" "$out/episode.json" <<'PY'
 import json, sys

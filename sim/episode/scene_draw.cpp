@@ -143,6 +143,7 @@ DrawList build_draw_list(const Scenario& s, const std::vector<DrawItem>& static_
   DrawList list;
   list.light = make_lighting(s);
   list.items = static_items;
+  list.static_count = static_items.size();
   DrawItem ball;
   ball.kind = ShapeKind::sphere;
   ball.size = Eigen::Vector3d::Constant(s.ball.radius_m);

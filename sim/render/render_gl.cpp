@@ -3,6 +3,7 @@
 // blending, back faces culled, one fixed draw order (the list's).
 #include "sim/render/render_gl.hpp"
 
+#include "sim/render/static_batch.hpp"
 #include "sim/render/unit_meshes.hpp"
 
 #include <GLES3/gl3.h>
@@ -44,8 +45,12 @@ out highp vec2 v_spot;  // (p.xy - spot_center) / spot_radius: affine, so exact 
 // The spot stays per fragment: it is quadratic in position, so per vertex it would vanish
 // from the field's four corners.
 constexpr const char* kFastVertexBody = R"(
+layout(location = 2) in vec3 a_color;  // albedo: per vertex when baked, else a constant
+uniform vec3 u_tint;
 out highp float v_light;
+flat out vec3 v_color;
 void main() {
+  v_color = a_color * u_tint;
   v_spot = ((u_world_from_shape * vec4(a_position, 1.0)).xy - u_spot_center) * u_inv_spot_radius;
   vec3 n = normalize(u_normal_to_world * a_normal);
   v_light = u_ambient + u_diffuse * max(0.0, dot(n, u_to_sun));
@@ -56,12 +61,12 @@ constexpr const char* kFastFragment = R"(#version 300 es
 precision highp float;
 in highp vec2 v_spot;
 in highp float v_light;
-uniform vec3 u_color;          // albedo * tint
+flat in vec3 v_color;          // albedo * tint
 uniform float u_spot_strength;
 out vec4 o_color;
 void main() {
   float spot = 1.0 - u_spot_strength * min(1.0, dot(v_spot, v_spot));
-  o_color = vec4(clamp(u_color * (v_light * spot), 0.0, 1.0), 1.0);
+  o_color = vec4(clamp(v_color * (v_light * spot), 0.0, 1.0), 1.0);
 }
 )";
 
@@ -106,12 +111,20 @@ enum Uniform {
   kSpotCenter,
   kInvSpotRadius,
   kSpotStrength,
+  kTint,
   kUniformCount
 };
-constexpr const char* kUniformNames[kUniformCount] = {
-    "u_clip_from_shape", "u_world_from_shape", "u_normal_to_world", "u_color",
-    "u_to_sun",          "u_ambient",          "u_diffuse",         "u_spot_center",
-    "u_inv_spot_radius", "u_spot_strength"};
+constexpr const char* kUniformNames[kUniformCount] = {"u_clip_from_shape",
+                                                      "u_world_from_shape",
+                                                      "u_normal_to_world",
+                                                      "u_color",
+                                                      "u_to_sun",
+                                                      "u_ambient",
+                                                      "u_diffuse",
+                                                      "u_spot_center",
+                                                      "u_inv_spot_radius",
+                                                      "u_spot_strength",
+                                                      "u_tint"};
 
 /// Throws RenderError when GL has recorded an error; WHAT names the step.
 void check_gl(const char* what) {
@@ -217,7 +230,12 @@ struct Renderer::Gl {
   std::array<GLuint, kMeshCount> ibo{};
   std::array<GLsizei, kMeshCount> index_count{};
   std::array<GLint, kUniformCount> uniform{};  // locations
-  cv::Mat rgba;                                // readback target, width x height CV_8UC4
+  // Fast mode: the static boxes in one mesh (static_batch.hpp), and the items it was baked
+  // from.
+  GLuint baked_vao = 0, baked_vbo = 0, baked_ibo = 0;
+  GLsizei baked_count = 0;
+  std::vector<DrawItem> baked_items;
+  cv::Mat rgba;  // readback target, width x height CV_8UC4
 
   /// Uploads MESH into SLOT's VAO.
   void upload(int slot, const MeshData& mesh) {
@@ -242,8 +260,36 @@ struct Renderer::Gl {
     index_count[i] = static_cast<GLsizei>(mesh.indices.size());
   }
 
+  /// Uploads MESH as the baked static boxes (position, normal, colour per vertex).
+  void upload_baked(const BakedMesh& mesh) {
+    if (!baked_vao) {
+      glGenVertexArrays(1, &baked_vao);
+      glGenBuffers(1, &baked_vbo);
+      glGenBuffers(1, &baked_ibo);
+    }
+    glBindVertexArray(baked_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, baked_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)),
+                 mesh.vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, baked_ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+    const GLsizei stride = BakedMesh::kFloatsPerVertex * sizeof(float);
+    for (GLuint a = 0; a < 3; ++a) {
+      glEnableVertexAttribArray(a);
+      glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride,
+                            reinterpret_cast<const void*>(3 * a * sizeof(float)));
+    }
+    glBindVertexArray(0);
+    baked_count = static_cast<GLsizei>(mesh.indices.size());
+  }
+
   /// Deletes every GL object (names of 0 are ignored by GL).
   void release() {
+    glDeleteVertexArrays(1, &baked_vao);
+    glDeleteBuffers(1, &baked_vbo);
+    glDeleteBuffers(1, &baked_ibo);
     glDeleteVertexArrays(kMeshCount, vao.data());
     glDeleteBuffers(kMeshCount, vbo.data());
     glDeleteBuffers(kMeshCount, ibo.data());
@@ -355,14 +401,40 @@ int level_for(const CameraView& camera, const Eigen::Vector3d& centre, double r,
   return detail_level(f * r / nearest);
 }
 
-// One draw call per item; matrices are composed in double and rounded to float once.
-void draw_items(const Renderer::Gl& g, const DrawList& scene, const CameraView& camera,
-                RenderMode mode) {
+/// Fast mode: the static boxes of SCENE in one draw, re-baked when they changed.
+void draw_baked(Renderer::Gl& g, const DrawList& scene, const Eigen::Matrix4d& clip_from_world) {
+  const size_t count = std::min(scene.static_count, scene.items.size());
+  if (count == 0) return;
+  if (g.baked_items.size() != count || !same_prefix(g.baked_items, scene.items, count)) {
+    g.upload_baked(bake_static_boxes(scene.items, count));
+    g.baked_items.assign(scene.items.begin(), scene.items.begin() + static_cast<long>(count));
+  }
+  if (g.baked_count == 0) return;
+  const Eigen::Matrix4f clip_f = clip_from_world.cast<float>();
+  const Eigen::Matrix4f identity4 = Eigen::Matrix4f::Identity();
+  const Eigen::Matrix3f identity3 = Eigen::Matrix3f::Identity();
+  glUniformMatrix4fv(g.uniform[kClipFromShape], 1, GL_FALSE, clip_f.data());
+  glUniformMatrix4fv(g.uniform[kWorldFromShape], 1, GL_FALSE, identity4.data());
+  glUniformMatrix3fv(g.uniform[kNormalToWorld], 1, GL_FALSE, identity3.data());
+  glBindVertexArray(g.baked_vao);
+  glDrawElements(GL_TRIANGLES, g.baked_count, GL_UNSIGNED_INT, nullptr);
+}
+
+// One draw call per item (in fast mode, the static boxes first in one draw); matrices are
+// composed in double and rounded to float once.
+void draw_items(Renderer::Gl& g, const DrawList& scene, const CameraView& camera, RenderMode mode) {
   const Eigen::Isometry3d camera_from_world = camera.world_from_camera.inverse();
   const Eigen::Matrix4d clip_from_world =
       projection(camera.intrinsics, camera.near_m, camera.far_m) * camera_from_world.matrix();
+  const bool fast = mode == RenderMode::fast;
+  if (fast) {
+    glUniform3fv(g.uniform[kTint], 1, scene.light.tint.data());
+    draw_baked(g, scene, clip_from_world);
+  }
   int bound = -1;
-  for (const DrawItem& item : scene.items) {
+  for (size_t i = 0; i < scene.items.size(); ++i) {
+    const DrawItem& item = scene.items[i];
+    if (fast && is_baked(item, i, scene.static_count)) continue;
     const Eigen::Vector3d& s = item.size;
     Eigen::Vector3d scale = s;  // box: full extents
     if (item.kind == ShapeKind::sphere) scale = Eigen::Vector3d::Constant(s.x());
@@ -370,7 +442,7 @@ void draw_items(const Renderer::Gl& g, const DrawList& scene, const CameraView& 
     // Degenerate (or NaN) sizes cover nothing, and would break the normal matrix.
     if (!(scale.minCoeff() > 0.0)) continue;
     int level = kLevels - 1;
-    if (mode == RenderMode::fast && item.kind != ShapeKind::box) {
+    if (fast && item.kind != ShapeKind::box) {
       const double r = scale.x();
       const double half = item.kind == ShapeKind::sphere ? 0.0 : 0.5 * scale.z();
       level = level_for(camera, camera_from_world * item.world_from_shape.translation(), r,
@@ -383,12 +455,16 @@ void draw_items(const Renderer::Gl& g, const DrawList& scene, const CameraView& 
     const Eigen::Matrix4f clip_f = (clip_from_world * world_from_shape).cast<float>();
     const Eigen::Matrix4f world_f = world_from_shape.cast<float>();
     const Eigen::Matrix3f normal_f = normal_to_world.cast<float>();
-    const Eigen::Vector3f color = item.rgb.cwiseProduct(scene.light.tint);
     // Eigen is column-major, as GL expects.
     glUniformMatrix4fv(g.uniform[kClipFromShape], 1, GL_FALSE, clip_f.data());
     glUniformMatrix4fv(g.uniform[kWorldFromShape], 1, GL_FALSE, world_f.data());
     glUniformMatrix3fv(g.uniform[kNormalToWorld], 1, GL_FALSE, normal_f.data());
-    glUniform3fv(g.uniform[kColor], 1, color.data());
+    if (fast) {
+      glVertexAttrib3fv(2, item.rgb.data());  // the colour attribute's constant value
+    } else {
+      const Eigen::Vector3f color = item.rgb.cwiseProduct(scene.light.tint);
+      glUniform3fv(g.uniform[kColor], 1, color.data());
+    }
     const int slot = mesh_slot(item.kind, level);
     if (slot != bound) {
       glBindVertexArray(g.vao[static_cast<size_t>(slot)]);

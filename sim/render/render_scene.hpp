@@ -36,6 +36,9 @@ struct Lighting {
 
 struct DrawList {
   std::vector<DrawItem> items;
+  /// The first static_count items are the same in every frame of an episode (the field):
+  /// the fast render mode keeps their boxes baked in one mesh (re-baked when they change).
+  size_t static_count = 0;
   Lighting light;
   Eigen::Vector3f background_rgb = Eigen::Vector3f(0.55f, 0.6f, 0.65f);  ///< walls / sky
 };

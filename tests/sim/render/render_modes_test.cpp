@@ -155,6 +155,43 @@ TEST_F(RenderModes, ALongShapeTowardTheCameraIsTessellatedForItsNearEnd) {
   EXPECT_EQ(d.over_2, 0.0);
 }
 
+// The fast mode draws the static boxes as one baked mesh: the image is the one it draws
+// item by item (static_count 0), and a static item that changes is re-baked.
+TEST_F(RenderModes, BakedStaticBoxesDrawTheSameImageAndFollowAChange) {
+  const std::vector<Eigen::Isometry3d> keeper = robot_at(4.3, 0.1, kPi);
+  DynamicScene dyn;
+  dyn.ball_position = {3.0, 0.0, 0.07};
+  dyn.model = model_.get();
+  dyn.keeper_links = &keeper;
+  DrawList baked = build_draw_list(scenario_, static_scene(scenario_), dyn);
+  ASSERT_GT(baked.static_count, 30u);
+  DrawList loose = baked;
+  loose.static_count = 0;
+  // The static item nearest the penalty mark (3.0, 0): one of its two strokes.
+  const auto off_mark = [&](size_t i) {
+    return (baked.items[i].world_from_shape.translation().head<2>() - Eigen::Vector2d(3.0, 0))
+        .norm();
+  };
+  size_t mark = 0;
+  for (size_t i = 0; i < baked.static_count; ++i)
+    if (off_mark(i) < off_mark(mark)) mark = i;
+  ASSERT_LT(off_mark(mark), 0.01);
+  camera_.world_from_camera = look_at({1.6, 0.0, 0.46}, {3.5, 0.0, 0.0});
+  cv::Mat a, b;
+  for (int frame = 0; frame < 2; ++frame) {
+    fast_->render(baked, camera_, a);
+    fast_->render(loose, camera_, b);
+    const Difference d = compare(a, b);
+    EXPECT_LE(d.max, 1) << "frame " << frame;
+    // The next frame moves the penalty mark 20 cm: re-baked, not the old mesh.
+    for (DrawList* l : {&baked, &loose})
+      l->items[mark].world_from_shape.translate(Eigen::Vector3d(0, 0.2, 0));
+  }
+  const cv::Mat before = a.clone();
+  fast_->render(baked, camera_, a);
+  EXPECT_GT(cv::norm(before, a, cv::NORM_INF), 0.0);  // the change is drawn
+}
+
 TEST_F(RenderModes, BothModesAreDeterministic) {
   render_both({3.0, 0.0, 0.07}, {2.8, 0.0, 0.46}, {3.1, 0.0, 0.0});
   const cv::Mat fast = fast_image_.clone(), reference = reference_image_.clone();
