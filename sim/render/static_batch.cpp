@@ -18,17 +18,18 @@ BakedMesh bake_static_boxes(const std::vector<DrawItem>& items, size_t count) {
     // The same transforms the per-item draw applies on the GPU, here in double.
     const Eigen::Matrix3d normal_to_world =
         item.world_from_shape.linear() * item.size.cwiseInverse().asDiagonal();
-    const auto first = static_cast<std::uint32_t>(out.vertices.size() / BakedMesh::kFloatsPerVertex);
+    const auto first =
+        static_cast<std::uint32_t>(out.vertices.size() / BakedMesh::kFloatsPerVertex);
     for (size_t v = 0; v < per_box; ++v) {
       const float* unit = &box.vertices[6 * v];
       const Eigen::Vector3d p = item.world_from_shape *
                                 Eigen::Vector3d(unit[0], unit[1], unit[2]).cwiseProduct(item.size);
-      const Eigen::Vector3d n = (normal_to_world * Eigen::Vector3d(unit[3], unit[4], unit[5])).normalized();
-      out.vertices.insert(out.vertices.end(),
-                          {static_cast<float>(p.x()), static_cast<float>(p.y()),
-                           static_cast<float>(p.z()), static_cast<float>(n.x()),
-                           static_cast<float>(n.y()), static_cast<float>(n.z()), item.rgb.x(),
-                           item.rgb.y(), item.rgb.z()});
+      const Eigen::Vector3d n =
+          (normal_to_world * Eigen::Vector3d(unit[3], unit[4], unit[5])).normalized();
+      out.vertices.insert(out.vertices.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                               static_cast<float>(p.z()), static_cast<float>(n.x()),
+                                               static_cast<float>(n.y()), static_cast<float>(n.z()),
+                                               item.rgb.x(), item.rgb.y(), item.rgb.z()});
     }
     for (std::uint16_t index : box.indices) out.indices.push_back(first + index);
   }

@@ -10,8 +10,8 @@ namespace {
 TEST(Percepts, PostFootAndAxisConvertIntoEachOther) {
   const double r = 0.05;
   const Eigen::Vector2d axis(4.55, 1.35);
-  for (const Eigen::Vector2d viewer : {Eigen::Vector2d(3.0, 0.0), Eigen::Vector2d(2.0, 1.35),
-                                       Eigen::Vector2d(4.0, -2.0), Eigen::Vector2d(6.0, 1.0)}) {
+  for (const Eigen::Vector2d& viewer : {Eigen::Vector2d(3.0, 0.0), Eigen::Vector2d(2.0, 1.35),
+                                        Eigen::Vector2d(4.0, -2.0), Eigen::Vector2d(6.0, 1.0)}) {
     const Eigen::Vector2d foot = post_foot_from_axis(axis, r, viewer);
     EXPECT_NEAR((foot - axis).norm(), r, 1e-12);
     // The foot is the base point nearest the viewer: closer than the axis by exactly r.

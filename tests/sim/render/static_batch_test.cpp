@@ -25,7 +25,7 @@ TEST(StaticBatch, BakesTheStaticBoxesAsPosedScaledCubes) {
       item(ShapeKind::box, {9, 6, 0.02}, {0, 0, -0.01}, 0.0, {0.1f, 0.5f, 0.1f}),
       item(ShapeKind::cylinder, {0.05, 0.05, 0.8}, {4.5, 1, 0.4}, 0.0, {1, 1, 0}),
       item(ShapeKind::box, {1.0, 0.05, 0.002}, {3, 0.5, 0.001}, 0.3, {1, 1, 1}),
-      item(ShapeKind::box, {0, 1, 1}, {0, 0, 0}, 0.0, {1, 0, 0}),          // degenerate
+      item(ShapeKind::box, {0, 1, 1}, {0, 0, 0}, 0.0, {1, 0, 0}),           // degenerate
       item(ShapeKind::box, {0.1, 0.1, 0.1}, {2, 0, 0.05}, 0.0, {0, 0, 1}),  // not static
   };
   const BakedMesh mesh = bake_static_boxes(items, 4);

@@ -83,8 +83,12 @@ TEST(UnitMeshes, DetailLevelIsTheCoarsestWithinTheOutlineBound) {
     const int level = detail_level(r);
     ASSERT_GE(level, 0);
     ASSERT_LE(level, finest);
-    if (level < finest) EXPECT_LE(gap(r, level), kMaxSilhouetteErrorPx) << r;
-    if (level > 0) EXPECT_GT(gap(r, level - 1), kMaxSilhouetteErrorPx) << r;
+    if (level < finest) {
+      EXPECT_LE(gap(r, level), kMaxSilhouetteErrorPx) << r;
+    }
+    if (level > 0) {
+      EXPECT_GT(gap(r, level - 1), kMaxSilhouetteErrorPx) << r;
+    }
   }
   EXPECT_EQ(detail_level(1.0), 0);  // a distant post: 8 slices
   EXPECT_EQ(detail_level(1e6), finest);
