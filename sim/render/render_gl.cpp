@@ -1,6 +1,9 @@
 // Draws a DrawList with OpenGL ES 3.0 into an offscreen RGBA8 + depth24 framebuffer and
 // reads it back as 8-bit RGB. Deterministic by construction: no MSAA, no dithering, no
-// blending, back faces culled, one fixed draw order (the list's).
+// blending, back faces culled, one fixed draw order (the list's; in the fast mode the baked
+// static boxes first, then the other items in the list's order). Two modes (RenderMode in
+// render_gl.hpp): fast lights per vertex and picks a level of detail per round shape;
+// reference lights per fragment on the finest meshes.
 #include "sim/render/render_gl.hpp"
 
 #include "sim/render/static_batch.hpp"
