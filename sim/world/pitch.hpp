@@ -29,8 +29,14 @@ struct BallDef {
   double radius_m = 0.07;
   double mass_kg = 0.2;
   double friction = 0.5;
-  double rolling_friction = 0.0015;  ///< Bullet's coefficient (m): resistance torque / normal force
+  /// Bullet's coefficient (m): resistance torque / normal force. 0.0057 gives the constant
+  /// deceleration (5/7) mu_r g / r = 0.57 m/s^2 of a real RoboCup ball on artificial grass
+  /// (the Webots calibration, cyberbotics/webots pull request 2878: 0.841 m/s rolled 0.621 m).
+  double rolling_friction = 0.0057;
   double spinning_friction = 0.0015;
+  /// Bullet multiplies it with the other body's: the carpet's 1.0 makes the ball-carpet
+  /// pair 0.5, so a 2 m drop bounces to 2 * 0.5^2 = 0.5 m, as the real ball of the same
+  /// calibration did; the kicker's foot (0.6) makes the kick's 0.3.
   double restitution = 0.5;
   Eigen::Vector2d spot = Eigen::Vector2d(3.0, 0.0);  ///< default: the penalty mark
 };

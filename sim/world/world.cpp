@@ -127,11 +127,12 @@ World::World(const FieldDef& field, const GoalDef& goal, const BallDef& bd,
   // default for depths under 4 cm) would throw the ball back out of the net at metres a second.
   w.getSolverInfo().m_splitImpulsePenetrationThreshold = 0;
 
-  // Ground: friction 1 so the ball's own coefficients set the combined values.
+  // Ground: friction and restitution 1 so the ball's own coefficients set the combined
+  // values (Bullet multiplies restitutions); it collides with the ball only.
   btRigidBody* ground = bt_->add(bt_->keep(new btStaticPlaneShape(btVector3(0, 0, 1), 0)),
                                  btTransform::getIdentity(), 0.0, kTagStatic, kStatic, kBall);
   ground->setFriction(1.0);
-  ground->setRestitution(0.5);
+  ground->setRestitution(1.0);
 
   // Goal: posts and crossbar (cylinders behind the line), net as thin boxes.
   const double gx = goal_line_x(field);

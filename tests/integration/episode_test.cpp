@@ -36,7 +36,9 @@ TEST(Episode, RunJsonHasTheContractKeysAndTheRecordedOutcome) {
   const double y = j["crossing"][0].get<double>(), z = j["crossing"][1].get<double>();
   EXPECT_LE(std::abs(y) + 0.07, 1.3);
   EXPECT_NEAR(z, 0.07, 0.005);
-  EXPECT_NEAR(y, 0.854, 0.02);  // recorded: left of the keeper's swept interval
+  EXPECT_NEAR(
+      y, 0.777,
+      0.02);  // recorded (0.854 before the ball's calibration): left of the keeper's swept interval
   EXPECT_NEAR(j["time_to_shot_s"].get<double>(), 10.84, 0.1);  // recorded
   EXPECT_NEAR(j["shot_speed_mps"].get<double>(), 3.28, 0.05);  // recorded
   EXPECT_LT(j["time_to_shot_s"].get<double>(), j["sim_time_s"].get<double>());

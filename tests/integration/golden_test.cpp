@@ -19,7 +19,8 @@
 namespace spotkick::testing {
 namespace {
 
-// Changed 2026-12-15: first values (oracle episodes of the humanoid keeper scripts). The
+// Changed 2026-12-15: first values (oracle episodes of the humanoid keeper scripts); again
+// the same day: the ball calibrated to a real ball's roll and bounce (sim/world). The
 // same source gives other last bits under another compiler (clang's code for the ASan build
 // rounds differently from gcc's), so each compiler has its value; within one build the
 // hash holds across job counts and machines (no GL).
@@ -28,7 +29,7 @@ const char* kGolden =
     "1f5b0da97ee5512814ce1d54c5a0f94f6931e6b925bc5e252b289a59ada81b71";  // clang 14, asan preset
 #else
 const char* kGolden =
-    "801f9fe9856e2708d10e49c7eda5c72beffa664bc46305ba857b6782c1c8f822";  // gcc 12, release
+    "0e849997c72979824888473db22f44783006a020b4c4dec0460d69153a62eec9";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {

@@ -139,10 +139,12 @@ TEST(KickWorld, DefaultKickSpeedAndDirectionOver20Seeds) {
               << ", max " << d.max << ")\n";
     // Measured (Release build, both feet alike: the ball leaves along the flat toe face's
     // normal, so a lateral offset does not change it): speed mean 3.360 m/s, sd 0.051 (min
-    // 3.295, max 3.454); direction error mean +0.078 deg, sd 0.77 (min -1.57, max +1.57).
+    // 3.295, max 3.454); direction error mean +0.19 deg, sd 1.52 (min -2.05, max +2.70; it
+    // was +0.078 and 0.77 before the ball's rolling resistance was calibrated to 0.57 m/s^2:
+    // the error is read where the ball crosses the goal line, after the roll).
     // Bounds: every seed within the measured mean +- 4 sd, the 20-seed mean within +- 4 sd /
     // sqrt(20) (a 5 % weaker kick, -0.17 m/s, fails both), the spread under twice measured.
-    constexpr double kSpeedMean = 3.360, kSpeedSd = 0.051, kDirMean = 0.078, kDirSd = 0.77;
+    constexpr double kSpeedMean = 3.360, kSpeedSd = 0.051, kDirMean = 0.19, kDirSd = 1.52;
     EXPECT_GT(v.min, kSpeedMean - 4 * kSpeedSd);
     EXPECT_LT(v.max, kSpeedMean + 4 * kSpeedSd);
     EXPECT_NEAR(v.mean, kSpeedMean, 4 * kSpeedSd / std::sqrt(kSeeds));

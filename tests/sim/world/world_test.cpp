@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 
@@ -160,6 +162,36 @@ TEST(World, RollDistanceFollowsTheRollingCoefficient) {
   const double d = measured_roll_distance(f, 1.5);
   const double expected = closed_form_roll_distance(f.scenario, 1.5);
   EXPECT_NEAR(d, expected, 0.10 * expected);
+}
+
+// --- Calibration against a real RoboCup ball on artificial grass ---------------------------
+// Figures of the Webots RoboCup ball calibration (github.com/cyberbotics/webots pull request
+// 2878): started at 0.841 m/s it rolled 0.621 m; dropped from 2 m it bounced to about 0.5 m.
+
+TEST(World, TheDefaultBallRollsAsFarAsTheRealOne) {
+  Fixture f;
+  const double d = measured_roll_distance(f, 0.841);
+  std::printf("0.841 m/s rolled %.3f m (real ball: 0.621 m)\n", d);
+  EXPECT_NEAR(d, 0.621, 0.05 * 0.621);
+}
+
+TEST(World, TheDefaultBallBouncesAsHighAsTheRealOne) {
+  Fixture f;
+  World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(),
+          f.keeper_links());
+  const double r = f.scenario.ball.radius_m;
+  w.set_ball({-2.0, 2.0, 2.0 + r}, {0.0, 0.0, 0.0});  // its bottom 2 m above the carpet
+  bool fell = false;
+  double apex = 0.0;
+  for (int i = 0; i < 3 * 500; ++i) {
+    w.step(0.002);
+    const Eigen::Vector3d v = w.ball().velocity;
+    if (!fell && v.z() > 0) fell = true;  // the first bounce
+    if (fell) apex = std::max(apex, w.ball().position.z() - r);
+    if (fell && v.z() < 0 && apex > 0) break;
+  }
+  std::printf("dropped from 2 m, bounced to %.3f m (real ball: about 0.5 m)\n", apex);
+  EXPECT_NEAR(apex, 0.5, 0.1);
 }
 
 // --- Goal frame ---------------------------------------------------------------------------
