@@ -6,8 +6,12 @@
 # speed 3.45 m/s. keeper_dive (the humanoid keeper, 0.20 s +- 0.05 s reaction): 61% [51%, 70%]
 # (the gate caught the kick slowing from 3.72 to 3.45 m/s when penetration recovery became
 # split-impulse only, and the box keeper's dive turning into a humanoid's: 45% -> 82% goals
-# at the old 0.41 s delay, which is why the scenario's delay changed). The issue's targets are no keeper >= 95%, static centred keeper >= 90%,
-# swaying keeper >= 70%, median time to shot <= 25 s.
+# at the old 0.41 s delay, which is why the scenario's delay changed). On 2026-12-15 the ball
+# was calibrated to a real ball's roll (0.57 m/s^2 instead of 0.15): shots arrive slower, the
+# mean shot speed is 3.39 m/s and keeper_dive fell from 55% [45, 64] to 26% [18, 35] goals,
+# so its lower band went from 0.35 to 0.15 (still a contest, not hopeless). The issue's
+# targets are no keeper >= 95%, static centred keeper >= 90%, swaying keeper >= 70%, median
+# time to shot <= 25 s.
 #
 # These are sanity bands, wide on purpose. The sensitive check is the regression baseline
 # (assets/gate_baseline.json, the same 100 episodes per scenario measured before): Fisher's
@@ -51,7 +55,7 @@ scenarios:
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
   keeper_dive:
     # A two-sided band: the dive is meant to be a contest, neither hopeless nor harmless.
-    goal_rate: {min: 0.35, max: 0.85}
+    goal_rate: {min: 0.15, max: 0.85}
     save_rate: {min: 0.10}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}

@@ -26,7 +26,7 @@ namespace {
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
 const char* kGolden =
-    "1f5b0da97ee5512814ce1d54c5a0f94f6931e6b925bc5e252b289a59ada81b71";  // clang 14, asan preset
+    "de2b23091a43b82474c9149862ef422502bc933b3139570a1096722e9611d55c";  // clang 14, asan preset
 #else
 const char* kGolden =
     "0e849997c72979824888473db22f44783006a020b4c4dec0460d69153a62eec9";  // gcc 12, release
