@@ -115,8 +115,8 @@ TEST(World, MovingKinematicFootPushesTheBall) {
 //    (I / r + m r) dv/dt = -mu_r m g   =>   a = -dv/dt = mu_r g r / (r^2 + I/m)
 //                                          = (5/7) mu_r g / r           (constant)
 //  so the ball stops after d = v0^2 / (2 a) = 7 r v0^2 / (10 mu_r g), in t = v0 / a.
-//  The needed F / N = (5/7) mu_r / r ~ 0.015 is far below the Coulomb limit (0.5), so it
-//  indeed does not slip. With the defaults (r 0.07 m, mu_r 0.0015 m): a = 0.150 m/s^2.
+//  The needed F / N = (5/7) mu_r / r ~ 0.06 is far below the Coulomb limit (0.5), so it
+//  indeed does not slip. With the defaults (r 0.07 m, mu_r 0.0057 m): a = 0.570 m/s^2.
 double closed_form_roll_distance(const Scenario& s, double v0) {
   constexpr double kGroundFriction = 1.0, kGroundRolling = 0.0, kG = 9.81;  // as world.cpp
   const double mu_r = s.ball.rolling_friction * kGroundFriction + kGroundRolling * s.ball.friction;
