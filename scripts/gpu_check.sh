@@ -34,9 +34,7 @@ render, episode = (json.load(open(p)) for p in sys.argv[1:3])
 ctx = render["context"]
 platform, renderer = ctx.get("egl_platform", "?"), ctx.get("gl_renderer", "?")
 print(f"EGL platform: {platform}\nGL renderer:  {renderer}")
-def row(b):  # median where repetitions ran, else the single run
-    return b["name"], b["real_time"], b.get("time_unit", "ms")
-med = {}
+med = {}  # median where repetitions ran, else the single run
 for b in render["benchmarks"]:
     name = b["name"]
     if b.get("aggregate_name") not in (None, "median"):

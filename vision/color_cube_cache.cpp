@@ -1,6 +1,6 @@
 // ColorCube's cache folder. One file per colour table, named by its key:
 //
-//   colorcube-<key>.bin = "SKCUBE01" | key (32 bytes, binary) | palette size (uint32) |
+//   colorcube-<key>.bin = "SKCUBE02" | key (64 hex digits) | palette size (uint32) |
 //                         256 palette masks (uint32, unused ones 0) | 2^24 index bytes
 //
 // in the machine's byte order (a cache is local). A file is used only when its size,
@@ -28,19 +28,11 @@ namespace spotkick::vision {
 namespace {
 
 constexpr std::size_t kColors = std::size_t{1} << 24;
-constexpr char kMagic[8] = {'S', 'K', 'C', 'U', 'B', 'E', '0', '1'};
-constexpr std::size_t kKeyBytes = 32;
+constexpr char kMagic[8] = {'S', 'K', 'C', 'U', 'B', 'E', '0', '2'};
+constexpr std::size_t kKeyBytes = 64;  // the key as named in the file name
 constexpr std::size_t kPaletteOffset = sizeof kMagic + kKeyBytes + sizeof(std::uint32_t);
 constexpr std::size_t kCubeOffset = kPaletteOffset + 256 * sizeof(std::uint32_t);
 constexpr std::size_t kFileBytes = kCubeOffset + kColors;
-
-/// The key's 64 hex digits as 32 bytes.
-std::string key_bytes(const std::string& hex) {
-  std::string out;
-  for (std::size_t i = 0; i + 1 < hex.size(); i += 2)
-    out.push_back(static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16)));
-  return out;
-}
 
 /// The largest of N bytes at P (a plain loop: the compiler vectorises it).
 std::uint8_t largest(const std::uint8_t* p, std::size_t n) {
@@ -83,7 +75,7 @@ bool write_atomically(const std::string& path, std::initializer_list<std::string
 }  // namespace
 
 std::string ColorCube::cache_key(const ColorTable& table) {
-  return sha256_hex("spotkick colour cube, file format SKCUBE01\n" + table.fingerprint() +
+  return sha256_hex("spotkick colour cube, file format SKCUBE02\n" + table.fingerprint() +
                     HsiLut::instance().fingerprint());
 }
 
@@ -100,9 +92,8 @@ std::string ColorCube::default_cache_dir() {
 std::shared_ptr<const ColorCube> ColorCube::cached(const ColorTable& table,
                                                    const std::string& cache_dir) {
   if (cache_dir.empty()) return std::make_shared<const ColorCube>(table);
-  const std::string hex = cache_key(table);
-  const std::string key = key_bytes(hex);
-  const std::string path = cache_dir + "/colorcube-" + hex + ".bin";
+  const std::string key = cache_key(table);
+  const std::string path = cache_dir + "/colorcube-" + key + ".bin";
 
   if (std::shared_ptr<const void> mapping = map_file(path)) {
     const auto* bytes = static_cast<const std::uint8_t*>(mapping.get());

@@ -253,7 +253,7 @@ struct TaskSpace {
 };
 
 nlohmann::ordered_json run_one(const BatchModel& m, const BatchOptions& opt, long long index,
-                               EglContext& context, std::atomic<long long>& errors) {
+                               EglContext& context) {
   const EpisodeModel& model = *m.model;
   const std::uint64_t seed = episode_seed(opt.seed, model.scenario.name, index);
   const auto t0 = std::chrono::steady_clock::now();
@@ -265,14 +265,12 @@ nlohmann::ordered_json run_one(const BatchModel& m, const BatchOptions& opt, lon
     const nlohmann::ordered_json fields = result_to_json(result);
     for (const auto& [key, value] : fields.items())
       if (key != "scenario") line[key] = value;
-    if (result.outcome == Outcome::error) ++errors;
   } catch (const std::exception& e) {
     // One bad episode never aborts the batch: it is recorded with its reason.
     line["seed"] = seed;
     line["outcome"] = "error";
     line["time_to_shot_s"] = nullptr;
     line["error"] = e.what();
-    ++errors;
   }
   line["provenance"] = provenance_to_json(m.provenance);
   line["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -394,10 +392,8 @@ struct WorkerPool {
       fail("worker " + std::to_string(id) + " could not create its EGL context: " + e.what());
       return;
     }
-    std::atomic<long long> unused_errors{0};  // counted by record()
     for (Task task; next_task(task);) {
-      const nlohmann::ordered_json line =
-          run_one(models[task.scenario], opt, task.index, *context, unused_errors);
+      const nlohmann::ordered_json line = run_one(models[task.scenario], opt, task.index, *context);
       record(line.dump(), line["outcome"].get<std::string>());
     }
   }
@@ -488,7 +484,6 @@ int serve_batch_worker(const BatchOptions& opt, int worker_id) {
     return 2;
   }
   if (!say("ready")) return 2;
-  std::atomic<long long> errors{0};
   // Test hook: SPOTKICK_FAULT_WORKER_EXIT=ID makes this worker die on its first task, as a
   // crash or a kill would.
   const char* quit = std::getenv("SPOTKICK_FAULT_WORKER_EXIT");
@@ -507,7 +502,7 @@ int serve_batch_worker(const BatchOptions& opt, int worker_id) {
         scenario >= models.size() || index < 0)
       throw InputError("batch worker: bad task line '" + task + "'");
     task.clear();
-    if (!say(run_one(models[scenario], opt, index, *context, errors).dump())) return 2;
+    if (!say(run_one(models[scenario], opt, index, *context).dump())) return 2;
   }
   return 0;
 }

@@ -18,6 +18,13 @@ extern char** environ;
 namespace spotkick::sim {
 
 WorkerProcess::WorkerProcess(const std::vector<std::string>& command, int id) {
+  // A worker that dies must not take this process with it: SIGPIPE is blocked on this
+  // thread, the one that feeds the worker (the signal is raised on the writing thread), so
+  // a write to a dead worker fails with EPIPE instead.
+  sigset_t pipe_signal;
+  sigemptyset(&pipe_signal);
+  sigaddset(&pipe_signal, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipe_signal, nullptr);
   std::vector<std::string> args = command;
   const size_t at = std::min<size_t>(2, args.size());  // after the program and its subcommand
   args.insert(args.begin() + static_cast<std::ptrdiff_t>(at), {"--worker-id", std::to_string(id)});
@@ -77,12 +84,6 @@ std::string WorkerProcess::handshake() {
 }
 
 std::optional<std::string> WorkerProcess::run(size_t scenario, long long index) {
-  // A worker that died must not take this process with it: SIGPIPE is blocked on this
-  // thread (it is raised on the writing thread), so the write fails with EPIPE instead.
-  sigset_t pipe_signal;
-  sigemptyset(&pipe_signal);
-  sigaddset(&pipe_signal, SIGPIPE);
-  pthread_sigmask(SIG_BLOCK, &pipe_signal, nullptr);
   const std::string task = std::to_string(scenario) + " " + std::to_string(index) + "\n";
   if (::write(to_worker_, task.data(), task.size()) != static_cast<ssize_t>(task.size()))
     return std::nullopt;

@@ -24,7 +24,8 @@ namespace spotkick::sim {
 class WorkerProcess {
  public:
   /// Starts COMMAND (argv[0] is the program's path) with "--worker-id ID" inserted after
-  /// its first two words (the program and its subcommand).
+  /// its first two words (the program and its subcommand). Blocks SIGPIPE on the calling
+  /// thread, which must be the one that calls run().
   /// Throws RenderError when it cannot be started.
   WorkerProcess(const std::vector<std::string>& command, int id);
   /// Closes the worker's stdin and waits for it.
