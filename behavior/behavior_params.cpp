@@ -30,10 +30,32 @@ void read_symbolizer(YamlMap& m, BehaviorParams& p) {
 
 void read_kick(YamlMap& m, BehaviorParams& p) {
   p.kick_spot_x_m = m.get_double("spot_x_m", p.kick_spot_x_m, 0.0, 0.5);
-  p.kick_tol_x_m = m.get_double("tol_x_m", p.kick_tol_x_m, 0.001, 0.2);
-  p.kick_tol_y_m = m.get_double("tol_y_m", p.kick_tol_y_m, 0.001, 0.2);
-  p.kick_tol_yaw_rad = m.get_double("tol_yaw_rad", p.kick_tol_yaw_rad, 0.001, 0.5 * M_PI);
+  // The kick zone is the body's (how well it lines up and still hits the ball): it moved to
+  // the robot profile.
+  for (const char* key : {"tol_x_m", "tol_y_m", "tol_yaw_rad"})
+    if (std::optional<YamlValue> v = m.maybe(key))
+      v->fail(std::string("moved to the robot profile (assets/profiles/*.yaml): kick_zone.") + key);
   p.kick_strength = m.get_double("strength", p.kick_strength, 0.3, 1.0);
+}
+
+void read_shot_planner(YamlMap& m, ShotPlannerParams& s) {
+  if (std::optional<YamlValue> v = m.maybe("method")) {
+    const std::string name = v->as_string();
+    if (name == "widest_gap") {
+      s.method = ShotPlannerParams::Method::widest_gap;
+    } else if (name == "max_probability") {
+      s.method = ShotPlannerParams::Method::max_probability;
+    } else {
+      v->fail("unknown method '" + name + "' (widest_gap, max_probability)");
+    }
+  }
+  constexpr double kDeg = M_PI / 180.0;
+  s.aim_error_m = m.get_double("aim_error_m", s.aim_error_m, 0.0, 1.0);
+  s.contact_sd_rad = m.get_double("contact_sd_deg", s.contact_sd_rad / kDeg, 0.0, 30.0) * kDeg;
+  s.kick_speed_mps = m.get_double("kick_speed_mps", s.kick_speed_mps, 0.1, 20.0);
+  s.ball_decel_mps2 = m.get_double("ball_decel_mps2", s.ball_decel_mps2, 0.0, 10.0);
+  s.keeper_speed_mps = m.get_double("keeper_speed_mps", s.keeper_speed_mps, 0.0, 10.0);
+  s.keeper_reaction_s = m.get_double("keeper_reaction_s", s.keeper_reaction_s, 0.0, 10.0);
 }
 
 void read_belief(YamlMap& m, BeliefParams& b) {
@@ -62,9 +84,7 @@ BehaviorParams from_document(const YamlDocument& doc) {
     p.look_goal_s = m.get_double("look_goal_s", p.look_goal_s, 0.1, 30.0);
     p.scan_turn_after_s = m.get_double("scan_turn_after_s", p.scan_turn_after_s, 0.1, 60.0);
   });
-  read_section(top, "shot_planner", [&](YamlMap& m) {
-    p.shot.aim_error_m = m.get_double("aim_error_m", p.shot.aim_error_m, 0.0, 1.0);
-  });
+  read_section(top, "shot_planner", [&](YamlMap& m) { read_shot_planner(m, p.shot); });
   read_section(top, "belief", [&](YamlMap& m) { read_belief(m, p.belief); });
   top.finish();
   return p;

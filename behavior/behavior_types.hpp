@@ -2,6 +2,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <optional>
 #include <string>
 
 #include "robot/motion_request.hpp"
@@ -21,11 +23,24 @@ struct FieldInfo {
   double ball_radius_m = 0.07;
 };
 
-/// The shoot-direction planner's margins (behavior/shot_planner.hpp).
+/// The shoot-direction planner (behavior/shot_planner.hpp): the paper's widest gap, or the
+/// aim with the highest goal probability under the robot's own kick error.
 struct ShotPlannerParams {
-  /// Margin for the kick's lateral error at the goal line (measured sd ~0.09 m before post
-  /// sightings).
+  enum class Method { widest_gap, max_probability };
+  Method method = Method::widest_gap;
+  /// widest_gap: margin for the kick's lateral error at the goal line (measured sd ~0.09 m
+  /// before post sightings).
   double aim_error_m = 0.15;
+  // max_probability: the planner's model of its kick, the ball and the keeper.
+  double contact_sd_rad = 1.52 * M_PI / 180.0;  ///< the contact's own spread (measured)
+  double kick_speed_mps = 3.36;      ///< ball speed of a full kick (measured)
+  double ball_decel_mps2 = 0.57;     ///< rolling deceleration (the calibrated ball)
+  double keeper_speed_mps = 0.3;     ///< how fast the keeper covers ground after the kick
+  double keeper_reaction_s = 0.3;    ///< before it starts to
+  /// Not from the params file: the robot profile's execution error, set by sim.
+  double direction_sd_rad = 0.0;     ///< kick direction sd (profile kick.direction_sd_deg)
+  double speed_rel_sd = 0.0;         ///< relative kick speed sd
+  double zone_yaw_rad = 0.0;         ///< the kick zone's heading half-width the robot kicks in
 };
 
 /// How the belief tracks the keeper and filters sightings (behavior/world_belief.hpp).
@@ -48,9 +63,13 @@ struct BehaviorParams {
   double aligned_rad = 0.10;       ///< w4: heading error to the target line
   double aligned_offset_m = 0.05;  ///< w4: lateral offset from the target line
   double kick_spot_x_m = 0.15;     ///< ball centre ahead of the robot origin for a kick
-  double kick_tol_x_m = 0.025;     ///< w5 tolerances around the kick spot
+  /// The kick zone (w5): tolerances around the kick spot, and the part of the zone the
+  /// robot lines up to before it stops. Not from the params file: the robot profile's
+  /// kick_zone (robot/robot_profile.hpp), set by sim; these defaults equal profiles/ideal.
+  double kick_tol_x_m = 0.025;
   double kick_tol_y_m = 0.018;
   double kick_tol_yaw_rad = 0.08;
+  double kick_stop_fraction = 0.5;
   double approach_standoff_m = 0.30;  ///< q1/q2 stop this far behind the ball
   double ball_clearance_m = 0.25;     ///< keep the body this far from the ball while circling
   double look_goal_s = 1.8;        ///< q2 looks at the left post, right post and keeper this long
@@ -89,6 +108,9 @@ struct BehaviorOutput {
   robot::MotionRequest motion;
   robot::HeadRequest head;
   TraceEntry trace;
+  /// The shot planner's aim along the goal line from its mid point (+ toward the left post),
+  /// once chosen; a policy without a planner leaves it empty.
+  std::optional<double> aim_y_m;
 };
 
 }  // namespace spotkick::behavior

@@ -103,6 +103,7 @@ BehaviorOutput PenaltyBehavior::tick(const BehaviorInput& in) {
   out.trace.state_path = automaton_.states()[state_].id + "/" + options_[state_]->child();
   out.trace.letter = letter >= 0 ? automaton_.letters()[letter].id : "";
   out.trace.target = belief_.target;
+  if (belief_.target_chosen) out.aim_y_m = belief_.aim_offset_m;
   out.trace.motion = o.motion;
   out.trace.head = o.head;
   return out;

@@ -43,7 +43,8 @@ struct WorldBelief {
   int post_count[2] = {0, 0};
   bool collect_posts = false;  ///< q2 is looking at the goal: accumulate post sightings
   Eigen::Vector2d target = Eigen::Vector2d(4.5, 0.0);  ///< chosen aim point
-  bool target_chosen = false;             ///< q2 has looked at the goal and chosen the target
+  bool target_chosen = false;  ///< q2 has looked at the goal and chosen the target
+  double aim_offset_m = 0.0;   ///< the target along the goal line from its mid point (+ left)
   robot::Foot foot = robot::Foot::right;  ///< chosen kicking foot
 
   /// Folds one tick's input into the belief. A frame without the ball counts toward

@@ -9,6 +9,7 @@ add_library(spotkick_robot
   motion_file.cpp
   motion_library.cpp
   pose2.cpp
+  robot_profile.cpp
   robot_model.cpp
 )
 add_library(spotkick::robot ALIAS spotkick_robot)

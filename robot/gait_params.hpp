@@ -17,6 +17,11 @@ struct GaitParams {
   double slip_sigma = 0.05;          ///< relative std-dev of each step's real displacement
   double slip_yaw_sigma_rad = 0.01;  ///< std-dev of yaw slip per step
   double head_speed_radps = 4.0;     ///< head joint rate limit
+  /// Kick execution error, drawn per kick (robot profiles, assets/profiles/): the kicking
+  /// leg's hip yaw is offset by N(0, sd) during the kick (the swing and the toe face turn
+  /// with it), and the swing's speed is scaled by 1 + N(0, sd).
+  double kick_direction_sd_rad = 0.0;
+  double kick_speed_rel_sd = 0.0;
 };
 
 }  // namespace spotkick::robot

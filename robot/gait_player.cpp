@@ -160,10 +160,44 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
   if (stepping_) {
     advance_walk(dt);
   } else if (request.kind == MotionRequest::Kind::kick) {
-    play(motions_->kick(request.kick.foot), MotionRequest::Kind::kick,
-         1.0 / std::clamp(request.kick.strength, 0.3, 1.0));
+    start_kick(request.kick);
   }
   solve_legs();
+}
+
+void GaitPlayer::start_kick(const KickRequest& kick) {
+  // The execution error of this kick: both draws always, so the stream does not depend on
+  // the sd values; a zero sd leaves the kick exactly as the file plays it.
+  const double yaw = kick_rng_.normal(), speed = kick_rng_.normal();
+  kick_error_.yaw_offset_rad = params_.kick_direction_sd_rad * yaw;
+  // A swing 50 % slower or faster is already a different kick, not an error of this one.
+  kick_error_.speed_scale = std::clamp(1.0 + params_.kick_speed_rel_sd * speed, 0.5, 1.5);
+  kick_foot_ = kick.foot;
+  const Motion& motion = motions_->kick(kick.foot);
+  const double stretch = 1.0 / (std::clamp(kick.strength, 0.3, 1.0) * kick_error_.speed_scale);
+  // The yaw offset ramps in over the wind-up (the foot leaves the ground) and out over the
+  // return, so the foot turns in the air, never on the carpet.
+  double t = 0.0;
+  kick_ramp_in_s_ = kick_ramp_out_s_ = -1.0;
+  for (const Keyframe& key : motion.keys) {
+    if (key.swing && kick_ramp_in_s_ < 0) kick_ramp_in_s_ = t;
+    t += key.swing ? key.duration_s * stretch : key.duration_s;
+    if (key.swing) kick_ramp_out_s_ = t;
+  }
+  play(motion, MotionRequest::Kind::kick, stretch);
+}
+
+void GaitPlayer::apply_kick_yaw(JointAngles& q) const {
+  if (kick_error_.yaw_offset_rad == 0.0 || kick_ramp_in_s_ <= 0.0) return;
+  const double end = playing_->duration_s(motion_stretch_);
+  const double t = motion_time_;
+  double ramp = 1.0;
+  if (t < kick_ramp_in_s_) ramp = t / kick_ramp_in_s_;
+  if (t > kick_ramp_out_s_) ramp = std::max(0.0, (end - t) / (end - kick_ramp_out_s_));
+  const int joint = (kick_foot_ == Foot::left ? left_ : right_).hip_yaw;
+  const Joint& limits = model_.joints()[joint];
+  q[joint] = std::clamp(q[joint] + ramp * kick_error_.yaw_offset_rad, limits.lower_rad,
+                        limits.upper_rad);
 }
 
 void GaitPlayer::play(const Motion& motion, MotionRequest::Kind kind, double stretch) {
@@ -179,6 +213,7 @@ void GaitPlayer::solve_legs() {
       stepping_ ? std::sin(M_PI * std::min(1.0, step_time_ / params_.step_period_s)) : 0.0;
   if (playing_) {  // the motion file drives both legs (a kick's support leg stands)
     playing_->sample(motion_time_, motion_stretch_, q_);
+    if (playing_kind_ == MotionRequest::Kind::kick) apply_kick_yaw(q_);
     return;
   }
   for (Foot f : {Foot::left, Foot::right}) {

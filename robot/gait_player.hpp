@@ -31,6 +31,17 @@ class GaitPlayer {
   GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, Rng slip_rng,
              const MotionLibrary* motions = nullptr);
 
+  /// The generator of the kick execution error (GaitParams::kick_*_sd); independent of the
+  /// slip's so a profile without kick error leaves every step as it was.
+  void set_kick_rng(Rng rng) { kick_rng_ = rng; }
+
+  /// The error drawn for the playing (or last) kick.
+  struct KickError {
+    double yaw_offset_rad = 0.0;  ///< added to the kicking leg's hip yaw
+    double speed_scale = 1.0;     ///< the swing's speed factor
+  };
+  const KickError& kick_error() const { return kick_error_; }
+
   /// Advances DT seconds under REQUEST and HEAD.
   void step(double dt, const MotionRequest& request, const HeadRequest& head);
 
@@ -77,6 +88,11 @@ class GaitPlayer {
   LegGeometry left_geom_, right_geom_;
   int head_pan_ = -1, head_tilt_ = -1;
   Rng rng_;
+  Rng kick_rng_{0x6b69636b};
+  KickError kick_error_;
+  Foot kick_foot_ = Foot::right;
+  double kick_ramp_in_s_ = 0.0, kick_ramp_out_s_ = 0.0;  // yaw offset ramps (start, end of swing)
+  void apply_kick_yaw(JointAngles& q) const;
   std::shared_ptr<const MotionLibrary> own_motions_;  // made when none was passed in
   const MotionLibrary* motions_ = nullptr;
 
@@ -90,6 +106,7 @@ class GaitPlayer {
   bool stepping_ = false;
   double step_time_ = 0.0;
   void play(const Motion& motion, MotionRequest::Kind kind, double stretch);
+  void start_kick(const KickRequest& kick);
 
   const Motion* playing_ = nullptr;  // the playing kick or dive motion, null when walking
   MotionRequest::Kind playing_kind_ = MotionRequest::Kind::stand;

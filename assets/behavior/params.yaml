@@ -10,11 +10,8 @@ symbolizer:
   aligned_rad: 0.10        # w4: heading error to the target line (5.7 deg)
   aligned_offset_m: 0.05   # w4: lateral offset from the target line
 
-kick:
+kick:                      # (w5's tolerances, the kick zone, are the robot profile's)
   spot_x_m: 0.15           # ball centre ahead of the robot origin for a kick
-  tol_x_m: 0.025           # w5 tolerances around the kick spot
-  tol_y_m: 0.018
-  tol_yaw_rad: 0.08        # 4.6 deg
   strength: 1.0            # 0.3..1: the kick motion's swing keys stretched by 1 / strength
 
 approach:
@@ -26,7 +23,15 @@ timing:
   scan_turn_after_s: 4.0   # q0 turns on the spot after scanning this long
 
 shot_planner:
-  aim_error_m: 0.15        # margin for the kick's lateral error at the goal line
+  method: widest_gap       # widest_gap (the paper's) | max_probability (knows its own error)
+  aim_error_m: 0.15        # widest_gap: margin for the kick's lateral error at the goal line
+  # max_probability: the planner's model of its kick, the ball and the keeper (the robot
+  # profile adds its own kick direction and speed error and its kick zone):
+  contact_sd_deg: 1.52     # the contact's own direction spread (measured, ideal kick)
+  kick_speed_mps: 3.36     # ball speed of a full kick (measured)
+  ball_decel_mps2: 0.57    # rolling deceleration of the calibrated ball
+  keeper_speed_mps: 0.3    # the keeper covers ground this fast after the kick...
+  keeper_reaction_s: 0.3   # ...after this reaction time
 
 belief:
   keeper_window_s: 6.0           # keeper sightings kept this long

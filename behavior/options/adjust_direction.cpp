@@ -3,6 +3,8 @@
 #include "behavior/options/approach_ball.hpp"
 #include "behavior/shot_planner.hpp"
 
+#include <algorithm>
+
 namespace spotkick::behavior {
 
 void AdjustDirection::enter(const OptionContext& ctx) {
@@ -38,8 +40,16 @@ OptionOutput AdjustDirection::tick(OptionContext& ctx) {
         keeper_s = 0.5 * (swept->first + swept->second);
         keeper_half = 0.5 * (swept->second - swept->first);
       }
-      b.target = b.goal_line_mid() +
-                 choose_target(ctx.field, keeper_s, keeper_half, ctx.params.shot) * b.goal_axis();
+      // The shot starts at the ball: its distance in front of the goal line and its offset
+      // along it (the error-aware planner needs both; the widest gap ignores them).
+      ShotOrigin origin;
+      if (b.ball) {
+        const Eigen::Vector2d a = b.goal_axis(), rel = *b.ball - b.goal_line_mid();
+        origin.distance_m = std::max(0.05, rel.dot(Eigen::Vector2d(-a.y(), a.x())));
+        origin.lateral_m = rel.dot(a);
+      }
+      b.aim_offset_m = choose_target(ctx.field, keeper_s, keeper_half, ctx.params.shot, origin);
+      b.target = b.goal_line_mid() + b.aim_offset_m * b.goal_axis();
       b.target_chosen = true;
       go("circle", now);
     }

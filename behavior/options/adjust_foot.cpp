@@ -16,11 +16,13 @@ OptionOutput AdjustFoot::tick(OptionContext& ctx) {
   }
   const robot::Pose2 goal = kick_pose(*b.ball, b.target, b.foot, ctx.params);
   robot::WalkRequest w = walk_command(b.robot, goal, *b.ball, b.target, ctx.params, 0.8);
-  // Dead band: stop (so w5's "stopped" can hold) once within half the kick tolerances.
+  // Dead band: stop (so w5's "stopped" can hold) once within the profile's part of the kick
+  // zone (ideal: half of it; a KidSize robot kicks as soon as the ball is inside).
   const Eigen::Vector2d rel = b.to_robot(Eigen::Vector2d(goal.x, goal.y));
-  if (std::abs(rel.x()) < 0.5 * ctx.params.kick_tol_x_m &&
-      std::abs(rel.y()) < 0.5 * ctx.params.kick_tol_y_m &&
-      std::abs(wrap_angle(goal.yaw - b.robot.yaw)) < 0.5 * ctx.params.kick_tol_yaw_rad) {
+  const double f = ctx.params.kick_stop_fraction;
+  if (std::abs(rel.x()) < f * ctx.params.kick_tol_x_m &&
+      std::abs(rel.y()) < f * ctx.params.kick_tol_y_m &&
+      std::abs(wrap_angle(goal.yaw - b.robot.yaw)) < f * ctx.params.kick_tol_yaw_rad) {
     out.motion = stand();
     return out;
   }

@@ -20,6 +20,7 @@ Provenance provenance_of(const EpisodeModel& model, std::uint64_t batch_seed) {
               {"colors", sha256_file(s.colors_file)},
               {"behavior", sha256_file(s.behavior_file)},
               {"params", sha256_file(s.kicker.params_file)},
+              {"profile", sha256_file(s.kicker.profile.file)},
               {"urdf", sha256_file(s.kicker.urdf)},
               {"motions", sha256_folder(s.kicker.motions_dir, ".yaml")}};
   return p;

@@ -5,6 +5,7 @@
 
 #include "behavior/behavior_params.hpp"
 #include "behavior/penalty_behavior.hpp"
+#include "common/angles.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
 #include "common/yaml_reader.hpp"
@@ -123,6 +124,15 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   behavior::BehaviorParams params = behavior::load_behavior_params(scenario.kicker.params_file);
   params.foot_y_m = robot::LegGeometry::from_model(kicker, 'l').hip_in_root.y();
   params.camera_height_m = standing_camera_height(kicker, scenario.kicker.gait.hip_height_m);
+  const robot::KickZone& zone = scenario.kicker.profile.kick_zone;
+  params.kick_tol_x_m = zone.tol_x_m;
+  params.kick_tol_y_m = zone.tol_y_m;
+  params.kick_tol_yaw_rad = zone.tol_yaw_rad;
+  params.kick_stop_fraction = zone.stop_fraction;
+  // The error-aware planner knows its body's execution error.
+  params.shot.direction_sd_rad = scenario.kicker.gait.kick_direction_sd_rad;
+  params.shot.speed_rel_sd = scenario.kicker.gait.kick_speed_rel_sd;
+  params.shot.zone_yaw_rad = zone.stop_fraction * zone.tol_yaw_rad;
   // Every state needs its option: found now, not as an error outcome of every episode.
   const behavior::PenaltyBehavior check(automaton, field_info_of(scenario), params);
   vision::SceneGeometry geometry;
@@ -151,11 +161,13 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
   head_link_ = kicker.link_index("head");
   result_.scenario = s.name;
   result_.seed = seed;
+  result_.robot_profile = s.kicker.profile.name;
   // The factories were checked when the model was loaded.
   source_ = find_percept_source(s.perception.source)(model, seed);
   policy_ = find_kicker_policy(s.kicker.policy)(model, seed);
   gait_ = std::make_unique<robot::GaitPlayer>(kicker, s.kicker.gait, s.kicker.start,
                                               Rng::split(seed, "gait_slip"), &model.motions);
+  gait_->set_kick_rng(Rng::split(seed, "kick_error"));
   keeper_ = std::make_unique<KeeperAgent>(s, kicker, model.motions, Rng::split(seed, "keeper"));
   links_ = robot::forward_kinematics(kicker, gait_->joint_angles(), gait_->world_from_root());
   world_ = std::make_unique<World>(s.field, s.goal, s.ball, kicker, links_, keeper_->links());
@@ -258,6 +270,7 @@ void Episode::behavior_phase(double t) {
   const behavior::BehaviorOutput out = policy_->tick(in);
   request_ = out.motion;
   head_ = out.head;
+  if (out.aim_y_m) aim_y_ = out.aim_y_m;
   trace_ = out.trace;
   ++result_.trace_len;
   result_.final_state = out.trace.state_path;
@@ -302,6 +315,7 @@ bool Episode::physics_step(double t) {
       robot::forward_kinematics(model_.kicker, gait_->joint_angles(), gait_->world_from_root());
   world_->set_kicker_links(links_);
   result_.profile.gait_s += seconds_since(t0);
+  watch_kick();
 
   t0 = Clock::now();
   const BallState before = world_->ball();
@@ -339,6 +353,24 @@ bool Episode::physics_step(double t) {
   referee_.observe(obs);
   result_.profile.referee_s += seconds_since(t0);
   return true;
+}
+
+void Episode::watch_kick() {
+  const Eigen::Vector2d ball = world_->ball().position.head<2>();
+  if (!kicked_from_) {
+    if (!gait_->kicking()) return;
+    kicked_from_ = ball;
+    if (aim_y_)
+      result_.aim = Eigen::Vector2d(*aim_y_, model_.scenario.ball.radius_m);
+    return;
+  }
+  if (result_.kick_direction_error_deg || !result_.aim) return;
+  const Eigen::Vector2d moved = ball - *kicked_from_;
+  if (moved.norm() < kKickHeadingM) return;
+  const Eigen::Vector2d to_aim =
+      Eigen::Vector2d(model_.scenario.goal_line_x(), result_.aim->x()) - *kicked_from_;
+  const double error = std::atan2(moved.y(), moved.x()) - std::atan2(to_aim.y(), to_aim.x());
+  result_.kick_direction_error_deg = wrap_angle(error) * 180.0 / M_PI;
 }
 
 // ---------------------------------------------------------------------------------------

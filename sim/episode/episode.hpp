@@ -83,6 +83,10 @@ struct EpisodeOptions {
   int overview_height = 0;
 };
 
+/// The kick's realised direction is read over this much of the ball's travel: past the
+/// contact, short of a keeper on its line (a penalty is kicked from 1.5 m).
+inline constexpr double kKickHeadingM = 0.5;
+
 struct EpisodeResult {
   std::string scenario;
   std::uint64_t seed = 0;
@@ -92,6 +96,14 @@ struct EpisodeResult {
   Eigen::Vector3d ball_end = Eigen::Vector3d::Zero();  ///< ball position when the episode ended, m
   size_t trace_len = 0;
   std::string final_state;  ///< the automaton's state path at the end, e.g. "q5/wait"
+  std::string robot_profile;  ///< the kicker's robot profile (its name)
+  /// The shot planner's aim on the goal line, (y, z) in the field frame: the offset it chose
+  /// from the goal's mid point as the robot saw the goal, at the ball centre's height; empty
+  /// when no kick was played or the policy has no planner.
+  std::optional<Eigen::Vector2d> aim;
+  /// Heading of the ball's first kKickHeadingM of travel after the kick minus the heading
+  /// from where it was kicked to the aim, degrees (+ counter-clockwise, toward the left post).
+  std::optional<double> kick_direction_error_deg;
   int warnings = 0;         ///< numerical trouble detected (the episode then ends in error)
   std::string error;        ///< why the outcome is `error`
   std::vector<behavior::TraceEntry> trace;
@@ -151,6 +163,7 @@ class Episode {
   void notify_frame(double t);
   bool physics_step(double t);  // gait, keeper, physics, referee; false: numerical trouble
   void finish();
+  void watch_kick();  // records the kick's start, aim and realised direction
   long long tick_of(long long n) const;
 
   const EpisodeModel& model_;
@@ -178,6 +191,8 @@ class Episode {
   double dt_ = 0.002;
   long long n_ = 0, max_steps_ = 0, last_tick_ = -1;
   bool done_ = false;
+  std::optional<double> aim_y_;                 // the policy's latest aim
+  std::optional<Eigen::Vector2d> kicked_from_;  // ball (x, y) when the kick began
 };
 
 /// Runs one episode on CONTEXT (this thread's EGL context) with SEED: a loop over Episode.

@@ -26,6 +26,12 @@ nlohmann::ordered_json result_to_json(const EpisodeResult& r) {
           ? nlohmann::ordered_json::array({r.ball_end.x(), r.ball_end.y(), r.ball_end.z()})
           : nlohmann::ordered_json(nullptr);
   j["final_state"] = r.final_state;
+  j["profile"] = r.robot_profile;
+  j["aim"] = r.aim ? nlohmann::ordered_json::array({r.aim->x(), r.aim->y()})
+                   : nlohmann::ordered_json(nullptr);
+  j["kick_direction_error_deg"] = r.kick_direction_error_deg
+                                      ? nlohmann::ordered_json(*r.kick_direction_error_deg)
+                                      : nlohmann::ordered_json(nullptr);
   j["warnings"] = r.warnings;
   if (r.outcome == Outcome::error) j["error"] = r.error;
   return j;

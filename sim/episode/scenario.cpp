@@ -1,6 +1,10 @@
 #include "sim/episode/scenario.hpp"
 
 #include <cmath>
+#include <dirent.h>
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <map>
 
 #include "common/error.hpp"
@@ -38,6 +42,26 @@ std::string list(const std::vector<std::string>& names) {
   std::string known;
   for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
   return known;
+}
+
+bool file_exists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+// The stems of the shipped profiles, sorted.
+std::vector<std::string> shipped_profiles() {
+  std::vector<std::string> names;
+  if (DIR* d = ::opendir((asset_dir() + "/profiles").c_str())) {
+    while (const dirent* e = ::readdir(d)) {
+      const std::string f = e->d_name;
+      if (f.size() > 5 && f.compare(f.size() - 5, 5, ".yaml") == 0)
+        names.push_back(f.substr(0, f.size() - 5));
+    }
+    ::closedir(d);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 void read_field(YamlMap& m, FieldDef& f) {
@@ -163,6 +187,21 @@ void validate(Scenario& s, YamlMap& top) {
     fail("physics.rate_hz", "physics rate below the camera rate");
 }
 
+// The profile file KEY names: a shipped profile by name (assets/profiles/NAME.yaml) or a
+// path to a .yaml file, relative to the scenario's folder.
+std::string profile_path(const std::string& base_dir, const YamlValue& v) {
+  const std::string name = v.as_string();
+  const bool is_path = name.find('/') != std::string::npos ||
+                       (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0);
+  if (is_path)
+    return resolve(base_dir, name);
+  const std::string path = asset_dir() + "/profiles/" + name + ".yaml";
+  if (!file_exists(path))
+    v.fail("unknown profile '" + name + "' (shipped: " + list(shipped_profiles()) +
+           "; or a path to a .yaml file)");
+  return path;
+}
+
 void read_kicker(YamlMap& m, const std::string& base_dir, KickerDef& k) {
   k.urdf = resolve(base_dir, m.get_string("urdf", k.urdf));
   k.motions_dir = resolve(base_dir, m.get_string("motions", k.motions_dir));
@@ -171,7 +210,11 @@ void read_kicker(YamlMap& m, const std::string& base_dir, KickerDef& k) {
     const std::vector<double> p = v->as_doubles(3);
     k.start = {p[0], p[1], p[2] * kDeg};
   }
-  k.gait.slip_sigma = m.get_double("slip_sigma", k.gait.slip_sigma, 0.0, 0.5);
+  if (std::optional<YamlValue> v = m.maybe("slip_sigma"))
+    v->fail("moved to the robot profile: give it as profile: {gait: {slip_sigma: ...}}");
+  if (std::optional<YamlValue> v = m.maybe("profile")) {
+    k.profile.file = profile_path(base_dir, *v);
+  }
   if (std::optional<YamlValue> v = m.maybe("policy")) {
     k.policy = v->as_string();
     if (!find_kicker_policy(k.policy))
@@ -207,7 +250,15 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   s.kicker.urdf = asset_dir() + "/robot/kicker.urdf";
   s.kicker.motions_dir = asset_dir() + "/motions";
   s.kicker.params_file = asset_dir() + "/behavior/params.yaml";
+  s.kicker.profile.file = asset_dir() + "/profiles/kidsize.yaml";
   read_section(top, "kicker", [&](YamlMap& m) { read_kicker(m, base_dir, s.kicker); });
+  s.kicker.profile = robot::load_robot_profile(s.kicker.profile.file);
+  if (std::optional<YamlValue> v = top.maybe("profile")) {
+    YamlMap m = v->as_map();
+    robot::read_robot_profile_sections(m, s.kicker.profile);
+    m.finish();
+  }
+  s.kicker.gait = s.kicker.profile.gait;
   read_section(top, "keeper", [&](YamlMap& m) { read_keeper(m, s.keeper); });
   read_section(top, "camera", [&](YamlMap& m) { read_camera(m, s.camera); });
   read_section(top, "lighting", [&](YamlMap& m) { read_lighting(m, s.lighting); });

@@ -9,6 +9,7 @@
 
 #include "robot/gait_params.hpp"
 #include "robot/pose2.hpp"
+#include "robot/robot_profile.hpp"
 #include "sim/world/pitch.hpp"
 
 namespace spotkick::sim {
@@ -18,6 +19,9 @@ struct KickerDef {
   std::string motions_dir;  ///< keyframe motion files (assets/motions by default)
   std::string params_file;  ///< behaviour thresholds (assets/behavior/params.yaml)
   robot::Pose2 start{2.0, 0.0, 0.0};
+  /// The robot profile (kicker.profile, default kidsize) with the scenario's `profile:`
+  /// overrides applied; `gait` is its gait.
+  robot::RobotProfile profile;
   robot::GaitParams gait;
   std::string policy = "automaton";  ///< a registered KickerPolicy (sim/episode/kicker_policy.hpp)
 };

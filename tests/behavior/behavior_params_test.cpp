@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -24,15 +25,21 @@ std::map<std::string, std::function<double(const BehaviorParams&)>> fields() {
       {"symbolizer.aligned_rad", [](const BehaviorParams& p) { return p.aligned_rad; }},
       {"symbolizer.aligned_offset_m", [](const BehaviorParams& p) { return p.aligned_offset_m; }},
       {"kick.spot_x_m", [](const BehaviorParams& p) { return p.kick_spot_x_m; }},
-      {"kick.tol_x_m", [](const BehaviorParams& p) { return p.kick_tol_x_m; }},
-      {"kick.tol_y_m", [](const BehaviorParams& p) { return p.kick_tol_y_m; }},
-      {"kick.tol_yaw_rad", [](const BehaviorParams& p) { return p.kick_tol_yaw_rad; }},
       {"kick.strength", [](const BehaviorParams& p) { return p.kick_strength; }},
       {"approach.standoff_m", [](const BehaviorParams& p) { return p.approach_standoff_m; }},
       {"approach.ball_clearance_m", [](const BehaviorParams& p) { return p.ball_clearance_m; }},
       {"timing.look_goal_s", [](const BehaviorParams& p) { return p.look_goal_s; }},
       {"timing.scan_turn_after_s", [](const BehaviorParams& p) { return p.scan_turn_after_s; }},
       {"shot_planner.aim_error_m", [](const BehaviorParams& p) { return p.shot.aim_error_m; }},
+      {"shot_planner.contact_sd_deg",
+       [](const BehaviorParams& p) { return p.shot.contact_sd_rad * 180.0 / M_PI; }},
+      {"shot_planner.kick_speed_mps", [](const BehaviorParams& p) { return p.shot.kick_speed_mps; }},
+      {"shot_planner.ball_decel_mps2",
+       [](const BehaviorParams& p) { return p.shot.ball_decel_mps2; }},
+      {"shot_planner.keeper_speed_mps",
+       [](const BehaviorParams& p) { return p.shot.keeper_speed_mps; }},
+      {"shot_planner.keeper_reaction_s",
+       [](const BehaviorParams& p) { return p.shot.keeper_reaction_s; }},
       {"belief.keeper_window_s", [](const BehaviorParams& p) { return p.belief.keeper_window_s; }},
       {"belief.keeper_velocity_window_s",
        [](const BehaviorParams& p) { return p.belief.keeper_velocity_window_s; }},
@@ -55,13 +62,18 @@ TEST(BehaviorParams, ShippedFileStatesEveryKeyAndEqualsTheDefaults) {
       ++keys_in_file;
     }
   const auto all = fields();
-  EXPECT_EQ(keys_in_file, static_cast<int>(all.size()));
+  // The numbers, and one word: the planner's method (default widest_gap, as in the file).
+  EXPECT_EQ(keys_in_file, static_cast<int>(all.size()) + 1);
+  EXPECT_EQ(raw["shot_planner"]["method"].as<std::string>(), "widest_gap");
+  EXPECT_EQ(loaded.shot.method, ShotPlannerParams::Method::widest_gap);
+  EXPECT_EQ(defaults.shot.method, ShotPlannerParams::Method::widest_gap);
   for (const auto& [name, get] : all) {
     const size_t dot = name.find('.');
     const YAML::Node v = raw[name.substr(0, dot)][name.substr(dot + 1)];
     ASSERT_TRUE(v.IsDefined()) << name;
-    EXPECT_EQ(get(loaded), v.as<double>()) << name;
-    EXPECT_EQ(get(defaults), v.as<double>()) << name;
+    // Degrees in the file are radians inside: equal to a few ulp.
+    EXPECT_DOUBLE_EQ(get(loaded), v.as<double>()) << name;
+    EXPECT_DOUBLE_EQ(get(defaults), v.as<double>()) << name;
   }
 }
 
@@ -79,9 +91,35 @@ TEST(BehaviorParams, EachKeySetsItsOwnField) {
     const BehaviorParams p = parse_behavior_params(text.str(), "t.yaml");
     for (const auto& [other, get_other] : all)
       if (other == name)
-        EXPECT_EQ(get_other(p), value) << name;
+        EXPECT_DOUBLE_EQ(get_other(p), value) << name;
       else
         EXPECT_EQ(get_other(p), get_other(defaults)) << name << " changed " << other;
+  }
+}
+
+TEST(BehaviorParams, ThePlannerMethodIsOneOfTwoWords) {
+  EXPECT_EQ(parse_behavior_params("shot_planner:\n  method: max_probability\n", "t.yaml").shot.method,
+            ShotPlannerParams::Method::max_probability);
+  try {
+    parse_behavior_params("shot_planner:\n  method: best\n", "t.yaml");
+    FAIL() << "accepted an unknown method";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml:2: key 'shot_planner.method': unknown method 'best'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// The kick zone is the robot profile's now: the old keys say where they went.
+TEST(BehaviorParams, TheKickZoneKeysPointAtTheProfile) {
+  for (const char* key : {"tol_x_m", "tol_y_m", "tol_yaw_rad"}) {
+    try {
+      parse_behavior_params(std::string("kick:\n  ") + key + ": 0.02\n", "t.yaml");
+      FAIL() << key << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("kick_zone.") + key), std::string::npos)
+          << e.what();
+    }
   }
 }
 

@@ -6,6 +6,7 @@ add_executable(robot_tests
   motion_file_test.cpp
   motion_library_test.cpp
   robot_model_test.cpp
+  robot_profile_test.cpp
 )
 target_link_libraries(robot_tests PRIVATE spotkick::robot GTest::gtest_main)
 gtest_discover_tests(robot_tests PROPERTIES LABELS unit)

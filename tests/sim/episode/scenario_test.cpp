@@ -136,6 +136,36 @@ void expect_scenario_matches(const Scenario& s, const YAML::Node& y,
   EXPECT_TRUE(std::filesystem::is_regular_file(s.colors_file)) << s.colors_file;
 }
 
+// The robot profile: kidsize unless the scenario names another; its keys overridable in
+// the scenario's profile: section; the gait the episode plays is the profile's.
+TEST(Scenario, RobotProfileByNameWithOverrides) {
+  const Scenario plain = parse_scenario("name: x\n", "x.yaml", ".");
+  EXPECT_EQ(plain.kicker.profile.name, "kidsize");
+  EXPECT_NEAR(plain.kicker.gait.kick_direction_sd_rad, 5.0 * M_PI / 180.0, 1e-12);
+  const Scenario ideal = parse_scenario("kicker: {profile: ideal}\n", "x.yaml", ".");
+  EXPECT_EQ(ideal.kicker.profile.name, "ideal");
+  EXPECT_EQ(ideal.kicker.gait.kick_direction_sd_rad, 0.0);
+  const Scenario over = parse_scenario(
+      "kicker: {profile: ideal}\nprofile:\n  kick: {speed_rel_sd: 0.2}\n  gait: {slip_sigma: 0.1}\n",
+      "x.yaml", ".");
+  EXPECT_EQ(over.kicker.profile.name, "ideal");
+  EXPECT_DOUBLE_EQ(over.kicker.gait.kick_speed_rel_sd, 0.2);
+  EXPECT_DOUBLE_EQ(over.kicker.gait.slip_sigma, 0.1);
+  EXPECT_EQ(over.kicker.gait.kick_direction_sd_rad, 0.0);
+}
+
+TEST(Scenario, RobotProfileErrorsNameTheKey) {
+  EXPECT_EQ(error_of("kicker: {profile: nao}\n"),
+            "s.yaml:1: key 'kicker.profile': unknown profile 'nao' (shipped: ideal, kidsize; or "
+            "a path to a .yaml file)");
+  EXPECT_EQ(error_of("profile:\n  kick: {direction_sd_deg: 45}\n"),
+            "s.yaml:2: key 'profile.kick.direction_sd_deg': value '45' outside [0, 30]");
+  EXPECT_EQ(error_of("profile:\n  name: other\n"), "s.yaml:2: key 'profile.name': unknown key");
+  EXPECT_EQ(error_of("kicker: {slip_sigma: 0.1}\n"),
+            "s.yaml:1: key 'kicker.slip_sigma': moved to the robot profile: give it as profile: "
+            "{gait: {slip_sigma: ...}}");
+}
+
 // Every shipped file against what it declares, read independently with yaml-cpp (not the
 // project's reader); keys a file leaves out must take the defaults of assets/scenarios/README.md.
 TEST(Scenario, ShippedScenariosLoad) {
