@@ -32,7 +32,7 @@ struct ShotPlannerParams {
   /// before post sightings).
   double aim_error_m = 0.15;
   // max_probability: the planner's model of its kick, the ball and the keeper.
-  double contact_sd_rad = 1.52 * M_PI / 180.0;  ///< the contact's own spread (measured)
+  double contact_sd_rad = 0.43 * M_PI / 180.0;  ///< the contact's own spread (measured)
   double kick_speed_mps = 3.36;      ///< ball speed of a full kick (measured)
   double ball_decel_mps2 = 0.57;     ///< rolling deceleration (the calibrated ball)
   double keeper_speed_mps = 0.3;     ///< how fast the keeper covers ground after the kick

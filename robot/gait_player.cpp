@@ -124,6 +124,7 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
 
   if (playing_) {
     motion_time_ += dt;
+    if (playing_kind_ == MotionRequest::Kind::kick) twist_on_support_foot();
     if (motion_time_ >= playing_->duration_s(motion_stretch_)) {
       if (playing_kind_ == MotionRequest::Kind::dive) {
         ++dives_done_;
@@ -173,31 +174,37 @@ void GaitPlayer::start_kick(const KickRequest& kick) {
   // A swing 50 % slower or faster is already a different kick, not an error of this one.
   kick_error_.speed_scale = std::clamp(1.0 + params_.kick_speed_rel_sd * speed, 0.5, 1.5);
   kick_foot_ = kick.foot;
+  kick_spot_x_ = kick.spot_x_m;
   const Motion& motion = motions_->kick(kick.foot);
   const double stretch = 1.0 / (std::clamp(kick.strength, 0.3, 1.0) * kick_error_.speed_scale);
-  // The yaw offset ramps in over the wind-up (the foot leaves the ground) and out over the
-  // return, so the foot turns in the air, never on the carpet.
-  double t = 0.0;
-  kick_ramp_in_s_ = kick_ramp_out_s_ = -1.0;
+  // The body twists on its support foot over the wind-up, before the swing starts.
+  kick_twist_s_ = 0.0;
   for (const Keyframe& key : motion.keys) {
-    if (key.swing && kick_ramp_in_s_ < 0) kick_ramp_in_s_ = t;
-    t += key.swing ? key.duration_s * stretch : key.duration_s;
-    if (key.swing) kick_ramp_out_s_ = t;
+    if (key.swing) break;
+    kick_twist_s_ += key.duration_s;
   }
+  kick_twisted_ = 0.0;
   play(motion, MotionRequest::Kind::kick, stretch);
 }
 
-void GaitPlayer::apply_kick_yaw(JointAngles& q) const {
-  if (kick_error_.yaw_offset_rad == 0.0 || kick_ramp_in_s_ <= 0.0) return;
-  const double end = playing_->duration_s(motion_stretch_);
-  const double t = motion_time_;
-  double ramp = 1.0;
-  if (t < kick_ramp_in_s_) ramp = t / kick_ramp_in_s_;
-  if (t > kick_ramp_out_s_) ramp = std::max(0.0, (end - t) / (end - kick_ramp_out_s_));
-  const int joint = (kick_foot_ == Foot::left ? left_ : right_).hip_yaw;
-  const Joint& limits = model_.joints()[joint];
-  q[joint] = std::clamp(q[joint] + ramp * kick_error_.yaw_offset_rad, limits.lower_rad,
-                        limits.upper_rad);
+void GaitPlayer::twist_on_support_foot() {
+  if (kick_error_.yaw_offset_rad == 0.0 || kick_twist_s_ <= 0.0) return;
+  const double ramp = std::min(1.0, motion_time_ / kick_twist_s_);
+  const double d = ramp * kick_error_.yaw_offset_rad - kick_twisted_;
+  if (d == 0.0) return;
+  kick_twisted_ += d;
+  // A rotation by D about where the robot expects the ball (so the swing meets it turned but
+  // at the same point of the foot): the robot frame and both feet turn with it.
+  const double side = kick_foot_ == Foot::left ? 1.0 : -1.0;
+  const Pose2 pivot = pose_.moved(kick_spot_x_, side * geom(kick_foot_).hip_in_root.y(), 0.0);
+  const double c = std::cos(d), s = std::sin(d);
+  const auto turn = [&](Pose2& p) {
+    const double x = p.x - pivot.x, y = p.y - pivot.y;
+    p = Pose2{pivot.x + c * x - s * y, pivot.y + s * x + c * y, wrap_angle(p.yaw + d)};
+  };
+  turn(pose_);
+  turn(foot_[kLeft]);
+  turn(foot_[kRight]);
 }
 
 void GaitPlayer::play(const Motion& motion, MotionRequest::Kind kind, double stretch) {
@@ -213,7 +220,6 @@ void GaitPlayer::solve_legs() {
       stepping_ ? std::sin(M_PI * std::min(1.0, step_time_ / params_.step_period_s)) : 0.0;
   if (playing_) {  // the motion file drives both legs (a kick's support leg stands)
     playing_->sample(motion_time_, motion_stretch_, q_);
-    if (playing_kind_ == MotionRequest::Kind::kick) apply_kick_yaw(q_);
     return;
   }
   for (Foot f : {Foot::left, Foot::right}) {

@@ -32,12 +32,15 @@ class GaitPlayer {
              const MotionLibrary* motions = nullptr);
 
   /// The generator of the kick execution error (GaitParams::kick_*_sd); independent of the
-  /// slip's so a profile without kick error leaves every step as it was.
+  /// slip's so a profile without kick error leaves every step as it was. A kick's direction
+  /// error turns the whole body about the expected ball position during the wind-up
+  /// (odometry does not see it), so the swing meets the ball turned, through contact; its speed error
+  /// scales the swing keys' speed.
   void set_kick_rng(Rng rng) { kick_rng_ = rng; }
 
   /// The error drawn for the playing (or last) kick.
   struct KickError {
-    double yaw_offset_rad = 0.0;  ///< added to the kicking leg's hip yaw
+    double yaw_offset_rad = 0.0;  ///< the body's turn about the expected ball
     double speed_scale = 1.0;     ///< the swing's speed factor
   };
   const KickError& kick_error() const { return kick_error_; }
@@ -91,8 +94,10 @@ class GaitPlayer {
   Rng kick_rng_{0x6b69636b};
   KickError kick_error_;
   Foot kick_foot_ = Foot::right;
-  double kick_ramp_in_s_ = 0.0, kick_ramp_out_s_ = 0.0;  // yaw offset ramps (start, end of swing)
-  void apply_kick_yaw(JointAngles& q) const;
+  double kick_twist_s_ = 0.0;  // the wind-up's length: the twist is complete when the swing starts
+  double kick_twisted_ = 0.0;  // how far the body has twisted so far
+  double kick_spot_x_ = 0.15;  // the twist's pivot ahead of the robot origin
+  void twist_on_support_foot();
   std::shared_ptr<const MotionLibrary> own_motions_;  // made when none was passed in
   const MotionLibrary* motions_ = nullptr;
 

@@ -15,6 +15,9 @@ struct WalkRequest {
 struct KickRequest {
   Foot foot = Foot::right;
   double strength = 1.0;  ///< 0.3..1, scales the swing speed
+  /// Where the kicker expects the ball: this far ahead of the robot origin on the kicking
+  /// foot's line (a kick's direction error turns the body about that point).
+  double spot_x_m = 0.15;
 };
 
 /// A dive plays dive_left / dive_right at once, interrupting a step (a dive is a fall: it

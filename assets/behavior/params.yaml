@@ -27,7 +27,7 @@ shot_planner:
   aim_error_m: 0.15        # widest_gap: margin for the kick's lateral error at the goal line
   # max_probability: the planner's model of its kick, the ball and the keeper (the robot
   # profile adds its own kick direction and speed error and its kick zone):
-  contact_sd_deg: 1.52     # the contact's own direction spread (measured, ideal kick)
+  contact_sd_deg: 0.43     # the contact's own direction spread (measured, ideal kick)
   kick_speed_mps: 3.36     # ball speed of a full kick (measured)
   ball_decel_mps2: 0.57    # rolling deceleration of the calibrated ball
   keeper_speed_mps: 0.3    # the keeper covers ground this fast after the kick...

@@ -17,6 +17,7 @@ OptionOutput Shoot::tick(OptionContext& ctx) {
       out.motion.kind = robot::MotionRequest::Kind::kick;
       out.motion.kick.foot = ctx.belief.foot;
       out.motion.kick.strength = ctx.params.kick_strength;
+      out.motion.kick.spot_x_m = ctx.params.kick_spot_x_m;
     }
   }
   return out;

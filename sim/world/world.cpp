@@ -164,7 +164,15 @@ World::World(const FieldDef& field, const GoalDef& goal, const BallDef& bd,
       btTransform(btQuaternion::getIdentity(), btVector3(bd.spot.x(), bd.spot.y(), bd.radius_m)),
       bd.mass_kg, kTagBall, kBall, kStatic | kKicker | kKeeper);
   bt_->ball->setFriction(bd.friction);
-  bt_->ball->setRollingFriction(bd.rolling_friction);
+  // Bullet's own rolling friction clamps the resistance about the ground's two tangent axes
+  // separately (a square, not a circle: btPlaneSpace1 of the normal gives world x and y), so
+  // a ball rolling off an axis loses its smaller velocity component first and curves onto
+  // the axis (a 5 degree shot at 3.4 m/s ran straight along x after ~1.5 m). The same
+  // torque mu_r m g is applied here instead, about the axis the ball rolls on
+  // (resist_rolling); Bullet keeps it for nothing else the ball touches.
+  bt_->ball->setRollingFriction(0.0);
+  rolling_friction_m_ = bd.rolling_friction;
+  ball_radius_m_ = bd.radius_m;
   bt_->ball->setSpinningFriction(bd.spinning_friction);
   bt_->ball->setRestitution(bd.restitution);
   bt_->ball->setCcdMotionThreshold(0.5 * bd.radius_m);
@@ -187,7 +195,23 @@ void World::set_keeper_links(const std::vector<Eigen::Isometry3d>& world_from_li
   Bullet::move(bt_->keeper_links, world_from_link);
 }
 
+void World::resist_rolling(double dt) {
+  btRigidBody* b = bt_->ball;
+  // On the carpet (its centre within 2 mm of resting height), not in the air.
+  if (b->getWorldTransform().getOrigin().z() > ball_radius_m_ + 0.002) return;
+  btVector3 w = b->getAngularVelocity();
+  w.setZ(0);  // spinning about the vertical is the spinning friction's
+  const double wn = w.length();
+  if (wn == 0.0 || rolling_friction_m_ == 0.0) return;
+  // The impulse Bullet's row would give (mu_r times the step's normal impulse m g dt), but
+  // no more than stops the rolling.
+  const double limit = rolling_friction_m_ * 9.81 * dt / b->getInvMass();
+  const double stop = wn / b->getInvInertiaDiagLocal().x();  // a sphere: isotropic inertia
+  b->applyTorqueImpulse(-w / wn * std::min(limit, stop));
+}
+
 void World::step(double dt) {
+  resist_rolling(dt);
   bt_->world.stepSimulation(dt, 1, dt);
   touched_keeper_ = touched_kicker_ = false;
   const int n = bt_->dispatcher.getNumManifolds();

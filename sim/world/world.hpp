@@ -50,7 +50,9 @@ class World {
 
  private:
   struct Bullet;  // Bullet objects, kept out of this header
+  void resist_rolling(double dt);  // isotropic rolling resistance (world.cpp says why)
   std::unique_ptr<Bullet> bt_;
+  double rolling_friction_m_ = 0.0, ball_radius_m_ = 0.0;
   bool touched_keeper_ = false;
   bool touched_kicker_ = false;
 };

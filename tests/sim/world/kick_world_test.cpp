@@ -9,11 +9,13 @@
 #include <cmath>
 #include <iostream>
 #include <numeric>
+#include <optional>
 
 #include "common/rng.hpp"
 #include "robot/gait_player.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/motion_library.hpp"
+#include "robot/robot_profile.hpp"
 #include "sim/episode/scenario.hpp"
 #include "sim/world/world.hpp"
 
@@ -28,6 +30,9 @@ struct KickResult {
   double roll_m = 0.0;         ///< ball travel until it stops (open field) or the time limit
   bool touched = false;
   bool crossed_goal_line = false;  ///< the ball entered the goal (only with a goal ahead)
+  std::optional<double> crossing_y;  ///< where the centre crossed the goal line's x
+  double drawn_yaw_rad = 0.0;        ///< the kick's drawn body turn
+  double drawn_speed_scale = 1.0;    ///< and swing speed factor
 };
 
 struct Rig {
@@ -44,7 +49,8 @@ struct Jitter {
 // Kicks with FOOT a ball resting at BALL_XY, the robot placed so the ball is at the kick spot
 // plus the jitter, at RATE_HZ physics; simulates ROLL_S seconds after the kick.
 KickResult kick(const Rig& rig, robot::Foot foot, const Eigen::Vector2d& ball_xy,
-                const Jitter& jitter, double rate_hz, double roll_s) {
+                const Jitter& jitter, double rate_hz, double roll_s,
+                const robot::GaitParams& gait_params = {}, std::uint64_t kick_seed = 1) {
   Scenario s = parse_scenario("keeper: {script: none}\n", "kick.yaml", ".");
   s.ball.spot = ball_xy;
   const double side = foot == robot::Foot::right ? -1.0 : 1.0;
@@ -52,8 +58,8 @@ KickResult kick(const Rig& rig, robot::Foot foot, const Eigen::Vector2d& ball_xy
   const Eigen::Vector2d in_robot = Eigen::Vector2d(0.15, side * 0.045) + jitter.offset;
   const Eigen::Vector2d origin = ball_xy - Eigen::Rotation2Dd(jitter.yaw_rad) * in_robot;
   const robot::Pose2 start{origin.x(), origin.y(), jitter.yaw_rad};
-  robot::GaitPlayer gait(rig.model, robot::GaitParams{}, start, Rng::split(1, "gait_slip"),
-                         &rig.motions);
+  robot::GaitPlayer gait(rig.model, gait_params, start, Rng::split(1, "gait_slip"), &rig.motions);
+  gait.set_kick_rng(Rng::split(kick_seed, "kick_error"));
   std::vector<Eigen::Isometry3d> links =
       robot::forward_kinematics(rig.model, gait.joint_angles(), gait.world_from_root());
   World world(s.field, s.goal, s.ball, rig.model, links, {});
@@ -83,6 +89,7 @@ KickResult kick(const Rig& rig, robot::Foot foot, const Eigen::Vector2d& ball_xy
             std::remainder(std::atan2(b.velocity.y(), b.velocity.x()) - start.yaw, 2.0 * M_PI);
       }
     }
+    if (!r.crossing_y && b.position.x() >= s.goal_line_x()) r.crossing_y = b.position.y();
     if (b.position.x() > s.goal_line_x() + s.ball.radius_m &&
         std::abs(b.position.y()) < 0.5 * s.goal.width_m)
       r.crossed_goal_line = true;
@@ -90,6 +97,8 @@ KickResult kick(const Rig& rig, robot::Foot foot, const Eigen::Vector2d& ball_xy
     if (stopped_for > 0.2) break;
   }
   r.touched = first_touch >= 0;
+  r.drawn_yaw_rad = gait.kick_error().yaw_offset_rad;
+  r.drawn_speed_scale = gait.kick_error().speed_scale;
   r.roll_m = (world.ball().position - ball0).head<2>().norm();
   return r;
 }
@@ -106,6 +115,18 @@ Stats stats(const std::vector<double>& x) {
   s.min = *std::min_element(x.begin(), x.end());
   s.max = *std::max_element(x.begin(), x.end());
   return s;
+}
+
+// Least-squares slope of Y on X (0 when X does not vary).
+double slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
+  const double my = std::accumulate(y.begin(), y.end(), 0.0) / y.size();
+  double sxy = 0, sxx = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  return sxx > 0 ? sxy / sxx : 0.0;
 }
 
 // Seed N's set-up: ball offset uniform in +-1 cm on both axes, robot yaw in +-5 degrees.
@@ -138,13 +159,13 @@ TEST(KickWorld, DefaultKickSpeedAndDirectionOver20Seeds) {
               << "); direction error mean " << d.mean << " deg, sd " << d.sd << " (min " << d.min
               << ", max " << d.max << ")\n";
     // Measured (Release build, both feet alike: the ball leaves along the flat toe face's
-    // normal, so a lateral offset does not change it): speed mean 3.360 m/s, sd 0.051 (min
-    // 3.295, max 3.454); direction error mean +0.19 deg, sd 1.52 (min -2.05, max +2.70; it
-    // was +0.078 and 0.77 before the ball's rolling resistance was calibrated to 0.57 m/s^2:
-    // the error is read where the ball crosses the goal line, after the roll).
+    // normal, so a lateral offset does not change it): speed mean 3.358 m/s, sd 0.050 (min
+    // 3.295, max 3.450); direction error mean +0.08 deg, sd 0.43 (min -0.97, max +1.03).
+    // (It read 1.52 deg while Bullet's own rolling friction curved every off-axis ball back
+    // onto the x axis; world.cpp now resists rolling about the ball's own axis.)
     // Bounds: every seed within the measured mean +- 4 sd, the 20-seed mean within +- 4 sd /
     // sqrt(20) (a 5 % weaker kick, -0.17 m/s, fails both), the spread under twice measured.
-    constexpr double kSpeedMean = 3.360, kSpeedSd = 0.051, kDirMean = 0.19, kDirSd = 1.52;
+    constexpr double kSpeedMean = 3.358, kSpeedSd = 0.050, kDirMean = 0.08, kDirSd = 0.43;
     EXPECT_GT(v.min, kSpeedMean - 4 * kSpeedSd);
     EXPECT_LT(v.max, kSpeedMean + 4 * kSpeedSd);
     EXPECT_NEAR(v.mean, kSpeedMean, 4 * kSpeedSd / std::sqrt(kSeeds));
@@ -153,6 +174,60 @@ TEST(KickWorld, DefaultKickSpeedAndDirectionOver20Seeds) {
     EXPECT_LT(d.max, kDirMean + 4 * kDirSd);
     EXPECT_NEAR(d.mean, kDirMean, 4 * kDirSd / std::sqrt(kSeeds));
     EXPECT_LT(d.sd, 2 * kDirSd);
+  }
+}
+
+// The robot profiles' kick execution error, realised through contact: 200 kicks each (100
+// per foot) from the penalty mark with the set-up jitter above, read from where the ball
+// crosses the goal line (the aim is straight ahead of the robot) and from its launch speed.
+// kidsize must realise its direction sd and relative speed sd within 15 % (the contact's own
+// spread, ~0.3 deg and ~1.3 % under ideal, adds in quadrature); ideal must keep the figures
+// of DefaultKickSpeedAndDirectionOver20Seeds. Measured: kidsize 4.94 deg and 0.055 (gain of
+// the ball's direction on the drawn body turn 0.97), ideal 0.25 deg and 0.013.
+TEST(KickWorld, ProfilesRealiseTheirKickErrorOver200Kicks) {
+  const Rig rig;
+  for (const char* name : {"kidsize", "ideal"}) {
+    const robot::RobotProfile profile =
+        robot::load_robot_profile(kSource + "/assets/profiles/" + name + ".yaml");
+    std::vector<double> speed, dir, yaw, scale, launch;
+    for (int seed = 1; seed <= 200; ++seed) {
+      const robot::Foot foot = seed % 2 ? robot::Foot::right : robot::Foot::left;
+      const Jitter j = jitter_of(seed);
+      const KickResult r = kick(rig, foot, {3.0, 0.0}, j, 500.0, 1.5, profile.gait, seed);
+      ASSERT_TRUE(r.touched) << name << " seed " << seed;
+      if (!r.crossing_y) {
+        std::cout << "[kick_world] " << name << " seed " << seed << ": no crossing, speed "
+                  << r.speed_mps << " m/s, hip yaw " << r.drawn_yaw_rad / kDeg << " deg, roll "
+                  << r.roll_m << " m\n";
+        continue;
+      }
+      speed.push_back(r.speed_mps);
+      yaw.push_back(r.drawn_yaw_rad / kDeg);
+      launch.push_back(r.direction_rad / kDeg);
+      scale.push_back(r.drawn_speed_scale);
+      // From the ball's start (the mark) to its crossing, against the robot's heading.
+      dir.push_back(std::remainder(std::atan2(*r.crossing_y, 1.5) - j.yaw_rad, 2 * M_PI) / kDeg);
+    }
+    const Stats v = stats(speed), d = stats(dir);
+    std::cout << "[kick_world] " << name << " gains: direction per body turn " << slope(yaw, dir) << " (launch " << slope(yaw, launch) << ")"
+              << ", speed per swing speed " << slope(scale, speed) / v.mean << "\n";
+    std::cout << "[kick_world] " << name << ", 200 kicks: direction mean " << d.mean << " deg, sd "
+              << d.sd << " (profile " << profile.gait.kick_direction_sd_rad / kDeg
+              << "); speed mean " << v.mean << " m/s, relative sd " << v.sd / v.mean
+              << " (profile " << profile.gait.kick_speed_rel_sd << ")\n";
+    if (std::string(name) == "kidsize") {
+      EXPECT_NEAR(d.sd, profile.gait.kick_direction_sd_rad / kDeg,
+                  0.15 * profile.gait.kick_direction_sd_rad / kDeg);
+      EXPECT_NEAR(v.sd / v.mean, profile.gait.kick_speed_rel_sd,
+                  0.15 * profile.gait.kick_speed_rel_sd);
+      EXPECT_NEAR(d.mean, 0.0, 4 * d.sd / std::sqrt(200.0));  // unbiased
+    } else {
+      // The figures of the 20-seed test: speed 3.358 m/s sd 0.050, direction sd 0.43 deg;
+      // the mean within 4 standard errors, the spreads under twice those.
+      EXPECT_NEAR(v.mean, 3.358, 4 * 0.050 / std::sqrt(200.0));
+      EXPECT_LT(v.sd, 2 * 0.050);
+      EXPECT_LT(d.sd, 2 * 0.43);
+    }
   }
 }
 

@@ -151,6 +151,31 @@ TEST(World, RollDistanceMatchesTheRollingResistanceClosedForm) {
   }
 }
 
+// Rolling resistance has no preferred direction: a ball rolled at any heading keeps it and
+// stops as far away as along x. (Bullet's own rolling friction failed this: it clamps the
+// resistance per ground axis, so a 20 degree roll ended at 9 degrees.)
+TEST(World, TheBallRollsStraightAtAnyHeading) {
+  Fixture f;
+  const double r = f.scenario.ball.radius_m, v0 = 2.0;
+  const double along_x = measured_roll_distance(f, v0);
+  for (double deg : {10.0, 20.0, 45.0, 70.0, 160.0}) {
+    World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(),
+            f.keeper_links());
+    const double h = deg * M_PI / 180.0;
+    const Eigen::Vector3d p0(-2.0, 0.0, r), dir(std::cos(h), std::sin(h), 0.0);
+    // Rolling without slip: w = z x v / r.
+    w.set_ball(p0, v0 * dir, Eigen::Vector3d::UnitZ().cross(v0 * dir) / r);
+    for (int i = 0; i < 20 * 500; ++i) {
+      w.step(0.002);
+      if (i > 10 && w.ball().velocity.head<2>().norm() < 1e-3) break;
+    }
+    const Eigen::Vector2d moved = (w.ball().position - p0).head<2>();
+    const double heading = std::atan2(moved.y(), moved.x()) * 180.0 / M_PI;
+    EXPECT_NEAR(heading, deg, 0.5) << deg;
+    EXPECT_NEAR(moved.norm(), along_x, 0.02 * along_x) << deg;
+  }
+}
+
 TEST(World, RollDistanceScalesWithTheSquareOfTheSpeed) {
   Fixture f;
   const double d1 = measured_roll_distance(f, 0.6), d2 = measured_roll_distance(f, 1.2);
