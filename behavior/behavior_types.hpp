@@ -91,6 +91,7 @@ struct BehaviorInput {
   bool kicking = false;   ///< a kick motion is playing
   int kicks_done = 0;
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< current walk velocity (vx, vy, omega)
+  bool fallen = false;  ///< down (falling, lying, getting up): requests are ignored meanwhile
   RefereeSignal signal = RefereeSignal::none;
 };
 
@@ -102,6 +103,7 @@ struct TraceEntry {
   Eigen::Vector2d target = Eigen::Vector2d::Zero();  ///< aim point, field frame
   robot::MotionRequest motion;
   robot::HeadRequest head;
+  bool fallen = false;  ///< the robot was down during this tick
 };
 
 struct BehaviorOutput {

@@ -177,12 +177,46 @@ Motion dive(const RobotModel& model, const Legs& l, const GaitGenParams& p, int 
   return m;
 }
 
+// Getting up after a fall: see GaitGenParams. Leg and arm angles per phase; the legs' and
+// arms' joints of both sides alike.
+Motion get_up(const RobotModel& model, const Legs& l, const GaitGenParams& p) {
+  std::vector<int> joints = leg_joint_list(l);
+  for (int j : arm_joint_list(model)) joints.push_back(j);
+  Motion m = make_motion(model, "get_up", MotionKind::get_up, Interpolation::smooth,
+                         p.gait.hip_height_m, joints);
+  JointAngles q(model.joints().size(), 0.0);
+  const int shoulder[2] = {model.require_joint("l_shoulder_pitch", "gaitgen"),
+                           model.require_joint("r_shoulder_pitch", "gaitgen")};
+  const int elbow[2] = {model.require_joint("l_elbow", "gaitgen"),
+                        model.require_joint("r_elbow", "gaitgen")};
+  // {hip pitch, knee, ankle pitch, shoulder pitch, elbow}, rad.
+  const auto pose = [&](double hip, double knee, double ankle, double arm, double bend) {
+    for (int side : {0, 1}) {
+      q[l.joints[side].hip_pitch] = hip;
+      q[l.joints[side].knee] = knee;
+      q[l.joints[side].ankle_pitch] = ankle;
+      q[shoulder[side]] = arm;
+      q[elbow[side]] = bend;
+    }
+  };
+  pose(0.0, 0.0, 0.0, -0.5 * M_PI, 0.0);  // lying stretched out, arms forward
+  add_key(m, model, q, 0.0);
+  pose(-1.4, 2.3, -0.9, -0.5 * M_PI, -1.0);  // knees tucked under, arms pushing
+  add_key(m, model, q, p.get_up_tuck_s);
+  pose(-1.2, 2.4, -1.2, 0.0, 0.0);  // deep crouch
+  add_key(m, model, q, p.get_up_crouch_s);
+  q.assign(model.joints().size(), 0.0);
+  stand_legs(q, l, p.gait.hip_height_m);
+  add_key(m, model, q, p.get_up_stand_s);
+  return m;
+}
+
 }  // namespace
 
 const std::vector<std::string>& generated_motion_names() {
   static const std::vector<std::string> names = {
       "stand",      "walk_forward", "walk_backward", "side_left", "side_right", "turn_left",
-      "turn_right", "kick_left",    "kick_right",    "dive_left", "dive_right"};
+      "turn_right", "kick_left",    "kick_right",    "dive_left", "dive_right", "get_up"};
   return names;
 }
 
@@ -206,7 +240,8 @@ std::vector<Motion> generate_motions(const RobotModel& model, const GaitGenParam
           kick(model, l, p, Foot::left),
           kick(model, l, p, Foot::right),
           dive(model, l, p, +1),
-          dive(model, l, p, -1)};
+          dive(model, l, p, -1),
+          get_up(model, l, p)};
 }
 
 std::string motion_file_text(const Motion& m, const GaitGenParams& p) {
@@ -240,6 +275,9 @@ std::string motion_file_text(const Motion& m, const GaitGenParams& p) {
                   p.dive_reach_m, p.dive_pelvis_m);
     h += buf;
   }
+  if (m.kind == MotionKind::get_up)
+    h += "Get up: lying stretched out -> tuck -> crouch -> standing; the body's tilt back\n"
+         "upright is the player's (robot/gait_player.hpp), not part of the file.\n";
   return format_motion(m, h);
 }
 

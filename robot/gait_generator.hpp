@@ -8,6 +8,9 @@
 //  - kicks: KickMotion's ankle path (kick_motion.hpp) at strength 1; the support leg stands.
 //  - stand: both legs at the pelvis height, arms down.
 //  - dives (the keeper's): a side lunge, pelvis lowered, arms raised; smooth interpolation.
+//  - get_up (after a fall): from lying stretched out, arms forward, through a tuck with the
+//    arms pushing and a deep crouch to standing; smooth interpolation. The body's tilt back
+//    upright is the player's (as a dive's base motion is the keeper's), not in the file.
 #pragma once
 
 #include <string>
@@ -29,6 +32,10 @@ struct GaitGenParams {
   double dive_out_s = 0.15;     ///< into the dive
   double dive_hold_s = 0.60;    ///< held
   double dive_back_s = 0.45;    ///< back to standing
+  /// get_up: a few seconds, as real KidSize robots take (see assets/profiles/README.md).
+  double get_up_tuck_s = 0.7;    ///< lying to the tuck, arms pushing
+  double get_up_crouch_s = 1.0;  ///< tuck to a deep crouch
+  double get_up_stand_s = 1.3;   ///< crouch to standing
 };
 
 /// Names of the generated motions, in file order.

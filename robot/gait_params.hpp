@@ -22,6 +22,15 @@ struct GaitParams {
   /// with it), and the swing's speed is scaled by 1 + N(0, sd).
   double kick_direction_sd_rad = 0.0;
   double kick_speed_rel_sd = 0.0;
+  /// Falls (robot profiles): the probability of falling instead of taking a step is
+  /// fall_per_step + fall_per_step_speed * s^2 + fall_per_step_turn * w^2, with s and w the
+  /// step's speed and turn rate as fractions of the limits; after a kick, fall_per_kick. A
+  /// fall tips the body over, it lies fall_lie_s, then plays the get_up motion.
+  double fall_per_step = 0.0;
+  double fall_per_step_speed = 0.0;
+  double fall_per_step_turn = 0.0;
+  double fall_per_kick = 0.0;
+  double fall_lie_s = 1.0;
 };
 
 }  // namespace spotkick::robot

@@ -5,12 +5,17 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "robot/figure_bounds.hpp"
 
 namespace spotkick::robot {
 
 namespace {
 
 constexpr int kLeft = 0, kRight = 1;
+// A fall: the body tips over about the edge of its feet in kFallS (a 0.5 m body falls over
+// in about half a second) to kFallTiltRad (80 degrees: lying, propped on its arms).
+constexpr double kFallS = 0.6;
+constexpr double kFallTiltRad = 1.4;
 int index_of(Foot f) { return f == Foot::left ? kLeft : kRight; }
 Foot other(Foot f) { return f == Foot::left ? Foot::right : Foot::left; }
 
@@ -50,6 +55,13 @@ GaitPlayer::GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, 
   foot_[kRight] = nominal_foot(pose_, Foot::right);
   q_[head_tilt_] = HeadRequest{}.tilt_rad;
   solve_legs();
+  // The ground lines a fall tips about: the standing figure's front and back.
+  const Eigen::AlignedBox3d box =
+      visual_bounds(model_, forward_kinematics(model_, q_, robot_from_root()));
+  if (!box.isEmpty()) {
+    toe_x_ = box.max().x();
+    heel_x_ = box.min().x();
+  }
 }
 
 Pose2 GaitPlayer::nominal_foot(const Pose2& robot, Foot foot) const {
@@ -65,7 +77,12 @@ Eigen::Isometry3d GaitPlayer::robot_from_root() const {
 }
 
 Eigen::Isometry3d GaitPlayer::world_from_root() const {
-  return pose_.to_isometry() * robot_from_root();
+  if (tilt_ == 0.0) return pose_.to_isometry() * robot_from_root();
+  // Tipped about the ground line under the toes (forward) or the heels (backward).
+  const double pivot = tilt_ > 0 ? toe_x_ : heel_x_;
+  return pose_.to_isometry() * Eigen::Translation3d(pivot, 0, 0) *
+         Eigen::AngleAxisd(tilt_, Eigen::Vector3d::UnitY()) * Eigen::Translation3d(-pivot, 0, 0) *
+         robot_from_root();
 }
 
 void GaitPlayer::update_velocity(double dt, const WalkRequest& target) {
@@ -122,6 +139,10 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
   q_[head_pan_] = std::clamp(q_[head_pan_], pan.lower_rad, pan.upper_rad);
   q_[head_tilt_] = std::clamp(q_[head_tilt_], tilt.lower_rad, tilt.upper_rad);
 
+  if (fallen()) {
+    advance_fall(dt);
+    return;
+  }
   if (playing_) {
     motion_time_ += dt;
     if (playing_kind_ == MotionRequest::Kind::kick) twist_on_support_foot();
@@ -136,6 +157,11 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
       }
       playing_ = nullptr;
       motion_time_ = 0.0;
+      // A kick can end on the ground (the draw comes after the ball has left).
+      if (playing_kind_ == MotionRequest::Kind::kick && falls_now(params_.fall_per_kick)) {
+        start_fall(fall_rng_.uniform() < 0.5);
+        return;
+      }
     }
     solve_legs();
     return;
@@ -157,7 +183,18 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
     return std::hypot(foot_[index_of(f)].x - n.x, foot_[index_of(f)].y - n.y) < 1e-4;
   };
   const bool feet_home = home(Foot::left) && home(Foot::right);
-  if (!stepping_ && (moving || !feet_home)) start_step();
+  if (!stepping_ && (moving || !feet_home)) {
+    const double speed = std::max(std::abs(velocity_.x()) / params_.max_vx_mps,
+                                  std::abs(velocity_.y()) / params_.max_vy_mps);
+    const double turn = std::abs(velocity_.z()) / params_.max_omega_radps;
+    if (falls_now(params_.fall_per_step + params_.fall_per_step_speed * speed * speed +
+                  params_.fall_per_step_turn * turn * turn)) {
+      // Walking forward it falls forward, backward backward; on the spot either way.
+      start_fall(velocity_.x() > 1e-9 || (velocity_.x() > -1e-9 && fall_rng_.uniform() < 0.5));
+      return;
+    }
+    start_step();
+  }
   if (stepping_) {
     advance_walk(dt);
   } else if (request.kind == MotionRequest::Kind::kick) {
@@ -205,6 +242,55 @@ void GaitPlayer::twist_on_support_foot() {
   turn(pose_);
   turn(foot_[kLeft]);
   turn(foot_[kRight]);
+}
+
+bool GaitPlayer::falls_now(double probability) { return fall_rng_.uniform() < probability; }
+
+void GaitPlayer::start_fall(bool forward) {
+  fall_ = FallPhase::falling;
+  fall_time_ = 0.0;
+  fall_forward_ = forward;
+  fall_from_q_ = q_;
+  stepping_ = false;
+  velocity_.setZero();
+  ++falls_;
+}
+
+void GaitPlayer::advance_fall(double dt) {
+  fall_time_ += dt;
+  const Motion& get_up = motions_->get("get_up");
+  const double side = fall_forward_ ? 1.0 : -1.0;
+  if (fall_ == FallPhase::falling) {
+    // Accelerating over (a body tipping about its feet), into the get-up file's first pose.
+    const double s = std::min(1.0, fall_time_ / kFallS);
+    tilt_ = side * kFallTiltRad * s * s;
+    JointAngles lying = q_;
+    get_up.sample(0.0, 1.0, lying);
+    const double e = cosine_ease(s);
+    for (size_t j = 0; j < q_.size(); ++j)
+      q_[j] = fall_from_q_[j] + e * (lying[j] - fall_from_q_[j]);
+    if (s >= 1.0) {
+      fall_ = FallPhase::lying;
+      fall_time_ = 0.0;
+    }
+  } else if (fall_ == FallPhase::lying) {
+    if (fall_time_ >= params_.fall_lie_s) {
+      fall_ = FallPhase::getting_up;
+      fall_time_ = 0.0;
+    }
+  } else {
+    const double d = get_up.duration_s();
+    const double s = std::min(1.0, fall_time_ / d);
+    get_up.sample(fall_time_, 1.0, q_);
+    tilt_ = side * kFallTiltRad * (1.0 - cosine_ease(s));
+    if (s >= 1.0) {  // standing again, feet home, where it fell
+      fall_ = FallPhase::none;
+      tilt_ = 0.0;
+      foot_[kLeft] = nominal_foot(pose_, Foot::left);
+      foot_[kRight] = nominal_foot(pose_, Foot::right);
+      solve_legs();
+    }
+  }
 }
 
 void GaitPlayer::play(const Motion& motion, MotionRequest::Kind kind, double stretch) {

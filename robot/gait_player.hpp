@@ -38,6 +38,16 @@ class GaitPlayer {
   /// scales the swing keys' speed.
   void set_kick_rng(Rng rng) { kick_rng_ = rng; }
 
+  /// The generator of falls (GaitParams::fall_*): one uniform draw at every step start and
+  /// every kick's end, whatever the probabilities.
+  void set_fall_rng(Rng rng) { fall_rng_ = rng; }
+
+  /// Down: falling, lying or getting up. Requests are ignored until it stands again.
+  bool fallen() const { return fall_ != FallPhase::none; }
+  int falls() const { return falls_; }
+  /// The body's tilt now (rad, + forward), 0 when upright.
+  double fall_tilt_rad() const { return tilt_; }
+
   /// The error drawn for the playing (or last) kick.
   struct KickError {
     double yaw_offset_rad = 0.0;  ///< the body's turn about the expected ball
@@ -112,6 +122,19 @@ class GaitPlayer {
   double step_time_ = 0.0;
   void play(const Motion& motion, MotionRequest::Kind kind, double stretch);
   void start_kick(const KickRequest& kick);
+  bool falls_now(double probability);  // one draw
+  void start_fall(bool forward);
+  void advance_fall(double dt);
+
+  enum class FallPhase { none, falling, lying, getting_up };
+  Rng fall_rng_{0x66616c6c};
+  FallPhase fall_ = FallPhase::none;
+  double fall_time_ = 0.0;  // s into the phase
+  bool fall_forward_ = true;
+  double tilt_ = 0.0;                  // rad about the ground line under toes (+) or heels (-)
+  double toe_x_ = 0.0, heel_x_ = 0.0;  // the standing figure's front and back, robot frame
+  JointAngles fall_from_q_;            // the joint angles when the fall began
+  int falls_ = 0;
 
   const Motion* playing_ = nullptr;  // the playing kick or dive motion, null when walking
   MotionRequest::Kind playing_kind_ = MotionRequest::Kind::stand;

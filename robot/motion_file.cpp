@@ -40,7 +40,8 @@ MotionKind parse_kind(const YamlValue& v) {
   if (s == "walk") return MotionKind::walk;
   if (s == "kick") return MotionKind::kick;
   if (s == "dive") return MotionKind::dive;
-  v.fail("unknown motion kind " + v.text() + " (stand, walk, kick, dive)");
+  if (s == "get_up") return MotionKind::get_up;
+  v.fail("unknown motion kind " + v.text() + " (stand, walk, kick, dive, get_up)");
 }
 
 Interpolation parse_interpolation(const YamlValue& v) {
@@ -92,6 +93,8 @@ const char* to_string(MotionKind k) {
       return "kick";
     case MotionKind::dive:
       return "dive";
+    case MotionKind::get_up:
+      return "get_up";
   }
   return "?";
 }

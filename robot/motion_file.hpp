@@ -14,7 +14,7 @@
 
 namespace spotkick::robot {
 
-enum class MotionKind { stand, walk, kick, dive };
+enum class MotionKind { stand, walk, kick, dive, get_up };
 enum class Interpolation { linear, smooth };
 
 /// One key: the angles reached DURATION_S after the previous key.

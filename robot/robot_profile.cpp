@@ -34,6 +34,14 @@ void read_kick(YamlMap& m, GaitParams& g) {
   g.kick_speed_rel_sd = m.get_double("speed_rel_sd", g.kick_speed_rel_sd, 0.0, 0.3);
 }
 
+void read_falls(YamlMap& m, GaitParams& g) {
+  g.fall_per_step = m.get_double("per_step", g.fall_per_step, 0.0, 1.0);
+  g.fall_per_step_speed = m.get_double("per_step_at_full_speed", g.fall_per_step_speed, 0.0, 1.0);
+  g.fall_per_step_turn = m.get_double("per_step_at_full_turn", g.fall_per_step_turn, 0.0, 1.0);
+  g.fall_per_kick = m.get_double("per_kick", g.fall_per_kick, 0.0, 1.0);
+  g.fall_lie_s = m.get_double("lie_s", g.fall_lie_s, 0.0, 60.0);
+}
+
 void read_zone(YamlMap& m, KickZone& z) {
   z.tol_x_m = m.get_double("tol_x_m", z.tol_x_m, 0.001, 0.2);
   z.tol_y_m = m.get_double("tol_y_m", z.tol_y_m, 0.001, 0.2);
@@ -58,6 +66,7 @@ void read_robot_profile_sections(YamlMap& top, RobotProfile& p) {
   read_section(top, "gait", [&](YamlMap& m) { read_gait(m, p.gait); });
   read_section(top, "kick", [&](YamlMap& m) { read_kick(m, p.gait); });
   read_section(top, "kick_zone", [&](YamlMap& m) { read_zone(m, p.kick_zone); });
+  read_section(top, "falls", [&](YamlMap& m) { read_falls(m, p.gait); });
 }
 
 RobotProfile load_robot_profile(const std::string& path) {

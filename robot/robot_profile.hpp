@@ -26,7 +26,7 @@ struct KickZone {
 struct RobotProfile {
   std::string name;  ///< the file's `name:` (its stem unless it says otherwise)
   std::string file;  ///< where it was read from
-  GaitParams gait;   ///< walk limits, foot slip and the kick's execution error
+  GaitParams gait;   ///< walk limits, foot slip, the kick's execution error and falls
   KickZone kick_zone;
 };
 
@@ -34,7 +34,7 @@ struct RobotProfile {
 RobotProfile load_robot_profile(const std::string& path);
 /// The same from TEXT, named FILE_NAME in errors (tests, fuzzers).
 RobotProfile parse_robot_profile(const std::string& text, const std::string& file_name);
-/// Reads the profile sections (gait, kick, kick_zone) of TOP over P's values: the profile
+/// Reads the profile sections (gait, kick, kick_zone, falls) of TOP over P's values: the profile
 /// file's reader, and the scenario's `profile:` overrides. Unknown keys inside a section
 /// are refused; TOP's own unknown keys are left to the caller.
 void read_robot_profile_sections(YamlMap& top, RobotProfile& p);

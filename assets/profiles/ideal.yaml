@@ -22,3 +22,10 @@ kick_zone:
   tol_y_m: 0.018
   tol_yaw_rad: 0.08         # 4.6 deg
   stop_fraction: 0.5        # lines up to half the zone, then kicks
+
+falls:
+  per_step: 0.0             # never falls
+  per_step_at_full_speed: 0.0
+  per_step_at_full_turn: 0.0
+  per_kick: 0.0
+  lie_s: 1.0                # (would lie this long before getting up)

@@ -22,3 +22,10 @@ kick_zone:
   tol_y_m: 0.04             # Rhoban's kick zone: +-4 cm laterally
   tol_yaw_rad: 0.0873       # Rhoban's +-5 deg
   stop_fraction: 1.0        # kicks as soon as the ball is inside the zone
+
+falls:                      # estimates, not measurements (README.md here says why)
+  per_step: 0.0005          # a step at walking pace: 1 in 2000
+  per_step_at_full_speed: 0.002  # added at full speed (x (speed / limit)^2)
+  per_step_at_full_turn: 0.002   # added at full turn rate (x (rate / limit)^2)
+  per_kick: 0.05            # a full-strength kick: 1 in 20 ends on the ground
+  lie_s: 1.0                # lies this long, then plays get_up (3 s)

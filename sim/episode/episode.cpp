@@ -168,6 +168,7 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
   gait_ = std::make_unique<robot::GaitPlayer>(kicker, s.kicker.gait, s.kicker.start,
                                               Rng::split(seed, "gait_slip"), &model.motions);
   gait_->set_kick_rng(Rng::split(seed, "kick_error"));
+  gait_->set_fall_rng(Rng::split(seed, "falls"));
   keeper_ = std::make_unique<KeeperAgent>(s, kicker, model.motions, Rng::split(seed, "keeper"));
   links_ = robot::forward_kinematics(kicker, gait_->joint_angles(), gait_->world_from_root());
   world_ = std::make_unique<World>(s.field, s.goal, s.ball, kicker, links_, keeper_->links());
@@ -250,8 +251,14 @@ void Episode::vision_phase(double t) {
   in.truth.keeper_present = keeper_->present();
   in.truth.keeper_half_width_m = keeper_->half_width_m();
   in.truth.keeper_height_m = keeper_->height_m();
-  seen_ = source_->perceive(in);
-  if (in.image) ++result_.profile.frames_classified;
+  // Down on the carpet the robot knows it (its IMU) and discards what its camera sees: the
+  // pose its kinematics give the camera is an upright one.
+  if (gait_->fallen()) {
+    seen_ = vision::VisionResult{};
+  } else {
+    seen_ = source_->perceive(in);
+    if (in.image) ++result_.profile.frames_classified;
+  }
   result_.profile.vision_s += seconds_since(t0);
 }
 
@@ -264,6 +271,7 @@ void Episode::behavior_phase(double t) {
   in.kicking = gait_->kicking();
   in.kicks_done = gait_->kicks_done();
   in.velocity = gait_->velocity();
+  in.fallen = gait_->fallen();
   if (referee_.outcome())
     in.signal = *referee_.outcome() == Outcome::goal ? behavior::RefereeSignal::goal
                                                      : behavior::RefereeSignal::no_goal;
@@ -272,9 +280,10 @@ void Episode::behavior_phase(double t) {
   head_ = out.head;
   if (out.aim_y_m) aim_y_ = out.aim_y_m;
   trace_ = out.trace;
+  trace_.fallen = in.fallen;
   ++result_.trace_len;
   result_.final_state = out.trace.state_path;
-  if (options_.keep_trace) result_.trace.push_back(out.trace);
+  if (options_.keep_trace) result_.trace.push_back(trace_);
   result_.profile.behavior_s += seconds_since(t0);
 }
 
@@ -315,6 +324,7 @@ bool Episode::physics_step(double t) {
       robot::forward_kinematics(model_.kicker, gait_->joint_angles(), gait_->world_from_root());
   world_->set_kicker_links(links_);
   result_.profile.gait_s += seconds_since(t0);
+  result_.falls = gait_->falls();
   watch_kick();
 
   t0 = Clock::now();

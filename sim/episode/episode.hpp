@@ -104,6 +104,7 @@ struct EpisodeResult {
   /// Heading of the ball's first kKickHeadingM of travel after the kick minus the heading
   /// from where it was kicked to the aim, degrees (+ counter-clockwise, toward the left post).
   std::optional<double> kick_direction_error_deg;
+  int falls = 0;            ///< times the kicker fell (and got up again)
   int warnings = 0;         ///< numerical trouble detected (the episode then ends in error)
   std::string error;        ///< why the outcome is `error`
   std::vector<behavior::TraceEntry> trace;

@@ -30,6 +30,9 @@ robot::GaitParams keeper_gait_params(const robot::GaitParams& kicker) {
   g.accel_mps2 = 2.0;
   g.slip_sigma = 0.0;  // it must stay on its line
   g.slip_yaw_sigma_rad = 0.0;
+  // The kicker's profile is the kicker's: the scripted keeper neither kicks nor falls.
+  g.kick_direction_sd_rad = g.kick_speed_rel_sd = 0.0;
+  g.fall_per_step = g.fall_per_step_speed = g.fall_per_step_turn = g.fall_per_kick = 0.0;
   return g;
 }
 

@@ -32,6 +32,7 @@ nlohmann::ordered_json result_to_json(const EpisodeResult& r) {
   j["kick_direction_error_deg"] = r.kick_direction_error_deg
                                       ? nlohmann::ordered_json(*r.kick_direction_error_deg)
                                       : nlohmann::ordered_json(nullptr);
+  j["falls"] = r.falls;
   j["warnings"] = r.warnings;
   if (r.outcome == Outcome::error) j["error"] = r.error;
   return j;
@@ -66,6 +67,7 @@ nlohmann::ordered_json trace_to_json(const behavior::TraceEntry& e) {
   }
   j["request"] = req;
   j["head"] = {e.head.pan_rad, e.head.tilt_rad};
+  j["fallen"] = e.fallen;
   return j;
 }
 

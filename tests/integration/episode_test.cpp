@@ -23,24 +23,35 @@ TEST(Episode, RunJsonHasTheContractKeysAndTheRecordedOutcome) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   for (const char* key :
        {"scenario", "seed", "outcome", "sim_time_s", "time_to_shot_s", "crossing", "shot_speed_mps",
-        "trace_len", "keeper_at_shot", "keeper_touched", "final_state"})
+        "trace_len", "keeper_at_shot", "keeper_touched", "final_state", "profile", "aim",
+        "kick_direction_error_deg", "falls"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["scenario"], "default");
   EXPECT_EQ(j["seed"], 1);
   ASSERT_EQ(j["outcome"], "goal") << r.out;
   EXPECT_EQ(j["final_state"], "q5/wait");  // the automaton's final state after a goal
   EXPECT_EQ(j["keeper_touched"], false);
+  EXPECT_EQ(j["profile"], "kidsize");  // every shipped scenario's default
+  EXPECT_EQ(j["falls"], 0);
   // A goal: the whole ball inside the posts (goal 2.6 m, ball radius 0.07 m) and, for a
   // rolling shot, its centre at the ball's radius above the ground.
   ASSERT_TRUE(j["crossing"].is_array());
   const double y = j["crossing"][0].get<double>(), z = j["crossing"][1].get<double>();
   EXPECT_LE(std::abs(y) + 0.07, 1.3);
   EXPECT_NEAR(z, 0.07, 0.005);
-  EXPECT_NEAR(
-      y, 0.777,
-      0.02);  // recorded (0.854 before the ball's calibration): left of the keeper's swept interval
-  EXPECT_NEAR(j["time_to_shot_s"].get<double>(), 10.84, 0.1);  // recorded
-  EXPECT_NEAR(j["shot_speed_mps"].get<double>(), 3.28, 0.05);  // recorded
+  // Recorded under kidsize (0.777 under ideal): the aim left of the keeper's swept interval,
+  // the kick 2.65 deg further left.
+  EXPECT_NEAR(y, 1.038, 0.02);
+  EXPECT_NEAR(j["time_to_shot_s"].get<double>(), 9.73, 0.1);   // recorded
+  EXPECT_NEAR(j["shot_speed_mps"].get<double>(), 3.54, 0.05);  // recorded
+  // The aim, the direction error and the crossing agree: from the mark 1.5 m out, a heading
+  // off by the error from the aim's lands where the ball crossed (to the kick point's
+  // offset from the mark and the roll's curve: 2 cm).
+  ASSERT_TRUE(j["aim"].is_array());
+  const double aim_y = j["aim"][0].get<double>();
+  EXPECT_NEAR(j["aim"][1].get<double>(), 0.07, 1e-12);  // the ball centre's height
+  const double err = j["kick_direction_error_deg"].get<double>() * M_PI / 180.0;
+  EXPECT_NEAR(1.5 * std::tan(std::atan2(aim_y, 1.5) + err), y, 0.02);
   EXPECT_LT(j["time_to_shot_s"].get<double>(), j["sim_time_s"].get<double>());
   // The keeper stands on its goal line (x = 4.5) within the sway range at the shot.
   ASSERT_TRUE(j["keeper_at_shot"].is_array());

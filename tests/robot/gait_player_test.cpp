@@ -344,3 +344,92 @@ TEST(GaitPlayer, ADiveStartsMidStepPlaysItsFileAndEndsStandingWithTheFeetHome) {
 
 }  // namespace
 }  // namespace spotkick::robot
+
+namespace spotkick::robot {
+namespace {
+
+// Walks at full speed until the first fall (at most N_STEPS_MAX steps) and returns how many
+// steps started before it (-1: none).
+int steps_until_fall(const RobotModel& m, const GaitParams& p, std::uint64_t seed, int max_steps) {
+  GaitPlayer g(m, p, Pose2{}, Rng(1));
+  g.set_fall_rng(Rng::split(seed, "falls"));
+  MotionRequest walk;
+  walk.kind = MotionRequest::Kind::walk;
+  walk.walk = {p.max_vx_mps, 0.0, 0.0};
+  int steps = 0;
+  bool was_stepping = false;
+  for (int i = 0; i < max_steps * 200 && steps < max_steps; ++i) {
+    g.step(0.002, walk, HeadRequest{});
+    if (g.fallen()) return steps;
+    if (g.stepping() && !was_stepping) ++steps;
+    was_stepping = g.stepping();
+  }
+  return -1;
+}
+
+// The per-step probability at full speed is fall_per_step + fall_per_step_speed: the number
+// of steps before the first fall is geometric, its mean (1 - p) / p.
+TEST(GaitPlayer, FallsPerStepAtTheProfilesRate) {
+  const RobotModel m = RobotModel::load(kKicker);
+  GaitParams p;
+  p.fall_per_step = 0.01;
+  p.fall_per_step_speed = 0.03;  // full speed: 0.04 per step
+  double sum = 0;
+  const int n = 150;
+  for (int seed = 1; seed <= n; ++seed) {
+    const int k = steps_until_fall(m, p, seed, 2000);
+    ASSERT_GE(k, 0) << seed;
+    sum += k;
+  }
+  const double q = 0.04, mean = sum / n, expected = (1 - q) / q;
+  const double se = std::sqrt(1 - q) / q / std::sqrt(n);  // sd of a geometric / sqrt(n)
+  std::cout << "[gait_player] steps before a fall: mean " << mean << " (expected " << expected
+            << ")\n";
+  EXPECT_NEAR(mean, expected, 4 * se);
+  // Without the probabilities nothing falls, and the slip draws are those of a profile-less
+  // player (the fall stream is its own).
+  EXPECT_EQ(steps_until_fall(m, GaitParams{}, 1, 300), -1);
+}
+
+// A fall tips the body over about its toes, it lies fall_lie_s, gets up through the get_up
+// file in its duration and stands where it fell, feet home, with one fall counted; requests
+// meanwhile are ignored.
+TEST(GaitPlayer, AFallTipsOverLiesGetsUpAndStandsWhereItFell) {
+  const RobotModel m = RobotModel::load(kKicker);
+  const MotionLibrary lib = MotionLibrary::load(std::string(SPOTKICK_SOURCE_DIR) + "/assets/motions", m);
+  GaitParams p;
+  p.fall_per_step = 1.0;  // the first step is a fall
+  p.fall_lie_s = 0.5;
+  GaitPlayer g(m, p, Pose2{1.0, 0.5, 0.3}, Rng(1), &lib);
+  MotionRequest walk;
+  walk.kind = MotionRequest::Kind::walk;
+  walk.walk = {0.2, 0.0, 0.0};
+  const double dt = 0.002, get_up = lib.get("get_up").duration_s();
+  double t = 0, lowest_head = 1e9, down_s = 0;
+  Pose2 at_fall;
+  while (t < 10.0) {
+    g.step(dt, walk, HeadRequest{});
+    t += dt;
+    if (g.fallen()) {
+      if (down_s == 0) at_fall = g.pose();
+      down_s += dt;
+      const auto poses = forward_kinematics(m, g.joint_angles(), g.world_from_root());
+      lowest_head = std::min(lowest_head, poses[m.link_index("head")].translation().z());
+      walk.walk = {0.2, 0.05, 0.5};  // ignored while down
+    } else if (down_s > 0) {
+      break;
+    }
+  }
+  EXPECT_EQ(g.falls(), 1);
+  // Down for the fall (0.6 s), the lie and the get-up motion, to a step.
+  EXPECT_NEAR(down_s, 0.6 + p.fall_lie_s + get_up, 2 * dt);
+  EXPECT_LT(lowest_head, 0.2);  // the head (0.43 m up standing) came down near the carpet
+  EXPECT_EQ(g.fall_tilt_rad(), 0.0);
+  EXPECT_NEAR(g.pose().x, at_fall.x, 1e-12);  // where it fell: the tilt moved no feet
+  EXPECT_NEAR(g.pose().yaw, at_fall.yaw, 1e-12);
+  EXPECT_NEAR(sole(m, g, "l_foot").z(), 0.0, 1e-6);  // standing on both soles again
+  EXPECT_NEAR(sole(m, g, "r_foot").z(), 0.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace spotkick::robot

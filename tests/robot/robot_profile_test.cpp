@@ -35,6 +35,12 @@ std::map<std::string, std::function<double(const RobotProfile&)>> fields() {
       {"kick_zone.tol_y_m", [](const RobotProfile& p) { return p.kick_zone.tol_y_m; }},
       {"kick_zone.tol_yaw_rad", [](const RobotProfile& p) { return p.kick_zone.tol_yaw_rad; }},
       {"kick_zone.stop_fraction", [](const RobotProfile& p) { return p.kick_zone.stop_fraction; }},
+      {"falls.per_step", [](const RobotProfile& p) { return p.gait.fall_per_step; }},
+      {"falls.per_step_at_full_speed",
+       [](const RobotProfile& p) { return p.gait.fall_per_step_speed; }},
+      {"falls.per_step_at_full_turn", [](const RobotProfile& p) { return p.gait.fall_per_step_turn; }},
+      {"falls.per_kick", [](const RobotProfile& p) { return p.gait.fall_per_kick; }},
+      {"falls.lie_s", [](const RobotProfile& p) { return p.gait.fall_lie_s; }},
   };
 }
 
@@ -107,7 +113,7 @@ std::string error_of(const std::string& text) {
 TEST(RobotProfile, BadInputNamesFileLineKeyAndValue) {
   EXPECT_EQ(error_of("kick:\n  direction_sd: 5\n"),
             "p.yaml:2: key 'kick.direction_sd': unknown key");
-  EXPECT_EQ(error_of("falls: {}\n"), "p.yaml:1: key 'falls': unknown key");
+  EXPECT_EQ(error_of("fall: {}\n"), "p.yaml:1: key 'fall': unknown key");
   EXPECT_EQ(error_of("kick:\n  speed_rel_sd: 0.5\n"),
             "p.yaml:2: key 'kick.speed_rel_sd': value '0.5' outside [0, 0.3]");
   EXPECT_EQ(error_of("kick_zone:\n  stop_fraction: 0\n"),

@@ -34,6 +34,10 @@ EpisodeResult full_result() {
   r.ball_end = Eigen::Vector3d(4.71, -1e-300, 0.07000000000000001);
   r.trace_len = 1234;
   r.final_state = "q4/watch";
+  r.robot_profile = "kidsize";
+  r.aim = Eigen::Vector2d(-0.61, 0.07);
+  r.kick_direction_error_deg = -1.0 / 7.0;
+  r.falls = 2;
   r.warnings = 1;
   r.error = "ignored unless the outcome is error";
   return r;
@@ -48,7 +52,8 @@ TEST(ResultJson, KeysComeInTheDocumentedOrderWithTheirValues) {
   const std::vector<std::string> want = {
       "scenario", "seed",           "outcome",   "sim_time_s",     "time_to_shot_s",
       "crossing", "shot_speed_mps", "trace_len", "keeper_at_shot", "keeper_touched",
-      "ball_end", "final_state",    "warnings"};
+      "ball_end", "final_state",    "profile",   "aim",            "kick_direction_error_deg",
+      "falls",    "warnings"};
   EXPECT_EQ(keys, want);
   EXPECT_EQ(j["scenario"], "keeper_sway");
   EXPECT_EQ(j["seed"].get<std::uint64_t>(), r.seed);
@@ -63,7 +68,21 @@ TEST(ResultJson, KeysComeInTheDocumentedOrderWithTheirValues) {
   EXPECT_EQ(j["keeper_touched"], true);
   EXPECT_EQ(j["ball_end"], nlohmann::ordered_json::array({4.71, -1e-300, 0.07000000000000001}));
   EXPECT_EQ(j["final_state"], "q4/watch");
+  EXPECT_EQ(j["profile"], "kidsize");
+  EXPECT_EQ(j["aim"], nlohmann::ordered_json::array({-0.61, 0.07}));
+  EXPECT_EQ(j["kick_direction_error_deg"].get<double>(), -1.0 / 7.0);
+  EXPECT_EQ(j["falls"], 2);
   EXPECT_EQ(j["warnings"], 1);
+}
+
+// Without a kick there is no aim and no direction error: null, not a made-up zero.
+TEST(ResultJson, NoKickMeansNullAimAndDirectionError) {
+  EpisodeResult r = full_result();
+  r.aim.reset();
+  r.kick_direction_error_deg.reset();
+  const nlohmann::ordered_json j = result_to_json(r);
+  EXPECT_TRUE(j["aim"].is_null());
+  EXPECT_TRUE(j["kick_direction_error_deg"].is_null());
 }
 
 TEST(ResultJson, NumbersSurviveTextExactlyToTheBit) {
@@ -125,7 +144,10 @@ TEST(ResultJson, TraceEntriesCarryTheRequestOfTheirKind) {
   e.head = {0.25, 0.6};
   nlohmann::ordered_json j = trace_to_json(e);
   EXPECT_EQ(j.dump(), R"({"t":0.6666666666666666,"state":"q2/look_keeper","letter":"w3",)"
-                      R"("target":[4.5,-0.475],"request":{"kind":"stand"},"head":[0.25,0.6]})");
+                      R"("target":[4.5,-0.475],"request":{"kind":"stand"},"head":[0.25,0.6],)"
+                      R"("fallen":false})");
+  e.fallen = true;
+  EXPECT_EQ(trace_to_json(e)["fallen"], true);
   e.motion.kind = robot::MotionRequest::Kind::walk;
   e.motion.walk = {0.2, -0.05, 0.7};
   EXPECT_EQ(trace_to_json(e)["request"].dump(),
