@@ -26,7 +26,10 @@ std::pair<int, int> parse_shard(const std::string& text) {
 std::vector<std::string> worker_command(const BatchArgs& args) {
   std::vector<std::string> cmd = {"/proc/self/exe", "batch-worker", "--seed",
                                   std::to_string(args.seed)};
-  if (!args.behavior.empty()) cmd.insert(cmd.end(), {"--behavior", args.behavior});
+  const sim::ScenarioOverrides& o = args.overrides;
+  if (!o.behavior_table.empty()) cmd.insert(cmd.end(), {"--behavior", o.behavior_table});
+  if (!o.params_file.empty()) cmd.insert(cmd.end(), {"--params", o.params_file});
+  if (!o.robot_profile.empty()) cmd.insert(cmd.end(), {"--robot-profile", o.robot_profile});
   cmd.push_back("--");
   cmd.insert(cmd.end(), args.scenarios.begin(), args.scenarios.end());
   return cmd;
@@ -38,7 +41,7 @@ int cmd_batch_worker(const BatchArgs& args) {
   sim::BatchOptions opt;
   opt.scenario_files = args.scenarios;
   opt.seed = args.seed;
-  opt.behavior_table = args.behavior;
+  opt.overrides = args.overrides;
   return sim::serve_batch_worker(opt, args.worker_id);
 }
 
@@ -51,7 +54,7 @@ int cmd_batch(const BatchArgs& args) {
   opt.jobs = args.jobs;
   opt.seed = args.seed;
   opt.out_dir = args.out_dir;
-  opt.behavior_table = args.behavior;
+  opt.overrides = args.overrides;
   std::tie(opt.shard_index, opt.shard_count) =
       args.shard.empty() ? sim::shard_from_environment(args.shards) : parse_shard(args.shard);
   opt.progress_bar = ::isatty(STDERR_FILENO);

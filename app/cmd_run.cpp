@@ -19,13 +19,13 @@ int cmd_run(const RunArgs& args) {
   // The graphics driver loads (most of EGL's start, ~60 ms on llvmpipe) while the model
   // files are read. The scenario is read first so that a bad one fails before any driver
   // work; a later load error waits for the driver thread before it is reported.
-  sim::load_scenario(args.scenario);
+  sim::load_scenario(args.scenario, args.overrides);
   std::future<std::unique_ptr<sim::EglContext>> egl = std::async(std::launch::async, [] {
     std::unique_ptr<sim::EglContext> c = sim::EglContext::create();
     c->release_current();
     return c;
   });
-  const sim::EpisodeModel model = sim::EpisodeModel::load(args.scenario);
+  const sim::EpisodeModel model = sim::EpisodeModel::load(args.scenario, args.overrides);
   std::unique_ptr<sim::EglContext> context = egl.get();
   sim::EpisodeOptions options;
   std::unique_ptr<Recorder> recorder;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/episode/scenario.hpp"
+
 namespace spotkick::app {
 
 struct RunArgs {
@@ -14,6 +16,7 @@ struct RunArgs {
   bool json = false;
   bool profile = false;
   std::string record_dir;
+  sim::ScenarioOverrides overrides;  ///< --behavior, --params, --robot-profile
 };
 int cmd_run(const RunArgs& args);
 
@@ -50,7 +53,7 @@ struct BatchArgs {
   std::string out_dir = "results";
   std::string shard;     ///< "K/N"; empty: from the environment
   int shards = -1;       ///< N for Kubernetes' JOB_COMPLETION_INDEX (-1: not given)
-  std::string behavior;  ///< behaviour table replacing the scenarios' own
+  sim::ScenarioOverrides overrides;  ///< --behavior, --params, --robot-profile
   bool json = false;
   int worker_id = -1;  ///< batch-worker only: this worker's number
 };

@@ -32,12 +32,21 @@ struct Cli {
            *fsm_run_cmd = nullptr, *batch_worker_cmd = nullptr;
 };
 
+// Options that replace part of every scenario a command runs (to compare variants).
+void add_overrides(CLI::App* cmd, spotkick::sim::ScenarioOverrides& o) {
+  cmd->add_option("--behavior", o.behavior_table, "Behaviour table replacing each scenario's");
+  cmd->add_option("--params", o.params_file, "Behaviour parameters replacing kicker.params");
+  cmd->add_option("--robot-profile", o.robot_profile,
+                  "Robot profile replacing kicker.profile: ideal, kidsize or a .yaml file");
+}
+
 void add_run(Cli& c) {
   CLI::App* cmd = c.run_cmd = c.app.add_subcommand("run", "Run one headless episode");
   cmd->add_option("scenario", c.run.scenario, "Scenario YAML file")->required();
   cmd->add_option("--seed", c.run_seed, "Episode seed (0 .. 2^64-1)");
   cmd->add_flag("--json", c.run.json, "Print one JSON object on stdout");
   cmd->add_flag("--profile", c.run.profile, "Add wall time per phase to the output");
+  add_overrides(cmd, c.run.overrides);
   cmd->add_option("--record", c.run.record_dir,
                   "Write into this directory: camera.mp4 (head camera with the vision overlay "
                   "and FSM state), overview.mp4, trace.jsonl (one line per control tick), "
@@ -70,15 +79,14 @@ void add_batch(Cli& c) {
                   "SLURM_ARRAY_TASK_COUNT or JOB_COMPLETION_INDEX with --shards)");
   cmd->add_option("--shards", c.batch.shards,
                   "N for Kubernetes' JOB_COMPLETION_INDEX (-1: not given)");
-  cmd->add_option("--behavior", c.batch.behavior,
-                  "Behaviour table replacing each scenario's (compare variants)");
+  add_overrides(cmd, c.batch.overrides);
   cmd->add_flag("--json", c.batch.json, "Print the summary as JSON");
   // What `batch --jobs J` starts J of (J > 1): not for people, so not in --help.
   CLI::App* worker = c.batch_worker_cmd = c.app.add_subcommand("batch-worker", "");
   worker->group("");
   worker->add_option("scenarios", c.batch.scenarios)->required();
   worker->add_option("--seed", c.batch_seed);
-  worker->add_option("--behavior", c.batch.behavior);
+  add_overrides(worker, c.batch.overrides);
   worker->add_option("--worker-id", c.batch.worker_id)->required();
 }
 

@@ -181,7 +181,7 @@ std::vector<BatchModel> load_models(const BatchOptions& opt) {
   std::set<std::string> names;
   for (const std::string& file : opt.scenario_files) {
     BatchModel m;
-    m.model = std::make_unique<EpisodeModel>(EpisodeModel::load(file, opt.behavior_table));
+    m.model = std::make_unique<EpisodeModel>(EpisodeModel::load(file, opt.overrides));
     if (!names.insert(m.model->scenario.name).second)
       throw InputError(file + ": scenario name '" + m.model->scenario.name +
                        "' is used twice in this batch");

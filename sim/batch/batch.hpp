@@ -12,11 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "sim/episode/scenario.hpp"
+
 namespace spotkick::sim {
 
 struct BatchOptions {
   std::vector<std::string> scenario_files;
-  std::string behavior_table;  ///< replaces every scenario's behaviour table when set
+  ScenarioOverrides overrides;  ///< replace every scenario's table, params or robot profile
   long long episodes = 100;    ///< per scenario
   int jobs = 1;                ///< workers
   /// When set and jobs > 1, each worker is a process started with this command (plus

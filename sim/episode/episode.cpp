@@ -111,9 +111,8 @@ double standing_camera_height(const robot::RobotModel& kicker, double hip_height
 }  // namespace
 
 EpisodeModel EpisodeModel::load(const std::string& scenario_path,
-                                const std::string& behavior_table) {
-  Scenario scenario = load_scenario(scenario_path);
-  if (!behavior_table.empty()) scenario.behavior_file = behavior_table;
+                                const ScenarioOverrides& overrides) {
+  Scenario scenario = load_scenario(scenario_path, overrides);
   robot::RobotModel kicker = robot::RobotModel::load(scenario.kicker.urdf);
   for (const char* link : {"camera", "head"})
     if (kicker.link_index(link) < 0)

@@ -44,10 +44,9 @@ struct EpisodeModel {
   behavior::BehaviorParams behavior_params;
   vision::Pipeline pipeline;
 
-  /// Loads the scenario and everything it names (BEHAVIOR_TABLE, when not empty, replaces
-  /// the scenario's behaviour table); throws InputError.
+  /// Loads the scenario (with OVERRIDES) and everything it names; throws InputError.
   static EpisodeModel load(const std::string& scenario_path,
-                           const std::string& behavior_table = "");
+                           const ScenarioOverrides& overrides = {});
 };
 
 /// Wall time spent per phase, s (not deterministic; never part of a golden result).

@@ -189,16 +189,24 @@ void validate(Scenario& s, YamlMap& top) {
 
 // The profile file KEY names: a shipped profile by name (assets/profiles/NAME.yaml) or a
 // path to a .yaml file, relative to the scenario's folder.
-std::string profile_path(const std::string& base_dir, const YamlValue& v) {
-  const std::string name = v.as_string();
+// The file of profile NAME (a shipped one's name, or a path against BASE_DIR); empty when
+// NAME is neither.
+std::string find_profile(const std::string& base_dir, const std::string& name) {
   const bool is_path = name.find('/') != std::string::npos ||
                        (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0);
-  if (is_path)
-    return resolve(base_dir, name);
+  if (is_path) return resolve(base_dir, name);
   const std::string path = asset_dir() + "/profiles/" + name + ".yaml";
-  if (!file_exists(path))
-    v.fail("unknown profile '" + name + "' (shipped: " + list(shipped_profiles()) +
-           "; or a path to a .yaml file)");
+  return file_exists(path) ? path : "";
+}
+
+std::string unknown_profile(const std::string& name) {
+  return "unknown profile '" + name + "' (shipped: " + list(shipped_profiles()) +
+         "; or a path to a .yaml file)";
+}
+
+std::string profile_path(const std::string& base_dir, const YamlValue& v) {
+  const std::string path = find_profile(base_dir, v.as_string());
+  if (path.empty()) v.fail(unknown_profile(v.as_string()));
   return path;
 }
 
@@ -234,7 +242,8 @@ void read_perception(YamlMap& m, PerceptionDef& p) {
   p.oracle_miss_rate = m.get_double("oracle_miss_rate", p.oracle_miss_rate, 0.0, 1.0);
 }
 
-Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
+Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
+                       const ScenarioOverrides& overrides) {
   const std::string& file_name = doc.file();
   YamlMap top = doc.root_map();
   Scenario s;
@@ -252,6 +261,12 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   s.kicker.params_file = asset_dir() + "/behavior/params.yaml";
   s.kicker.profile.file = asset_dir() + "/profiles/kidsize.yaml";
   read_section(top, "kicker", [&](YamlMap& m) { read_kicker(m, base_dir, s.kicker); });
+  if (!overrides.robot_profile.empty()) {
+    s.kicker.profile.file = find_profile(".", overrides.robot_profile);
+    if (s.kicker.profile.file.empty())
+      throw InputError("--robot-profile: " + unknown_profile(overrides.robot_profile));
+  }
+  if (!overrides.params_file.empty()) s.kicker.params_file = overrides.params_file;
   s.kicker.profile = robot::load_robot_profile(s.kicker.profile.file);
   if (std::optional<YamlValue> v = top.maybe("profile")) {
     YamlMap m = v->as_map();
@@ -273,6 +288,7 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
   s.colors_file = resolve(base_dir, top.get_string("colors", asset_dir() + "/colors/default.yaml"));
   s.behavior_file =
       resolve(base_dir, top.get_string("behavior", asset_dir() + "/behavior/paper.yaml"));
+  if (!overrides.behavior_table.empty()) s.behavior_file = overrides.behavior_table;
   top.finish();
   for (const std::string& key : top.keys()) s.section_lines[key] = top.at(key).line();
   validate(s, top);
@@ -282,12 +298,12 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir) {
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name,
-                        const std::string& base_dir) {
-  return from_document(YamlDocument::parse(yaml_text, file_name), base_dir);
+                        const std::string& base_dir, const ScenarioOverrides& overrides) {
+  return from_document(YamlDocument::parse(yaml_text, file_name), base_dir, overrides);
 }
 
-Scenario load_scenario(const std::string& path) {
-  return from_document(YamlDocument::load(path), dir_of(path));
+Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides) {
+  return from_document(YamlDocument::load(path), dir_of(path), overrides);
 }
 
 }  // namespace spotkick::sim

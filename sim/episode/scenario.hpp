@@ -95,10 +95,19 @@ struct Scenario {
   double goal_line_x() const { return sim::goal_line_x(field); }
 };
 
+/// What a command line may replace in every scenario it runs (compare variants without
+/// editing files). Paths are the caller's (relative to the working directory).
+struct ScenarioOverrides {
+  std::string behavior_table;  ///< the automaton table (behavior:)
+  std::string params_file;     ///< the behaviour's thresholds (kicker.params)
+  std::string robot_profile;   ///< a shipped profile's name or a .yaml path (kicker.profile);
+                               ///< the scenario's own profile: overrides still apply on top
+};
+
 /// Reads and validates PATH; throws InputError naming file, line and key.
-Scenario load_scenario(const std::string& path);
+Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides = {});
 /// Same from text; relative asset paths resolve against BASE_DIR.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name,
-                        const std::string& base_dir);
+                        const std::string& base_dir, const ScenarioOverrides& overrides = {});
 
 }  // namespace spotkick::sim

@@ -233,8 +233,9 @@ namespace {
 TEST(Episode, ATableWithItsOwnStateNamesPlaysTheSameEpisode) {
   const std::string scenario = scenario_file("named_states", "perception: {source: oracle}\n");
   const EpisodeModel paper = EpisodeModel::load(scenario);
-  const EpisodeModel named = EpisodeModel::load(
-      scenario, std::string(SPOTKICK_SOURCE_DIR) + "/tests/bad_inputs/fsm/named_states.yaml");
+  ScenarioOverrides table;
+  table.behavior_table = std::string(SPOTKICK_SOURCE_DIR) + "/tests/bad_inputs/fsm/named_states.yaml";
+  const EpisodeModel named = EpisodeModel::load(scenario, table);
   ASSERT_EQ(named.automaton.states()[0].id, "search");
   Episode a(paper, 5), b(named, 5);
   while (!a.done()) a.step();
