@@ -74,7 +74,8 @@ struct BehaviorParams {
   double ball_clearance_m = 0.25;     ///< keep the body this far from the ball while circling
   double look_goal_s = 1.8;        ///< q2 looks at the left post, right post and keeper this long
   double scan_turn_after_s = 4.0;  ///< q0 turns after scanning this long
-  double kick_strength = 1.0;      ///< 0.3..1
+  double kick_strength = 1.0;      ///< 0.3..1: the strongest kick the behaviour plays
+  double kick_arrive_speed_mps = 5.0;  ///< the ball should arrive at the target this fast
   ShotPlannerParams shot;
   BeliefParams belief;
   /// Not thresholds: the kicker's body, which sim sets from the robot model (never read from

@@ -12,7 +12,10 @@ symbolizer:
 
 kick:                      # (w5's tolerances, the kick zone, are the robot profile's)
   spot_x_m: 0.15           # ball centre ahead of the robot origin for a kick
-  strength: 1.0            # 0.3..1: the kick motion's swing keys stretched by 1 / strength
+  strength: 1.0            # 0.3..1: the strongest kick (ball speed = strength x 3.36 m/s)
+  arrive_speed_mps: 5.0    # the ball should reach the aim this fast: the strength follows from
+                           # the distance (5: more than the full kick gives, so a penalty is
+                           # always kicked at full strength)
 
 approach:
   standoff_m: 0.30         # q1/q2 stop this far behind the ball

@@ -1,6 +1,19 @@
 #include "behavior/options/shoot.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace spotkick::behavior {
+
+double kick_strength_for(const OptionContext& ctx) {
+  const ShotPlannerParams& k = ctx.params.shot;
+  const double distance = ctx.belief.ball ? (ctx.belief.target - *ctx.belief.ball).norm() : 0.0;
+  // The speed that still arrives at arrive_speed_mps after rolling DISTANCE (constant
+  // deceleration), as a fraction of the full kick's (ball speed is strength times it).
+  const double v0 = std::sqrt(ctx.params.kick_arrive_speed_mps * ctx.params.kick_arrive_speed_mps +
+                              2.0 * k.ball_decel_mps2 * distance);
+  return std::clamp(v0 / k.kick_speed_mps, 0.3, ctx.params.kick_strength);
+}
 
 void Shoot::enter(const OptionContext& ctx) {
   Option::enter(ctx);
@@ -16,7 +29,7 @@ OptionOutput Shoot::tick(OptionContext& ctx) {
     } else if (!ctx.in.kicking) {
       out.motion.kind = robot::MotionRequest::Kind::kick;
       out.motion.kick.foot = ctx.belief.foot;
-      out.motion.kick.strength = ctx.params.kick_strength;
+      out.motion.kick.strength = kick_strength_for(ctx);
       out.motion.kick.spot_x_m = ctx.params.kick_spot_x_m;
     }
   }

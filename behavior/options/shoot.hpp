@@ -6,6 +6,11 @@
 
 namespace spotkick::behavior {
 
+/// The kick's strength for the shot: the ball should still roll kick.arrive_speed_mps at
+/// the target (the planner's kick model: ball speed = strength * kick_speed_mps, constant
+/// deceleration), at most kick.strength and at least 0.3.
+double kick_strength_for(const OptionContext& ctx);
+
 class Shoot : public Option {
  public:
   Shoot() : Option("kick") {}

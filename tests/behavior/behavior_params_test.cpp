@@ -26,6 +26,7 @@ std::map<std::string, std::function<double(const BehaviorParams&)>> fields() {
       {"symbolizer.aligned_offset_m", [](const BehaviorParams& p) { return p.aligned_offset_m; }},
       {"kick.spot_x_m", [](const BehaviorParams& p) { return p.kick_spot_x_m; }},
       {"kick.strength", [](const BehaviorParams& p) { return p.kick_strength; }},
+      {"kick.arrive_speed_mps", [](const BehaviorParams& p) { return p.kick_arrive_speed_mps; }},
       {"approach.standoff_m", [](const BehaviorParams& p) { return p.approach_standoff_m; }},
       {"approach.ball_clearance_m", [](const BehaviorParams& p) { return p.ball_clearance_m; }},
       {"timing.look_goal_s", [](const BehaviorParams& p) { return p.look_goal_s; }},

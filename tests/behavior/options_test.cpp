@@ -220,6 +220,24 @@ TEST(AdjustFoot, CreepsAtEightTenthsSpeedToTheKickPoseAndStopsWithinHalfTheToler
   expect_looks_at(s.tick(o, 0.4).head, s.belief, *s.belief.ball, s.field.ball_radius_m);
 }
 
+// The strength follows the distance to the target: the ball speed that still arrives at
+// arrive_speed_mps, as a fraction of the full kick's, within [0.3, kick.strength].
+TEST(Shoot, StrengthFollowsTheDistanceItWants) {
+  Bench s;
+  s.belief.ball = Eigen::Vector2d(3.0, 0.0);
+  s.belief.target = Eigen::Vector2d(4.5, 0.0);  // 1.5 m away
+  s.params.kick_arrive_speed_mps = 1.0;
+  const OptionContext ctx = s.ctx();
+  const double v0 = std::sqrt(1.0 + 2.0 * 0.57 * 1.5);  // 1.637 m/s
+  EXPECT_NEAR(kick_strength_for(ctx), v0 / 3.36, 1e-12);
+  s.params.kick_arrive_speed_mps = 0.0;
+  s.belief.target = Eigen::Vector2d(3.1, 0.0);  // a tap: the weakest kick
+  EXPECT_EQ(kick_strength_for(s.ctx()), 0.3);
+  s.params.kick_arrive_speed_mps = 5.0;  // the shipped value: always the strongest
+  s.params.kick_strength = 0.8;
+  EXPECT_EQ(kick_strength_for(s.ctx()), 0.8);
+}
+
 TEST(Shoot, RequestsOneKickWithTheChosenFootAndStrengthThenWatches) {
   Bench s;
   s.belief.ball = Eigen::Vector2d(3.0, 0.1);

@@ -50,7 +50,8 @@ struct Jitter {
 // plus the jitter, at RATE_HZ physics; simulates ROLL_S seconds after the kick.
 KickResult kick(const Rig& rig, robot::Foot foot, const Eigen::Vector2d& ball_xy,
                 const Jitter& jitter, double rate_hz, double roll_s,
-                const robot::GaitParams& gait_params = {}, std::uint64_t kick_seed = 1) {
+                const robot::GaitParams& gait_params = {}, std::uint64_t kick_seed = 1,
+                double strength = 1.0) {
   Scenario s = parse_scenario("keeper: {script: none}\n", "kick.yaml", ".");
   s.ball.spot = ball_xy;
   const double side = foot == robot::Foot::right ? -1.0 : 1.0;
@@ -68,6 +69,7 @@ KickResult kick(const Rig& rig, robot::Foot foot, const Eigen::Vector2d& ball_xy
   robot::MotionRequest request;
   request.kind = robot::MotionRequest::Kind::kick;
   request.kick.foot = foot;
+  request.kick.strength = strength;
   KickResult r;
   double first_touch = -1.0, t = 0.0, stopped_for = 0.0;
   const Eigen::Vector3d ball0 = world.ball().position;
@@ -228,6 +230,21 @@ TEST(KickWorld, ProfilesRealiseTheirKickErrorOver200Kicks) {
       EXPECT_LT(v.sd, 2 * 0.050);
       EXPECT_LT(d.sd, 2 * 0.43);
     }
+  }
+}
+
+// The behaviour picks a strength for the ball speed it wants (behavior/options/shoot.cpp):
+// speed = strength * the full kick's. The swing keys last 1 / strength as long, so the foot
+// and, through contact, the ball move strength times as fast.
+TEST(KickWorld, BallSpeedIsProportionalToTheStrength) {
+  const Rig rig;
+  const double full = kick(rig, robot::Foot::right, {3.0, 0.0}, Jitter{}, 500.0, 0.3).speed_mps;
+  for (double strength : {0.3, 0.5, 0.75}) {
+    const double v =
+        kick(rig, robot::Foot::right, {3.0, 0.0}, Jitter{}, 500.0, 0.3, {}, 1, strength).speed_mps;
+    std::cout << "[kick_world] strength " << strength << ": " << v << " m/s (" << v / full
+              << " of the full kick's " << full << ")\n";
+    EXPECT_NEAR(v / full, strength, 0.1 * strength);
   }
 }
 

@@ -1,0 +1,3 @@
+name: bad
+kick:
+  direction_sd_deg: -1

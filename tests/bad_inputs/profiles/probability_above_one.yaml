@@ -1,0 +1,3 @@
+name: bad
+falls:
+  per_kick: 1.5

@@ -1,0 +1,3 @@
+name: bad
+kick_zone:
+  tol_y: 0.04

@@ -1,0 +1,3 @@
+name: params_tol_moved
+kicker:
+  params: ../params/tol_moved.yaml

@@ -1,0 +1,2 @@
+name: profile_missing
+kicker: {profile: ../profiles/no_such_file.yaml}

@@ -1,0 +1,3 @@
+name: profile_negative_sd
+kicker:
+  profile: ../profiles/negative_sd.yaml

@@ -1,0 +1,3 @@
+name: profile_override_bad
+profile:
+  falls: {per_step: two}

@@ -1,0 +1,3 @@
+name: profile_probability_above_one
+kicker:
+  profile: ../profiles/probability_above_one.yaml

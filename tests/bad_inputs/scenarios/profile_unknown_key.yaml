@@ -1,0 +1,3 @@
+name: profile_unknown_key
+kicker:
+  profile: ../profiles/unknown_key.yaml

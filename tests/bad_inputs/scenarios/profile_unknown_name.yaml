@@ -1,0 +1,2 @@
+name: profile_unknown_name
+kicker: {profile: nao}

@@ -1,0 +1,2 @@
+name: slip_in_kicker
+kicker: {slip_sigma: 0.1}
