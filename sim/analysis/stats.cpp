@@ -78,6 +78,32 @@ void read_places(LineReader& in, EpisodeRecord& r) {
   if (const auto* e = in.numbers("ball_end", 3)) r.end_y = e->at(1).get<double>();
 }
 
+// The robot fields (absent in lines written before robot profiles existed).
+void read_robot(LineReader& in, EpisodeRecord& r) {
+  in.set_key("profile");
+  if (r.line.contains("profile")) r.profile = r.line["profile"].get<std::string>();
+  in.set_key("kick_direction_error_deg");
+  if (r.line.contains("kick_direction_error_deg") && !r.line["kick_direction_error_deg"].is_null())
+    r.kick_direction_error_deg = r.line["kick_direction_error_deg"].get<double>();
+  in.set_key("falls");
+  if (r.line.contains("falls")) {
+    const auto& f = r.line["falls"];
+    if (!f.is_number_integer() || f.get<long long>() < 0 || f.get<long long>() > 1000000)
+      in.bad(f, "a count of falls is a whole number >= 0");
+    r.falls = f.get<int>();
+  }
+}
+
+// Sample standard deviation (n - 1); none below two values.
+std::optional<double> sample_sd(const std::vector<double>& x) {
+  if (x.size() < 2) return std::nullopt;
+  double mean = 0, ss = 0;
+  for (double v : x) mean += v;
+  mean /= x.size();
+  for (double v : x) ss += (v - mean) * (v - mean);
+  return std::sqrt(ss / (x.size() - 1));
+}
+
 }  // namespace
 
 EpisodeRecord parse_record(const std::string& text, const std::string& source, int line_no) {
@@ -94,6 +120,7 @@ EpisodeRecord parse_record(const std::string& text, const std::string& source, i
   try {
     read_required(in, r);
     read_places(in, r);
+    read_robot(in, r);
   } catch (const nlohmann::json::exception& e) {
     const nlohmann::ordered_json* value = r.line.contains(in.key()) ? &r.line[in.key()] : nullptr;
     throw_input_error(
@@ -130,17 +157,26 @@ std::vector<ScenarioStats> summarize(const std::vector<EpisodeRecord>& records) 
     s.scenario = name;
     s.episodes = static_cast<long long>(list.size());
     for (const std::string& o : outcome_names()) s.counts[o] = 0;
-    std::vector<double> times;
+    std::vector<double> times, speeds, directions;
     double speed_sum = 0.0;
-    long long shots = 0;
+    long long shots = 0, falls = 0;
+    s.profile = list.front()->profile;
     for (const EpisodeRecord* r : list) {
       ++s.counts[r->outcome];
       if (r->time_to_shot_s) {
         times.push_back(*r->time_to_shot_s);
+        speeds.push_back(r->shot_speed_mps);
         speed_sum += r->shot_speed_mps;
         ++shots;
       }
+      if (r->kick_direction_error_deg) directions.push_back(*r->kick_direction_error_deg);
+      falls += r->falls;
+      if (r->profile != s.profile) s.profile = "mixed";
     }
+    s.kick_direction_sd_deg = sample_sd(directions);
+    if (const std::optional<double> sd = sample_sd(speeds); sd && speed_sum > 0)
+      s.shot_speed_rel_sd = *sd / (speed_sum / shots);
+    s.falls_per_episode = static_cast<double>(falls) / s.episodes;
     for (const std::string& o : outcome_names())
       s.intervals[o] = wilson_interval(s.counts[o], s.episodes);
     if (!times.empty()) {
@@ -227,19 +263,15 @@ void check_bound(const ScenarioStats& s, const std::string& metric, double lo, d
   }
 }
 
-}  // namespace
-
-std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& stats,
-                                            const std::string& expect_file,
-                                            std::vector<std::string>* not_checked) {
-  const YamlDocument doc = YamlDocument::load(expect_file);
-  YamlMap top = doc.root_map();
-  YamlMap scenarios = top.at("scenarios").as_map();
-  std::vector<std::string> failures;
+// Checks the bounds of SCENARIOS on the stats IN_BLOCK accepts.
+template <typename InBlock>
+void check_block(const std::vector<ScenarioStats>& stats, YamlMap& scenarios, InBlock in_block,
+                 std::vector<std::string>& failures, std::vector<std::string>* not_checked) {
   for (const std::string& name : scenarios.keys()) {
     YamlMap metrics = scenarios.at(name).as_map();
-    const auto found = std::find_if(stats.begin(), stats.end(),
-                                    [&](const ScenarioStats& s) { return s.scenario == name; });
+    const auto found = std::find_if(stats.begin(), stats.end(), [&](const ScenarioStats& s) {
+      return s.scenario == name && in_block(s);
+    });
     for (const std::string& metric : metrics.keys()) {
       YamlMap bound = metrics.at(metric).as_map();
       if (!known_metric(metric)) bound.fail("unknown metric '" + metric + "'");
@@ -257,9 +289,43 @@ std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& st
     if (found == stats.end() && not_checked) not_checked->push_back(name);
   }
   scenarios.finish();
+}
+
+}  // namespace
+
+std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& stats,
+                                            const std::string& expect_file,
+                                            std::vector<std::string>* not_checked) {
+  const YamlDocument doc = YamlDocument::load(expect_file);
+  YamlMap top = doc.root_map();
+  std::vector<std::string> failures;
+  // The profiles with a block of their own; every other profile's episodes are the
+  // top-level block's.
+  std::set<std::string> own_block;
+  std::optional<YamlMap> profiles;
+  if (std::optional<YamlValue> v = top.maybe("profiles")) {
+    profiles = v->as_map();
+    for (const std::string& p : profiles->keys()) own_block.insert(p);
+  }
+  YamlMap top_scenarios = top.at("scenarios").as_map();
+  check_block(stats, top_scenarios, [&](const ScenarioStats& s) {
+    return own_block.count(s.profile) == 0;
+  }, failures, not_checked);
+  if (profiles) {
+    for (const std::string& p : profiles->keys()) {
+      YamlMap block = profiles->at(p).as_map();
+      YamlMap scenarios = block.at("scenarios").as_map();
+      check_block(stats, scenarios, [&](const ScenarioStats& s) { return s.profile == p; },
+                  failures, not_checked);
+      block.finish();
+    }
+    profiles->finish();
+  }
   top.finish();
   return failures;
 }
+
+
 
 nlohmann::ordered_json stats_to_json(const std::vector<ScenarioStats>& stats) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -281,6 +347,13 @@ nlohmann::ordered_json stats_to_json(const std::vector<ScenarioStats>& stats) {
     e["mean_shot_speed_mps"] = s.mean_shot_speed_mps
                                    ? nlohmann::ordered_json(*s.mean_shot_speed_mps)
                                    : nlohmann::ordered_json(nullptr);
+    const auto or_null = [](const std::optional<double>& v) {
+      return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+    };
+    e["profile"] = s.profile;
+    e["kick_direction_sd_deg"] = or_null(s.kick_direction_sd_deg);
+    e["shot_speed_rel_sd"] = or_null(s.shot_speed_rel_sd);
+    e["falls_per_episode"] = s.falls_per_episode;
     j["scenarios"].push_back(e);
   }
   return j;
@@ -297,7 +370,8 @@ std::string stats_to_csv(const std::vector<ScenarioStats>& stats) {
   std::ostringstream out;
   out << "scenario,episodes";
   for (const std::string& o : outcome_names()) out << "," << o << "," << o << "_lo," << o << "_hi";
-  out << ",median_time_to_shot_s,mean_shot_speed_mps\n";
+  out << ",median_time_to_shot_s,mean_shot_speed_mps,profile,kick_direction_sd_deg,"
+         "shot_speed_rel_sd,falls_per_episode\n";
   for (const ScenarioStats& s : stats) {
     out << field(s.scenario) << "," << s.episodes;
     for (const std::string& o : outcome_names())
@@ -306,7 +380,11 @@ std::string stats_to_csv(const std::vector<ScenarioStats>& stats) {
     if (s.median_time_to_shot_s) out << *s.median_time_to_shot_s;
     out << ",";
     if (s.mean_shot_speed_mps) out << *s.mean_shot_speed_mps;
-    out << "\n";
+    out << "," << field(s.profile) << ",";
+    if (s.kick_direction_sd_deg) out << *s.kick_direction_sd_deg;
+    out << ",";
+    if (s.shot_speed_rel_sd) out << *s.shot_speed_rel_sd;
+    out << "," << s.falls_per_episode << "\n";
   }
   return out.str();
 }
@@ -314,8 +392,9 @@ std::string stats_to_csv(const std::vector<ScenarioStats>& stats) {
 std::string stats_to_table(const std::vector<ScenarioStats>& stats) {
   std::ostringstream out;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-22s %5s  %-17s %-17s %-17s %-17s %-17s %7s %6s\n", "scenario",
-                "n", "goal", "save", "miss", "out", "timeout", "t_shot", "v_shot");
+  std::snprintf(buf, sizeof buf, "%-22s %5s  %-17s %-17s %-17s %-17s %-17s %7s %6s %6s %5s %5s\n",
+                "scenario", "n", "goal", "save", "miss", "out", "timeout", "t_shot", "v_shot",
+                "dir_sd", "v_rsd", "falls");
   out << buf;
   for (const ScenarioStats& s : stats) {
     std::snprintf(buf, sizeof buf, "%-22s %5lld ", s.scenario.c_str(), s.episodes);
@@ -328,15 +407,29 @@ std::string stats_to_table(const std::vector<ScenarioStats>& stats) {
     }
     // No shot at all: no median and no mean, shown as '-'.
     if (s.median_time_to_shot_s)
-      std::snprintf(buf, sizeof buf, "%6.1fs %5.2f\n", *s.median_time_to_shot_s,
+      std::snprintf(buf, sizeof buf, "%6.1fs %5.2f", *s.median_time_to_shot_s,
                     *s.mean_shot_speed_mps);
     else
-      std::snprintf(buf, sizeof buf, "%7s %5s\n", "-", "-");
+      std::snprintf(buf, sizeof buf, "%7s %5s", "-", "-");
+    out << buf;
+    // The realised kick: direction sd (deg) and relative speed sd; falls per episode.
+    if (s.kick_direction_sd_deg)
+      std::snprintf(buf, sizeof buf, " %6.2f", *s.kick_direction_sd_deg);
+    else
+      std::snprintf(buf, sizeof buf, " %6s", "-");
+    out << buf;
+    if (s.shot_speed_rel_sd)
+      std::snprintf(buf, sizeof buf, " %5.3f", *s.shot_speed_rel_sd);
+    else
+      std::snprintf(buf, sizeof buf, " %5s", "-");
+    out << buf;
+    std::snprintf(buf, sizeof buf, " %5.2f\n", s.falls_per_episode);
     out << buf;
     if (s.counts.at("error")) out << "  (" << s.counts.at("error") << " episodes ended in error)\n";
   }
   out << "rates with Wilson 95% intervals; t_shot = median time to shot, v_shot = mean shot "
-         "speed (m/s)\n";
+         "speed (m/s), dir_sd = sd of the kick's direction error (deg), v_rsd = shot speed sd / "
+         "mean, falls = per episode\n";
   return out.str();
 }
 

@@ -27,6 +27,9 @@ struct EpisodeRecord {
   std::optional<double> crossing_y, crossing_z;
   std::optional<double> keeper_y;
   std::optional<double> end_y;  ///< lateral ball position when the episode ended (ball_end)
+  std::string profile;          ///< the kicker's robot profile ("" in lines written before it)
+  std::optional<double> kick_direction_error_deg;
+  int falls = 0;
   nlohmann::ordered_json line;  ///< the whole line as read
   std::string source;           ///< the file it was read from
   int line_no = 0;              ///< its line there
@@ -49,6 +52,13 @@ struct ScenarioStats {
   std::map<std::string, Interval> intervals;  ///< by outcome name
   std::optional<double> median_time_to_shot_s;
   std::optional<double> mean_shot_speed_mps;  ///< over episodes with a shot
+  /// The robot profile of its episodes ("mixed" when they differ, "" when none says).
+  std::string profile;
+  /// The realised kick: sd of kick_direction_error_deg (episodes with one, at least two) and
+  /// the shot speed's sd over its mean (episodes with a shot, at least two).
+  std::optional<double> kick_direction_sd_deg;
+  std::optional<double> shot_speed_rel_sd;
+  double falls_per_episode = 0.0;
 };
 
 /// Per-scenario statistics, scenarios in name order.
@@ -60,6 +70,9 @@ void check_complete(const std::vector<EpisodeRecord>& records, bool allow_gaps =
 
 /// The expectation file (assets/expectations.yaml): per scenario, bounds per metric:
 ///   scenarios: {default: {goal_rate: {min: 0.6}, median_time_to_shot_s: {max: 25}}}
+///   profiles: {ideal: {scenarios: {...}}}
+/// A scenario's episodes are checked against the `profiles:` block of their robot profile
+/// when there is one, else against the top-level `scenarios:`.
 /// Metrics: <outcome>_rate (tested on its interval: min fails only when the whole interval
 /// is below it, max only when the whole interval is above it), median_time_to_shot_s and
 /// mean_shot_speed_mps (tested on the value), episodes (at least).

@@ -157,7 +157,65 @@ TEST(Stats, CsvQuotesNamesAndTheTableShowsADashWithoutShots) {
   EXPECT_NE(csv.find("\n\"a, \"\"b\"\"\",1,"), std::string::npos) << csv;
   const std::string table = stats_to_table(s);
   EXPECT_EQ(table.find("nan"), std::string::npos) << table;
-  EXPECT_NE(table.find("      -     -\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("      -     -      -     -  0.00\n"), std::string::npos) << table;
+}
+
+// A line with the robot's fields: profile, kick direction error, falls.
+EpisodeRecord robot_rec(const std::string& profile, long long index, double v,
+                        std::optional<double> dir, int falls) {
+  nlohmann::ordered_json j;
+  j["scenario"] = "s";
+  j["index"] = index;
+  j["outcome"] = "miss";
+  j["time_to_shot_s"] = 9.0;
+  j["shot_speed_mps"] = v;
+  j["profile"] = profile;
+  j["kick_direction_error_deg"] = dir ? nlohmann::ordered_json(*dir) : nlohmann::ordered_json();
+  j["falls"] = falls;
+  return parse_record(j.dump(), "r.jsonl", 1);
+}
+
+// The realised kick spread against a direct computation: sample sd (n - 1) of the direction
+// errors present, the speed sd over the mean speed; falls per episode; the profile.
+TEST(Stats, RealisedKickSpreadAndFalls) {
+  const std::vector<double> v = {3.0, 3.3, 2.7, 3.6}, dir = {-4.0, 1.0, 6.0};
+  std::vector<EpisodeRecord> r;
+  for (int i = 0; i < 4; ++i)
+    r.push_back(robot_rec("kidsize", i, v[i], i < 3 ? std::optional<double>(dir[i]) : std::nullopt,
+                          i == 1 ? 2 : 0));
+  const ScenarioStats s = summarize(r).at(0);
+  EXPECT_EQ(s.profile, "kidsize");
+  ASSERT_TRUE(s.kick_direction_sd_deg);
+  EXPECT_NEAR(*s.kick_direction_sd_deg, 5.0, 1e-12);  // deviations -5, 0, 5: sqrt(50 / 2)
+  ASSERT_TRUE(s.shot_speed_rel_sd);
+  const double mean = 3.15, sd = std::sqrt((0.0225 + 0.0225 + 0.2025 + 0.2025) / 3.0);
+  EXPECT_NEAR(*s.shot_speed_rel_sd, sd / mean, 1e-12);
+  EXPECT_DOUBLE_EQ(s.falls_per_episode, 0.5);
+  r.push_back(robot_rec("ideal", 4, 3.0, 0.0, 0));
+  EXPECT_EQ(summarize(r).at(0).profile, "mixed");
+  // One direction: no sd. A bad fall count is refused with the key.
+  EXPECT_FALSE(summarize({robot_rec("kidsize", 0, 3.0, 1.0, 0)}).at(0).kick_direction_sd_deg);
+  nlohmann::ordered_json j = r[0].line;
+  j["falls"] = -1;
+  EXPECT_THROW(parse_record(j.dump(), "r.jsonl", 1), InputError);
+}
+
+// Episodes of a profile with its own block are checked against it, the others against the
+// top-level scenarios.
+TEST(Stats, ProfilesBlocksCheckTheirOwnEpisodes) {
+  const std::string path = ::testing::TempDir() + "/expect_profiles.yaml";
+  std::ofstream(path) << "scenarios:\n  s:\n    miss_rate: {max: 0.1}\n"
+                         "profiles:\n  ideal:\n    scenarios:\n      s:\n"
+                         "        miss_rate: {min: 0.9}\n";
+  std::vector<EpisodeRecord> kid, ideal;
+  for (int i = 0; i < 20; ++i) {
+    kid.push_back(robot_rec("kidsize", i, 3.0, 0.0, 0));  // all misses
+    ideal.push_back(robot_rec("ideal", i, 3.0, 0.0, 0));
+  }
+  const auto kid_failures = check_expectations(summarize(kid), path);
+  ASSERT_EQ(kid_failures.size(), 1u);  // the top-level block's max 0.1
+  EXPECT_NE(kid_failures[0].find("wholly above max"), std::string::npos);
+  EXPECT_TRUE(check_expectations(summarize(ideal), path).empty());  // the ideal block's min 0.9
 }
 
 TEST(Stats, ScenariosWithoutEpisodesAreListedAsNotCheckedButStillValidated) {
