@@ -1,58 +1,91 @@
 # Bounds of the CI statistics gate (scripts/stats_gate.sh, ctest label `stats`), checked by
 # `spotkick stats --expect`. A rate bound fails only when the whole Wilson 95% interval lies
 # on the wrong side of it, so sampling noise does not flap CI; the other metrics are checked
-# on their value. Numbers from 100-episode runs per scenario (seed 2026) on 2026-12-13:
-# goal rate 100% everywhere except keeper_dive; median time to shot 9.4-10.6 s; mean shot
-# speed 3.45 m/s. keeper_dive (the humanoid keeper, 0.20 s +- 0.05 s reaction): 61% [51%, 70%]
-# (the gate caught the kick slowing from 3.72 to 3.45 m/s when penetration recovery became
-# split-impulse only, and the box keeper's dive turning into a humanoid's: 45% -> 82% goals
-# at the old 0.41 s delay, which is why the scenario's delay changed). On 2026-12-15 the ball
-# was calibrated to a real ball's roll (0.57 m/s^2 instead of 0.15): shots arrive slower, the
-# mean shot speed is 3.39 m/s and keeper_dive fell from 55% [45, 64] to 26% [18, 35] goals,
-# so its lower band went from 0.35 to 0.15 (still a contest, not hopeless). The issue's
-# targets are no keeper >= 95%, static centred keeper >= 90%, swaying keeper >= 70%, median
-# time to shot <= 25 s.
+# on their value. Two blocks: `scenarios:` for the shipped scenarios as they are (robot
+# profile kidsize, 100 episodes each, seed 2026) and `profiles: ideal:` for the same with
+# `--robot-profile ideal` (50 each): the bench's original, perfect robot, kept so the
+# mechanics stay checked apart from the robot's errors.
 #
-# These are sanity bands, wide on purpose. The sensitive check is the regression baseline
-# (assets/gate_baseline.json, the same 100 episodes per scenario measured before): Fisher's
-# exact test on each goal rate and Welch's test on the mean shot speed and time to shot;
-# stats_gate.sh prints the drop it detects. The shot-speed band is B-Human's range of NAO
-# kick speeds, 0.5 to 5.4 m/s (published kick figures): a mean outside it is no kick a
-# kid-size robot makes.
+# These are sanity bands, wide on purpose, set from what a robot of that kind can do, not
+# from this build's figures (docs/realism.md has those, next to the public figures). The
+# sensitive check is the regression baseline (assets/gate_baseline.json and
+# gate_baseline_ideal.json, the same episodes measured before): Fisher's exact test on each
+# goal rate and Welch's test on the mean shot speed and time to shot.
+#
+# Why each kidsize band:
+# - goal_rate: a kicker that, from 1.5 m, misses an empty goal (2.6 m wide, the kick's
+#   5 degree sd is 0.13 m there) more than 1 in 5 is broken, not imperfect: min 0.80 without
+#   a keeper or with one that only stands (static, track_ball at 0.3 m/s); a swaying keeper
+#   covers a third of the goal at any time: min 0.60; the diving keeper is a contest both
+#   ways: 0.15 .. 0.85, and it must save sometimes (save_rate min 0.10).
+# - kick_direction_sd_deg: the realised direction error (heading over the ball's first
+#   0.5 m against the aim) is the profile's 5 degrees plus lining up inside the +-5 degree
+#   kick zone and the contact: at least 4.25 (the profile's minus the 15 % the 200-kick
+#   test allows) and at most 10 (twice the profile's: more is a kick the profile does not
+#   describe). Under ideal it must stay small: at most 3 (the contact and lining up alone).
+# - shot_speed_rel_sd: at least the profile's 0.05 less 15 %, at most 0.3 (mis-hits and
+#   fallen-on balls widen it; more means the kick itself is broken); ideal at most 0.03.
+# - falls_per_episode: the profile's per-step and per-kick rates over ~35 steps and one
+#   kick give about 0.07; a band of 0.01 .. 0.3 catches falls switched off or exploding;
+#   ideal never falls (max 0).
+# - median_time_to_shot_s: at most 25 s (a KidSize penalty trial has 60 s).
+# - mean_shot_speed_mps: B-Human's range of NAO kick speeds, 0.5 to 5.4 m/s (published kick
+#   figures): a mean outside it is no kick a kid-size robot makes.
+# History: the first version measured 100% goals in 9 of 10 scenarios (keeper_dive 55-61%)
+# with a 0.7 degree kick; on 2026-12-15 the ball was calibrated to a real ball's roll and
+# the robot profiles came in (docs/realism.md).
 scenarios:
   no_keeper:
     episodes: {min: 100}
-    goal_rate: {min: 0.95}
+    goal_rate: {min: 0.80}
     timeout_rate: {max: 0.05}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 4.25, max: 10}
+    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
+    falls_per_episode: {min: 0.01, max: 0.3}
   keeper_static_centre:
-    goal_rate: {min: 0.90}
+    goal_rate: {min: 0.80}
     timeout_rate: {max: 0.05}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 4.25, max: 10}
+    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
+    falls_per_episode: {min: 0.01, max: 0.3}
   keeper_static_left:
-    goal_rate: {min: 0.90}
+    goal_rate: {min: 0.80}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 4.25, max: 10}
+    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
+    falls_per_episode: {min: 0.01, max: 0.3}
   keeper_sway:
-    goal_rate: {min: 0.70}
+    goal_rate: {min: 0.60}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 4.25, max: 10}
+    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
+    falls_per_episode: {min: 0.01, max: 0.3}
   default:
-    goal_rate: {min: 0.70}
+    goal_rate: {min: 0.60}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 4.25, max: 10}
+    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
+    falls_per_episode: {min: 0.01, max: 0.3}
   keeper_track:
-    goal_rate: {min: 0.85}
+    goal_rate: {min: 0.80}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 4.25, max: 10}
+    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
+    falls_per_episode: {min: 0.01, max: 0.3}
   keeper_dive:
     # A two-sided band: the dive is meant to be a contest, neither hopeless nor harmless.
     goal_rate: {min: 0.15, max: 0.85}
@@ -60,18 +93,119 @@ scenarios:
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 4.25, max: 10}
+    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
+    falls_per_episode: {min: 0.01, max: 0.3}
   ball_offset:
-    goal_rate: {min: 0.90}
+    goal_rate: {min: 0.80}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 4.25, max: 10}
+    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
+    falls_per_episode: {min: 0.01, max: 0.3}
   dim_light:
-    goal_rate: {min: 0.90}
+    goal_rate: {min: 0.80}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 4.25, max: 10}
+    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
+    falls_per_episode: {min: 0.01, max: 0.3}
   spot_light:
-    goal_rate: {min: 0.90}
+    goal_rate: {min: 0.80}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 4.25, max: 10}
+    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
+    falls_per_episode: {min: 0.01, max: 0.3}
+profiles:
+  # The ideal robot: the first version's bands (no keeper >= 95%, static centred keeper
+  # >= 90%, swaying keeper >= 70%), which a perfect kicker must still meet.
+  ideal:
+    scenarios:
+      no_keeper:
+        episodes: {min: 50}
+        goal_rate: {min: 0.95}
+        timeout_rate: {max: 0.05}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      keeper_static_centre:
+        goal_rate: {min: 0.90}
+        timeout_rate: {max: 0.05}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      keeper_static_left:
+        goal_rate: {min: 0.90}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      keeper_sway:
+        goal_rate: {min: 0.70}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      default:
+        goal_rate: {min: 0.70}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      keeper_track:
+        goal_rate: {min: 0.85}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      keeper_dive:
+        goal_rate: {min: 0.15, max: 0.85}
+        save_rate: {min: 0.10}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      ball_offset:
+        goal_rate: {min: 0.90}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      dim_light:
+        goal_rate: {min: 0.90}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      spot_light:
+        goal_rate: {min: 0.90}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}

@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
-# The CI statistics gate (ctest label `stats`): seeded episodes of every shipped scenario,
-# their outcome table, then two checks:
+# The CI statistics gate (ctest label `stats`): seeded episodes of every shipped scenario in
+# two blocks, their outcome tables, then two checks per block:
+#   - kidsize: the shipped scenarios as they are (robot profile kidsize, their default),
+#     EPISODES per scenario, baseline assets/gate_baseline.json;
+#   - ideal: the same scenarios with `--robot-profile ideal` (the bench's original robot),
+#     EPISODES / 2 per scenario, baseline assets/gate_baseline_ideal.json;
 #   - the sanity bands of assets/expectations.yaml (wide, physical: fail only when the whole
-#     Wilson interval is on the wrong side);
-#   - the regression baseline assets/gate_baseline.json: each scenario's goal rate (Fisher's
-#     exact test), mean shot speed and mean time to shot (Welch) against the same episodes of
-#     the baseline run; it prints the smallest goal-rate drop it detects with 95% power.
-# Each run starts from an empty $OUT (results of an older build must not pass for this
-# one's); SPOTKICK_GATE_RESUME=1 keeps it, so a re-run after an interruption only plays what
-# is missing (CI refuses it).
+#     Wilson interval is on the wrong side; the ideal block has its own bands there);
+#   - the regression baseline: each scenario's goal rate (Fisher's exact test), mean shot
+#     speed and mean time to shot (Welch) against the same episodes of the baseline run; it
+#     prints the smallest goal-rate drop it detects with 95% power.
+# Each run starts from an empty $OUT/<block> (results of an older build must not pass for
+# this one's); SPOTKICK_GATE_RESUME=1 keeps them, so a re-run after an interruption only
+# plays what is missing (CI refuses it).
 #   scripts/stats_gate.sh SPOTKICK_BINARY [EPISODES] [OUT]
-#   scripts/stats_gate.sh --rebaseline [SPOTKICK_BINARY]   rewrites the baseline (review the diff)
+#   scripts/stats_gate.sh --rebaseline [SPOTKICK_BINARY]   rewrites both baselines (review the diff)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-baseline=assets/gate_baseline.json
 gate_seed=2026
 baseline_episodes=100
 rebaseline=0
@@ -27,20 +30,39 @@ episodes="${2:-${SPOTKICK_STATS_EPISODES:-$baseline_episodes}}"
 out="${3:-build/stats-gate}"
 jobs="${SPOTKICK_JOBS:-$(nproc)}"
 scenarios=(assets/scenarios/*.yaml)
-# Only the files the gate writes go (OUT may be a folder of the caller's).
-[ "${SPOTKICK_GATE_RESUME:-0}" = 1 ] ||
-  rm -f "$out/episodes.jsonl" "$out/shotmap.png" "$out/summary.csv" "$out/summary.json"
-"$bin" batch "${scenarios[@]}" --episodes "$episodes" --jobs "$jobs" --seed "$gate_seed" --out "$out" >/dev/null
+status=0
+
+# run_block NAME BASELINE EPISODES BASELINE_EPISODES [batch options...]
+run_block() {
+  local name="$1" baseline="$2" n="$3" n_baseline="$4"
+  shift 4
+  local dir="$out/$name"
+  # Only the files the gate writes go (OUT may be a folder of the caller's).
+  [ "${SPOTKICK_GATE_RESUME:-0}" = 1 ] ||
+    rm -f "$dir/episodes.jsonl" "$dir/shotmap.png" "$dir/summary.csv" "$dir/summary.json"
+  echo "stats_gate: block $name, $n episodes per scenario" >&2
+  "$bin" batch "${scenarios[@]}" --episodes "$n" --jobs "$jobs" --seed "$gate_seed" --out "$dir" \
+    "$@" >/dev/null
+  if [ "$rebaseline" = 1 ]; then
+    "$bin" stats "$dir/episodes.jsonl" --write-baseline "$baseline"
+    git --no-pager diff --stat -- "$baseline" || true
+    return 0
+  fi
+  local compare=(--baseline "$baseline")
+  if [ "$n" != "$n_baseline" ]; then
+    echo "stats_gate: $n episodes per scenario, the $name baseline has $n_baseline:" \
+         "only the sanity bands are checked" >&2
+    compare=()
+  fi
+  "$bin" stats "$dir/episodes.jsonl" --expect assets/expectations.yaml --plot "$dir/shotmap.png" \
+    "${compare[@]}" || status=1
+}
+
+run_block kidsize assets/gate_baseline.json "$episodes" "$baseline_episodes"
+run_block ideal assets/gate_baseline_ideal.json "$((episodes / 2))" "$((baseline_episodes / 2))" \
+  --robot-profile ideal
 if [ "$rebaseline" = 1 ]; then
-  "$bin" stats "$out/episodes.jsonl" --write-baseline "$baseline"
-  git --no-pager diff --stat -- "$baseline" || true
-  echo "stats_gate: review 'git diff $baseline' and commit it with the reason for the change" >&2
-  exit 0
+  echo "stats_gate: review 'git diff assets/gate_baseline*.json' and commit it with the reason" \
+       "for the change" >&2
 fi
-compare=(--baseline "$baseline")
-if [ "$episodes" != "$baseline_episodes" ]; then
-  echo "stats_gate: $episodes episodes per scenario, the baseline has $baseline_episodes:" \
-       "only the sanity bands are checked" >&2
-  compare=()
-fi
-"$bin" stats "$out/episodes.jsonl" --expect assets/expectations.yaml --plot "$out/shotmap.png" "${compare[@]}"
+exit "$status"

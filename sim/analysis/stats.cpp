@@ -224,7 +224,8 @@ bool known_metric(const std::string& metric) {
            names.end();
   }
   return metric == "median_time_to_shot_s" || metric == "mean_shot_speed_mps" ||
-         metric == "episodes";
+         metric == "kick_direction_sd_deg" || metric == "shot_speed_rel_sd" ||
+         metric == "falls_per_episode" || metric == "episodes";
 }
 
 // Appends to FAILURES when METRIC of S lies outside [LO, HI]; a rate by its whole interval.
@@ -253,10 +254,16 @@ void check_bound(const ScenarioStats& s, const std::string& metric, double lo, d
     value = s.median_time_to_shot_s;
   else if (metric == "mean_shot_speed_mps")
     value = s.mean_shot_speed_mps;
+  else if (metric == "kick_direction_sd_deg")
+    value = s.kick_direction_sd_deg;
+  else if (metric == "shot_speed_rel_sd")
+    value = s.shot_speed_rel_sd;
+  else if (metric == "falls_per_episode")
+    value = s.falls_per_episode;
   else
     value = static_cast<double>(s.episodes);
   if (!value) {
-    failures.push_back(where + ": no value (no shots)");
+    failures.push_back(where + ": no value (too few shots)");
   } else if (*value < lo || *value > hi) {
     std::snprintf(buf, sizeof buf, "%s = %g outside [%g, %g]", where.c_str(), *value, lo, hi);
     failures.push_back(buf);
@@ -307,16 +314,19 @@ std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& st
     profiles = v->as_map();
     for (const std::string& p : profiles->keys()) own_block.insert(p);
   }
+  // A block none of whose profiles is in STATS is validated but not listed as unchecked.
+  const auto listed = [&](const auto& in_block) {
+    return std::any_of(stats.begin(), stats.end(), in_block) ? not_checked : nullptr;
+  };
   YamlMap top_scenarios = top.at("scenarios").as_map();
-  check_block(stats, top_scenarios, [&](const ScenarioStats& s) {
-    return own_block.count(s.profile) == 0;
-  }, failures, not_checked);
+  const auto top_block = [&](const ScenarioStats& s) { return own_block.count(s.profile) == 0; };
+  check_block(stats, top_scenarios, top_block, failures, listed(top_block));
   if (profiles) {
     for (const std::string& p : profiles->keys()) {
       YamlMap block = profiles->at(p).as_map();
       YamlMap scenarios = block.at("scenarios").as_map();
-      check_block(stats, scenarios, [&](const ScenarioStats& s) { return s.profile == p; },
-                  failures, not_checked);
+      const auto in_block = [&](const ScenarioStats& s) { return s.profile == p; };
+      check_block(stats, scenarios, in_block, failures, listed(in_block));
       block.finish();
     }
     profiles->finish();

@@ -74,8 +74,9 @@ void check_complete(const std::vector<EpisodeRecord>& records, bool allow_gaps =
 /// A scenario's episodes are checked against the `profiles:` block of their robot profile
 /// when there is one, else against the top-level `scenarios:`.
 /// Metrics: <outcome>_rate (tested on its interval: min fails only when the whole interval
-/// is below it, max only when the whole interval is above it), median_time_to_shot_s and
-/// mean_shot_speed_mps (tested on the value), episodes (at least).
+/// is below it, max only when the whole interval is above it), median_time_to_shot_s,
+/// mean_shot_speed_mps, kick_direction_sd_deg, shot_speed_rel_sd and falls_per_episode
+/// (tested on the value), episodes (at least).
 /// Returns one message per failed bound (empty: the gate passes). Scenarios of the file
 /// with no episodes in STATS are not checked (their bounds are still validated) and are
 /// listed in NOT_CHECKED.
