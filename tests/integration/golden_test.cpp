@@ -20,7 +20,9 @@ namespace spotkick::testing {
 namespace {
 
 // Changed 2026-12-15: first values (oracle episodes of the humanoid keeper scripts); again
-// the same day: the ball calibrated to a real ball's roll and bounce (sim/world). The
+// the same day: the ball calibrated to a real ball's roll and bounce (sim/world); and again:
+// the robot profiles (kidsize by default: kick error, kick zone, falls), the isotropic
+// rolling resistance and the result lines' new fields (profile, aim, falls, ...). The
 // same source gives other last bits under another compiler (clang's code for the ASan build
 // rounds differently from gcc's), so each compiler has its value; within one build the
 // hash holds across job counts and machines (no GL).
@@ -29,7 +31,7 @@ const char* kGolden =
     "de2b23091a43b82474c9149862ef422502bc933b3139570a1096722e9611d55c";  // clang 14, asan preset
 #else
 const char* kGolden =
-    "0e849997c72979824888473db22f44783006a020b4c4dec0460d69153a62eec9";  // gcc 12, release
+    "5bfe30052b10b00b63b453a2dc07c8750d3d7b3511c2b68821c09b945d5fb444";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {
