@@ -51,8 +51,8 @@ struct BatchArgs {
   int jobs = 1;
   std::uint64_t seed = 1;
   std::string out_dir = "results";
-  std::string shard;     ///< "K/N"; empty: from the environment
-  int shards = -1;       ///< N for Kubernetes' JOB_COMPLETION_INDEX (-1: not given)
+  std::string shard;                 ///< "K/N"; empty: from the environment
+  int shards = -1;                   ///< N for Kubernetes' JOB_COMPLETION_INDEX (-1: not given)
   sim::ScenarioOverrides overrides;  ///< --behavior, --params, --robot-profile
   bool json = false;
   int worker_id = -1;  ///< batch-worker only: this worker's number

@@ -36,8 +36,7 @@ void read_kick(YamlMap& m, BehaviorParams& p) {
     if (std::optional<YamlValue> v = m.maybe(key))
       v->fail(std::string("moved to the robot profile (assets/profiles/*.yaml): kick_zone.") + key);
   p.kick_strength = m.get_double("strength", p.kick_strength, 0.3, 1.0);
-  p.kick_arrive_speed_mps =
-      m.get_double("arrive_speed_mps", p.kick_arrive_speed_mps, 0.0, 20.0);
+  p.kick_arrive_speed_mps = m.get_double("arrive_speed_mps", p.kick_arrive_speed_mps, 0.0, 20.0);
 }
 
 void read_shot_planner(YamlMap& m, ShotPlannerParams& s) {

@@ -33,14 +33,14 @@ struct ShotPlannerParams {
   double aim_error_m = 0.15;
   // max_probability: the planner's model of its kick, the ball and the keeper.
   double contact_sd_rad = 0.43 * M_PI / 180.0;  ///< the contact's own spread (measured)
-  double kick_speed_mps = 3.36;      ///< ball speed of a full kick (measured)
-  double ball_decel_mps2 = 0.57;     ///< rolling deceleration (the calibrated ball)
-  double keeper_speed_mps = 0.3;     ///< how fast the keeper covers ground after the kick
-  double keeper_reaction_s = 0.3;    ///< before it starts to
+  double kick_speed_mps = 3.36;                 ///< ball speed of a full kick (measured)
+  double ball_decel_mps2 = 0.57;                ///< rolling deceleration (the calibrated ball)
+  double keeper_speed_mps = 0.3;   ///< how fast the keeper covers ground after the kick
+  double keeper_reaction_s = 0.3;  ///< before it starts to
   /// Not from the params file: the robot profile's execution error, set by sim.
-  double direction_sd_rad = 0.0;     ///< kick direction sd (profile kick.direction_sd_deg)
-  double speed_rel_sd = 0.0;         ///< relative kick speed sd
-  double zone_yaw_rad = 0.0;         ///< the kick zone's heading half-width the robot kicks in
+  double direction_sd_rad = 0.0;  ///< kick direction sd (profile kick.direction_sd_deg)
+  double speed_rel_sd = 0.0;      ///< relative kick speed sd
+  double zone_yaw_rad = 0.0;      ///< the kick zone's heading half-width the robot kicks in
 };
 
 /// How the belief tracks the keeper and filters sightings (behavior/world_belief.hpp).

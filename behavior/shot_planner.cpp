@@ -53,9 +53,9 @@ struct Normal01Rule {
 double goal_probability(const FieldInfo& field, std::optional<KeeperCover> keeper, double aim_y,
                         const ShotPlannerParams& p, const ShotOrigin& o) {
   static const Normal01Rule heading_rule(48), speed_rule(9);
-  const double sd = std::sqrt(p.direction_sd_rad * p.direction_sd_rad +
-                              p.contact_sd_rad * p.contact_sd_rad +
-                              p.zone_yaw_rad * p.zone_yaw_rad / 3.0);
+  const double sd =
+      std::sqrt(p.direction_sd_rad * p.direction_sd_rad + p.contact_sd_rad * p.contact_sd_rad +
+                p.zone_yaw_rad * p.zone_yaw_rad / 3.0);
   const double aim_heading = std::atan2(aim_y - o.lateral_m, o.distance_m);
   // Inside the posts with the whole ball: the posts' inner faces less a ball radius.
   const double inside = field.goal_half_width_m - field.ball_radius_m;

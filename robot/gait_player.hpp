@@ -34,8 +34,8 @@ class GaitPlayer {
   /// The generator of the kick execution error (GaitParams::kick_*_sd); independent of the
   /// slip's so a profile without kick error leaves every step as it was. A kick's direction
   /// error turns the whole body about the expected ball position during the wind-up
-  /// (odometry does not see it), so the swing meets the ball turned, through contact; its speed error
-  /// scales the swing keys' speed.
+  /// (odometry does not see it), so the swing meets the ball turned, through contact; its speed
+  /// error scales the swing keys' speed.
   void set_kick_rng(Rng rng) { kick_rng_ = rng; }
 
   /// The generator of falls (GaitParams::fall_*): one uniform draw at every step start and

@@ -335,8 +335,6 @@ std::vector<std::string> check_expectations(const std::vector<ScenarioStats>& st
   return failures;
 }
 
-
-
 nlohmann::ordered_json stats_to_json(const std::vector<ScenarioStats>& stats) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   j["interval"] = "Wilson score, 95%";

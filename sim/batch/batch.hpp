@@ -19,8 +19,8 @@ namespace spotkick::sim {
 struct BatchOptions {
   std::vector<std::string> scenario_files;
   ScenarioOverrides overrides;  ///< replace every scenario's table, params or robot profile
-  long long episodes = 100;    ///< per scenario
-  int jobs = 1;                ///< workers
+  long long episodes = 100;     ///< per scenario
+  int jobs = 1;                 ///< workers
   /// When set and jobs > 1, each worker is a process started with this command (plus
   /// "--worker-id J" after its first two words; it must
   /// end in serve_batch_worker with the same scenarios, behaviour table and seed) instead of

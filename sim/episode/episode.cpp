@@ -369,8 +369,7 @@ void Episode::watch_kick() {
   if (!kicked_from_) {
     if (!gait_->kicking()) return;
     kicked_from_ = ball;
-    if (aim_y_)
-      result_.aim = Eigen::Vector2d(*aim_y_, model_.scenario.ball.radius_m);
+    if (aim_y_) result_.aim = Eigen::Vector2d(*aim_y_, model_.scenario.ball.radius_m);
     return;
   }
   if (result_.kick_direction_error_deg || !result_.aim) return;

@@ -94,7 +94,7 @@ struct EpisodeResult {
   ShotRecord shot;
   Eigen::Vector3d ball_end = Eigen::Vector3d::Zero();  ///< ball position when the episode ended, m
   size_t trace_len = 0;
-  std::string final_state;  ///< the automaton's state path at the end, e.g. "q5/wait"
+  std::string final_state;    ///< the automaton's state path at the end, e.g. "q5/wait"
   std::string robot_profile;  ///< the kicker's robot profile (its name)
   /// The shot planner's aim on the goal line, (y, z) in the field frame: the offset it chose
   /// from the goal's mid point as the robot saw the goal, at the ball centre's height; empty
@@ -103,9 +103,9 @@ struct EpisodeResult {
   /// Heading of the ball's first kKickHeadingM of travel after the kick minus the heading
   /// from where it was kicked to the aim, degrees (+ counter-clockwise, toward the left post).
   std::optional<double> kick_direction_error_deg;
-  int falls = 0;            ///< times the kicker fell (and got up again)
-  int warnings = 0;         ///< numerical trouble detected (the episode then ends in error)
-  std::string error;        ///< why the outcome is `error`
+  int falls = 0;      ///< times the kicker fell (and got up again)
+  int warnings = 0;   ///< numerical trouble detected (the episode then ends in error)
+  std::string error;  ///< why the outcome is `error`
   std::vector<behavior::TraceEntry> trace;
   PhaseProfile profile;
 };

@@ -1,8 +1,8 @@
 #include "sim/episode/scenario.hpp"
 
-#include <cmath>
 #include <dirent.h>
 #include <sys/stat.h>
+#include <cmath>
 
 #include <algorithm>
 #include <map>

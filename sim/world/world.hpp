@@ -49,7 +49,7 @@ class World {
   bool ball_touched_kicker() const { return touched_kicker_; }
 
  private:
-  struct Bullet;  // Bullet objects, kept out of this header
+  struct Bullet;                   // Bullet objects, kept out of this header
   void resist_rolling(double dt);  // isotropic rolling resistance (world.cpp says why)
   std::unique_ptr<Bullet> bt_;
   double rolling_friction_m_ = 0.0, ball_radius_m_ = 0.0;

@@ -34,7 +34,8 @@ std::map<std::string, std::function<double(const BehaviorParams&)>> fields() {
       {"shot_planner.aim_error_m", [](const BehaviorParams& p) { return p.shot.aim_error_m; }},
       {"shot_planner.contact_sd_deg",
        [](const BehaviorParams& p) { return p.shot.contact_sd_rad * 180.0 / M_PI; }},
-      {"shot_planner.kick_speed_mps", [](const BehaviorParams& p) { return p.shot.kick_speed_mps; }},
+      {"shot_planner.kick_speed_mps",
+       [](const BehaviorParams& p) { return p.shot.kick_speed_mps; }},
       {"shot_planner.ball_decel_mps2",
        [](const BehaviorParams& p) { return p.shot.ball_decel_mps2; }},
       {"shot_planner.keeper_speed_mps",
@@ -99,14 +100,16 @@ TEST(BehaviorParams, EachKeySetsItsOwnField) {
 }
 
 TEST(BehaviorParams, ThePlannerMethodIsOneOfTwoWords) {
-  EXPECT_EQ(parse_behavior_params("shot_planner:\n  method: max_probability\n", "t.yaml").shot.method,
-            ShotPlannerParams::Method::max_probability);
+  EXPECT_EQ(
+      parse_behavior_params("shot_planner:\n  method: max_probability\n", "t.yaml").shot.method,
+      ShotPlannerParams::Method::max_probability);
   try {
     parse_behavior_params("shot_planner:\n  method: best\n", "t.yaml");
     FAIL() << "accepted an unknown method";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("t.yaml:2: key 'shot_planner.method': unknown method 'best'"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("t.yaml:2: key 'shot_planner.method': unknown method 'best'"),
+        std::string::npos)
         << e.what();
   }
 }

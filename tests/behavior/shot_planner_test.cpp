@@ -81,8 +81,8 @@ ShotPlannerParams kidsize_model() {
 double monte_carlo_probability(const FieldInfo& f, std::optional<KeeperCover> keeper, double aim,
                                const ShotPlannerParams& p, const ShotOrigin& o, int n) {
   Rng rng(42);
-  const double sd = std::sqrt(p.direction_sd_rad * p.direction_sd_rad +
-                              p.contact_sd_rad * p.contact_sd_rad);
+  const double sd =
+      std::sqrt(p.direction_sd_rad * p.direction_sd_rad + p.contact_sd_rad * p.contact_sd_rad);
   int goals = 0;
   for (int i = 0; i < n; ++i) {
     // The zone's heading error is uniform in +-zone_yaw, the kick's and contact's normal.
@@ -99,9 +99,9 @@ double monte_carlo_probability(const FieldInfo& f, std::optional<KeeperCover> ke
     }
     if (x < o.distance_m) continue;  // stopped short
     if (std::abs(y) >= f.goal_half_width_m - f.ball_radius_m) continue;
-    if (keeper && std::abs(y - keeper->y_m) < keeper->half_width_m + f.ball_radius_m +
-                                                  p.keeper_speed_mps *
-                                                      std::max(0.0, t - p.keeper_reaction_s))
+    if (keeper &&
+        std::abs(y - keeper->y_m) < keeper->half_width_m + f.ball_radius_m +
+                                        p.keeper_speed_mps * std::max(0.0, t - p.keeper_reaction_s))
       continue;
     ++goals;
   }

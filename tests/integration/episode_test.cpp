@@ -21,10 +21,9 @@ TEST(Episode, RunJsonHasTheContractKeysAndTheRecordedOutcome) {
   const CliResult r = run_cli(cmd);
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  for (const char* key :
-       {"scenario", "seed", "outcome", "sim_time_s", "time_to_shot_s", "crossing", "shot_speed_mps",
-        "trace_len", "keeper_at_shot", "keeper_touched", "final_state", "profile", "aim",
-        "kick_direction_error_deg", "falls"})
+  for (const char* key : {"scenario", "seed", "outcome", "sim_time_s", "time_to_shot_s", "crossing",
+                          "shot_speed_mps", "trace_len", "keeper_at_shot", "keeper_touched",
+                          "final_state", "profile", "aim", "kick_direction_error_deg", "falls"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["scenario"], "default");
   EXPECT_EQ(j["seed"], 1);

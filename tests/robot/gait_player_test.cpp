@@ -396,7 +396,8 @@ TEST(GaitPlayer, FallsPerStepAtTheProfilesRate) {
 // meanwhile are ignored.
 TEST(GaitPlayer, AFallTipsOverLiesGetsUpAndStandsWhereItFell) {
   const RobotModel m = RobotModel::load(kKicker);
-  const MotionLibrary lib = MotionLibrary::load(std::string(SPOTKICK_SOURCE_DIR) + "/assets/motions", m);
+  const MotionLibrary lib =
+      MotionLibrary::load(std::string(SPOTKICK_SOURCE_DIR) + "/assets/motions", m);
   GaitParams p;
   p.fall_per_step = 1.0;  // the first step is a fall
   p.fall_lie_s = 0.5;

@@ -38,7 +38,8 @@ std::map<std::string, std::function<double(const RobotProfile&)>> fields() {
       {"falls.per_step", [](const RobotProfile& p) { return p.gait.fall_per_step; }},
       {"falls.per_step_at_full_speed",
        [](const RobotProfile& p) { return p.gait.fall_per_step_speed; }},
-      {"falls.per_step_at_full_turn", [](const RobotProfile& p) { return p.gait.fall_per_step_turn; }},
+      {"falls.per_step_at_full_turn",
+       [](const RobotProfile& p) { return p.gait.fall_per_step_turn; }},
       {"falls.per_kick", [](const RobotProfile& p) { return p.gait.fall_per_kick; }},
       {"falls.lie_s", [](const RobotProfile& p) { return p.gait.fall_lie_s; }},
   };
@@ -118,7 +119,8 @@ TEST(RobotProfile, BadInputNamesFileLineKeyAndValue) {
             "p.yaml:2: key 'kick.speed_rel_sd': value '0.5' outside [0, 0.3]");
   EXPECT_EQ(error_of("kick_zone:\n  stop_fraction: 0\n"),
             "p.yaml:2: key 'kick_zone.stop_fraction': value '0' outside [0.1, 1]");
-  EXPECT_EQ(error_of("name: ''\n"), "p.yaml:1: key 'name': an empty name (results are keyed by it)");
+  EXPECT_EQ(error_of("name: ''\n"),
+            "p.yaml:1: key 'name': an empty name (results are keyed by it)");
 }
 
 // The scenario's overrides go on top of the file's values, section by section.

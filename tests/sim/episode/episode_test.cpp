@@ -234,7 +234,8 @@ TEST(Episode, ATableWithItsOwnStateNamesPlaysTheSameEpisode) {
   const std::string scenario = scenario_file("named_states", "perception: {source: oracle}\n");
   const EpisodeModel paper = EpisodeModel::load(scenario);
   ScenarioOverrides table;
-  table.behavior_table = std::string(SPOTKICK_SOURCE_DIR) + "/tests/bad_inputs/fsm/named_states.yaml";
+  table.behavior_table =
+      std::string(SPOTKICK_SOURCE_DIR) + "/tests/bad_inputs/fsm/named_states.yaml";
   const EpisodeModel named = EpisodeModel::load(scenario, table);
   ASSERT_EQ(named.automaton.states()[0].id, "search");
   Episode a(paper, 5), b(named, 5);

@@ -49,11 +49,23 @@ TEST(ResultJson, KeysComeInTheDocumentedOrderWithTheirValues) {
   // docs/design.md, episodes.jsonl (run --json: no index, error only for errors).
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
-  const std::vector<std::string> want = {
-      "scenario", "seed",           "outcome",   "sim_time_s",     "time_to_shot_s",
-      "crossing", "shot_speed_mps", "trace_len", "keeper_at_shot", "keeper_touched",
-      "ball_end", "final_state",    "profile",   "aim",            "kick_direction_error_deg",
-      "falls",    "warnings"};
+  const std::vector<std::string> want = {"scenario",
+                                         "seed",
+                                         "outcome",
+                                         "sim_time_s",
+                                         "time_to_shot_s",
+                                         "crossing",
+                                         "shot_speed_mps",
+                                         "trace_len",
+                                         "keeper_at_shot",
+                                         "keeper_touched",
+                                         "ball_end",
+                                         "final_state",
+                                         "profile",
+                                         "aim",
+                                         "kick_direction_error_deg",
+                                         "falls",
+                                         "warnings"};
   EXPECT_EQ(keys, want);
   EXPECT_EQ(j["scenario"], "keeper_sway");
   EXPECT_EQ(j["seed"].get<std::uint64_t>(), r.seed);

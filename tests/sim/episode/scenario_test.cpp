@@ -146,7 +146,8 @@ TEST(Scenario, RobotProfileByNameWithOverrides) {
   EXPECT_EQ(ideal.kicker.profile.name, "ideal");
   EXPECT_EQ(ideal.kicker.gait.kick_direction_sd_rad, 0.0);
   const Scenario over = parse_scenario(
-      "kicker: {profile: ideal}\nprofile:\n  kick: {speed_rel_sd: 0.2}\n  gait: {slip_sigma: 0.1}\n",
+      "kicker: {profile: ideal}\nprofile:\n  kick: {speed_rel_sd: 0.2}\n  gait: {slip_sigma: "
+      "0.1}\n",
       "x.yaml", ".");
   EXPECT_EQ(over.kicker.profile.name, "ideal");
   EXPECT_DOUBLE_EQ(over.kicker.gait.kick_speed_rel_sd, 0.2);

@@ -29,7 +29,7 @@ struct KickResult {
   double direction_rad = 0.0;  ///< ball heading minus the kicking foot's heading
   double roll_m = 0.0;         ///< ball travel until it stops (open field) or the time limit
   bool touched = false;
-  bool crossed_goal_line = false;  ///< the ball entered the goal (only with a goal ahead)
+  bool crossed_goal_line = false;    ///< the ball entered the goal (only with a goal ahead)
   std::optional<double> crossing_y;  ///< where the centre crossed the goal line's x
   double drawn_yaw_rad = 0.0;        ///< the kick's drawn body turn
   double drawn_speed_scale = 1.0;    ///< and swing speed factor
@@ -211,12 +211,13 @@ TEST(KickWorld, ProfilesRealiseTheirKickErrorOver200Kicks) {
       dir.push_back(std::remainder(std::atan2(*r.crossing_y, 1.5) - j.yaw_rad, 2 * M_PI) / kDeg);
     }
     const Stats v = stats(speed), d = stats(dir);
-    std::cout << "[kick_world] " << name << " gains: direction per body turn " << slope(yaw, dir) << " (launch " << slope(yaw, launch) << ")"
+    std::cout << "[kick_world] " << name << " gains: direction per body turn " << slope(yaw, dir)
+              << " (launch " << slope(yaw, launch) << ")"
               << ", speed per swing speed " << slope(scale, speed) / v.mean << "\n";
     std::cout << "[kick_world] " << name << ", 200 kicks: direction mean " << d.mean << " deg, sd "
               << d.sd << " (profile " << profile.gait.kick_direction_sd_rad / kDeg
-              << "); speed mean " << v.mean << " m/s, relative sd " << v.sd / v.mean
-              << " (profile " << profile.gait.kick_speed_rel_sd << ")\n";
+              << "); speed mean " << v.mean << " m/s, relative sd " << v.sd / v.mean << " (profile "
+              << profile.gait.kick_speed_rel_sd << ")\n";
     if (std::string(name) == "kidsize") {
       EXPECT_NEAR(d.sd, profile.gait.kick_direction_sd_rad / kDeg,
                   0.15 * profile.gait.kick_direction_sd_rad / kDeg);
