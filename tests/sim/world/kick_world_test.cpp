@@ -249,6 +249,33 @@ TEST(KickWorld, BallSpeedIsProportionalToTheStrength) {
   }
 }
 
+// A mis-hit: the ball not where the robot believes. Up to 2 cm beside the kicking foot's
+// line the flat toe face meets it (full speed, straight); further out the toe's edge does,
+// turning it away and, further still, slowing it. Measured (right foot, ball to its left):
+// 0 and 2 cm 3.38 m/s at 0 deg; 4 cm 3.34 m/s at +6.0 deg; 6 cm 3.10 at +19.2; 8 cm 2.33 at
+// +31.0. Bounds at half those effects.
+TEST(KickWorld, ABallBesideTheFootIsMisHit) {
+  const Rig rig;
+  std::vector<KickResult> r;
+  for (double off : {0.0, 0.02, 0.04, 0.06, 0.08}) {
+    Jitter j;
+    j.offset.y() = off;  // toward the robot's left: beside the right foot's line
+    r.push_back(kick(rig, robot::Foot::right, {3.0, 0.0}, j, 500.0, 0.3));
+    std::cout << "[kick_world] ball " << off * 100 << " cm beside the right foot: "
+              << r.back().speed_mps << " m/s, direction " << r.back().direction_rad / kDeg
+              << " deg\n";
+    ASSERT_TRUE(r.back().touched) << off;
+  }
+  for (int i : {0, 1}) {
+    EXPECT_GT(r[i].speed_mps, 3.2) << i;
+    EXPECT_LT(std::abs(r[i].direction_rad / kDeg), 1.0) << i;
+  }
+  EXPECT_GT(r[2].direction_rad / kDeg, 3.0);
+  EXPECT_GT(r[3].direction_rad / kDeg, 9.5);
+  EXPECT_GT(r[4].direction_rad / kDeg, 15.0);
+  EXPECT_LT(r[4].speed_mps, r[0].speed_mps - 0.5 * (r[0].speed_mps - 2.33));
+}
+
 TEST(KickWorld, BallCarriesFromThePenaltyMarkIntoTheGoalAndRollsPast1500mm) {
   const Rig rig;
   for (robot::Foot foot : {robot::Foot::right, robot::Foot::left}) {
