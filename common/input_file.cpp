@@ -24,4 +24,11 @@ void check_input_file(const std::string& path, long long max_bytes) {
                           std::to_string(max_bytes >> 20) + " MiB an input file may be");
 }
 
+std::string file_stem(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = base.rfind('.');
+  return dot == std::string::npos ? base : base.substr(0, dot);
+}
+
 }  // namespace spotkick

@@ -15,4 +15,8 @@ constexpr long long kMaxConfigBytes = 8LL << 20;
 /// MAX_BYTES (< 0: no limit).
 void check_input_file(const std::string& path, long long max_bytes = kMaxConfigBytes);
 
+/// PATH's file name without its folder and its last extension ("a/b.yaml" -> "b"): the
+/// default name of a scenario, profile or motion file.
+std::string file_stem(const std::string& path);
+
 }  // namespace spotkick

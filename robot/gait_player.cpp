@@ -143,29 +143,7 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
     advance_fall(dt);
     return;
   }
-  if (playing_) {
-    motion_time_ += dt;
-    if (playing_kind_ == MotionRequest::Kind::kick) twist_on_support_foot();
-    if (motion_time_ >= playing_->duration_s(motion_stretch_)) {
-      if (playing_kind_ == MotionRequest::Kind::dive) {
-        ++dives_done_;
-        // A dive may start mid-step; its file ends standing, with the feet home.
-        foot_[kLeft] = nominal_foot(pose_, Foot::left);
-        foot_[kRight] = nominal_foot(pose_, Foot::right);
-      } else {
-        ++kicks_done_;
-      }
-      playing_ = nullptr;
-      motion_time_ = 0.0;
-      // A kick can end on the ground (the draw comes after the ball has left).
-      if (playing_kind_ == MotionRequest::Kind::kick && falls_now(params_.fall_per_kick)) {
-        start_fall(fall_rng_.uniform() < 0.5);
-        return;
-      }
-    }
-    solve_legs();
-    return;
-  }
+  if (playing_) return advance_motion(dt);
   if (request.kind == MotionRequest::Kind::dive) {
     stepping_ = false;
     velocity_.setZero();  // a fall ends the walk
@@ -184,15 +162,7 @@ void GaitPlayer::step(double dt, const MotionRequest& request, const HeadRequest
   };
   const bool feet_home = home(Foot::left) && home(Foot::right);
   if (!stepping_ && (moving || !feet_home)) {
-    const double speed = std::max(std::abs(velocity_.x()) / params_.max_vx_mps,
-                                  std::abs(velocity_.y()) / params_.max_vy_mps);
-    const double turn = std::abs(velocity_.z()) / params_.max_omega_radps;
-    if (falls_now(params_.fall_per_step + params_.fall_per_step_speed * speed * speed +
-                  params_.fall_per_step_turn * turn * turn)) {
-      // Walking forward it falls forward, backward backward; on the spot either way.
-      start_fall(velocity_.x() > 1e-9 || (velocity_.x() > -1e-9 && fall_rng_.uniform() < 0.5));
-      return;
-    }
+    if (falls_instead_of_stepping()) return;
     start_step();
   }
   if (stepping_) {
@@ -242,6 +212,41 @@ void GaitPlayer::twist_on_support_foot() {
   turn(pose_);
   turn(foot_[kLeft]);
   turn(foot_[kRight]);
+}
+
+void GaitPlayer::advance_motion(double dt) {
+  motion_time_ += dt;
+  if (playing_kind_ == MotionRequest::Kind::kick) twist_on_support_foot();
+  if (motion_time_ >= playing_->duration_s(motion_stretch_)) {
+    if (playing_kind_ == MotionRequest::Kind::dive) {
+      ++dives_done_;
+      // A dive may start mid-step; its file ends standing, with the feet home.
+      foot_[kLeft] = nominal_foot(pose_, Foot::left);
+      foot_[kRight] = nominal_foot(pose_, Foot::right);
+    } else {
+      ++kicks_done_;
+    }
+    playing_ = nullptr;
+    motion_time_ = 0.0;
+    // A kick can end on the ground (the draw comes after the ball has left).
+    if (playing_kind_ == MotionRequest::Kind::kick && falls_now(params_.fall_per_kick)) {
+      start_fall(fall_rng_.uniform() < 0.5);
+      return;
+    }
+  }
+  solve_legs();
+}
+
+bool GaitPlayer::falls_instead_of_stepping() {
+  const double speed = std::max(std::abs(velocity_.x()) / params_.max_vx_mps,
+                                std::abs(velocity_.y()) / params_.max_vy_mps);
+  const double turn = std::abs(velocity_.z()) / params_.max_omega_radps;
+  if (!falls_now(params_.fall_per_step + params_.fall_per_step_speed * speed * speed +
+                 params_.fall_per_step_turn * turn * turn))
+    return false;
+  // Walking forward it falls forward, backward backward; on the spot either way.
+  start_fall(velocity_.x() > 1e-9 || (velocity_.x() > -1e-9 && fall_rng_.uniform() < 0.5));
+  return true;
 }
 
 bool GaitPlayer::falls_now(double probability) { return fall_rng_.uniform() < probability; }

@@ -6,7 +6,10 @@
 // plays the kick_left / kick_right motion file (joint keyframes generated off-line through
 // leg IK by `spotkick gaitgen`, see gait_generator.hpp), its swing keys stretched by
 // 1 / strength; a dive plays dive_left / dive_right at once (the keeper). Slip noise scales each
-// step's real displacement against the odometry the robot believes.
+// step's real displacement against the odometry the robot believes. The robot profile's
+// execution errors live here too: each kick's direction error (the body turns about the
+// expected ball during the wind-up) and speed error (the swing's speed), and falls (at a
+// step's start or a kick's end: tip over, lie, play get_up, stand where it fell).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -123,6 +126,8 @@ class GaitPlayer {
   void play(const Motion& motion, MotionRequest::Kind kind, double stretch);
   void start_kick(const KickRequest& kick);
   bool falls_now(double probability);  // one draw
+  void advance_motion(double dt);      // a kick or dive playing
+  bool falls_instead_of_stepping();    // draws the fall of a step about to start
   void start_fall(bool forward);
   void advance_fall(double dt);
 

@@ -1,4 +1,5 @@
 #include "robot/motion_file.hpp"
+#include "common/input_file.hpp"
 #include "common/angles.hpp"
 
 #include <algorithm>
@@ -25,13 +26,6 @@ std::string fixed(double x, int decimals) {
   std::string s = buf;
   if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
   return s;
-}
-
-std::string file_stem(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  const size_t dot = base.rfind('.');
-  return dot == std::string::npos ? base : base.substr(0, dot);
 }
 
 MotionKind parse_kind(const YamlValue& v) {

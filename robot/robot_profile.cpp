@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/input_file.hpp"
 #include "common/yaml_reader.hpp"
 
 namespace spotkick::robot {
@@ -9,13 +10,6 @@ namespace spotkick::robot {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-std::string stem_of(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const size_t dot = name.find_last_of('.');
-  return dot == std::string::npos ? name : name.substr(0, dot);
-}
 
 void read_gait(YamlMap& m, GaitParams& g) {
   g.max_vx_mps = m.get_double("max_vx_mps", g.max_vx_mps, 0.01, 2.0);
@@ -53,7 +47,7 @@ RobotProfile from_document(const YamlDocument& doc) {
   YamlMap top = doc.root_map();
   RobotProfile p;
   p.file = doc.file();
-  p.name = top.get_string("name", stem_of(doc.file()));
+  p.name = top.get_string("name", file_stem(doc.file()));
   if (p.name.empty()) top.at("name").fail("an empty name (results are keyed by it)");
   read_robot_profile_sections(top, p);
   top.finish();

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <map>
 
+#include "common/input_file.hpp"
 #include "common/error.hpp"
 #include "common/yaml_reader.hpp"
 #include "sim/episode/asset_dir.hpp"
@@ -28,13 +29,6 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
 std::string dir_of(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? "." : path.substr(0, slash);
-}
-
-std::string stem_of(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const size_t dot = name.find_last_of('.');
-  return dot == std::string::npos ? name : name.substr(0, dot);
 }
 
 // "a, b, c" of NAMES.
@@ -248,7 +242,7 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
   YamlMap top = doc.root_map();
   Scenario s;
   s.file = file_name;
-  s.name = top.get_string("name", stem_of(file_name));
+  s.name = top.get_string("name", file_stem(file_name));
   if (s.name.empty()) top.at("name").fail("an empty name (results are keyed by it)");
   read_section(top, "field", [&](YamlMap& m) { read_field(m, s.field); });
   read_section(top, "goal", [&](YamlMap& m) { read_goal(m, s.goal); });
