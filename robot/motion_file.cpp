@@ -1,6 +1,6 @@
 #include "robot/motion_file.hpp"
-#include "common/input_file.hpp"
 #include "common/angles.hpp"
+#include "common/input_file.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <map>
 
-#include "common/input_file.hpp"
 #include "common/error.hpp"
+#include "common/input_file.hpp"
 #include "common/yaml_reader.hpp"
 #include "sim/episode/asset_dir.hpp"
 #include "sim/episode/keeper_policy.hpp"

@@ -261,9 +261,9 @@ TEST(KickWorld, ABallBesideTheFootIsMisHit) {
     Jitter j;
     j.offset.y() = off;  // toward the robot's left: beside the right foot's line
     r.push_back(kick(rig, robot::Foot::right, {3.0, 0.0}, j, 500.0, 0.3));
-    std::cout << "[kick_world] ball " << off * 100 << " cm beside the right foot: "
-              << r.back().speed_mps << " m/s, direction " << r.back().direction_rad / kDeg
-              << " deg\n";
+    std::cout << "[kick_world] ball " << off * 100
+              << " cm beside the right foot: " << r.back().speed_mps << " m/s, direction "
+              << r.back().direction_rad / kDeg << " deg\n";
     ASSERT_TRUE(r.back().touched) << off;
   }
   for (int i : {0, 1}) {
