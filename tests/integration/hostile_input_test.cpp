@@ -85,15 +85,17 @@ TEST(HostileWorkers, AWorkerProcessThatDiesIsNamedAndARerunFinishes) {
   const std::string s = quick_scenario();
   const std::string dir = out_dir("worker_dies");
   // Worker 1 dies on its first episode; worker 0 runs the others; that one is missing.
+  // Twelve episodes, so a worker 1 slow to start (a loaded machine) still gets one before
+  // worker 0 has taken them all.
   const CliResult r = run_cli_env("SPOTKICK_FAULT_WORKER_EXIT=1",
-                                  "batch " + s + " --episodes 4 --jobs 2 --out " + dir);
+                                  "batch " + s + " --episodes 12 --jobs 2 --out " + dir);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("worker 1 ended during episode"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("3 of 4 episodes ran (summary written)"), std::string::npos) << r.err;
-  EXPECT_NE(slurp(dir + "/summary.json").find("\"episodes\": 3"), std::string::npos);
-  const CliResult again = run_cli("batch " + s + " --episodes 4 --jobs 2 --out " + dir);
+  EXPECT_NE(r.err.find("11 of 12 episodes ran (summary written)"), std::string::npos) << r.err;
+  EXPECT_NE(slurp(dir + "/summary.json").find("\"episodes\": 11"), std::string::npos);
+  const CliResult again = run_cli("batch " + s + " --episodes 12 --jobs 2 --out " + dir);
   EXPECT_EQ(again.status, 0) << again.err;
-  EXPECT_NE(again.err.find("ran 1, skipped 3"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("ran 1, skipped 11"), std::string::npos) << again.err;
 }
 
 TEST(HostileAssets, DefaultsResolveFromAnyDirectoryAndABadOverrideIsNamed) {
