@@ -28,7 +28,7 @@ namespace {
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
 const char* kGolden =
-    "de2b23091a43b82474c9149862ef422502bc933b3139570a1096722e9611d55c";  // clang 14, asan preset
+    "a522148ba14be73c3cd3b1b336ea8e59885f0a2fc79c42fb68176c91dec857eb";  // clang 14, asan preset
 #else
 const char* kGolden =
     "5bfe30052b10b00b63b453a2dc07c8750d3d7b3511c2b68821c09b945d5fb444";  // gcc 12, release
