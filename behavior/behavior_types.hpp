@@ -8,6 +8,7 @@
 
 #include "robot/motion_request.hpp"
 #include "robot/pose2.hpp"
+#include "robot/robot_profile.hpp"
 #include "vision/percepts.hpp"
 
 namespace spotkick::behavior {
@@ -65,11 +66,8 @@ struct BehaviorParams {
   double kick_spot_x_m = 0.15;     ///< ball centre ahead of the robot origin for a kick
   /// The kick zone (w5): tolerances around the kick spot, and the part of the zone the
   /// robot lines up to before it stops. Not from the params file: the robot profile's
-  /// kick_zone (robot/robot_profile.hpp), set by sim; these defaults equal profiles/ideal.
-  double kick_tol_x_m = 0.025;
-  double kick_tol_y_m = 0.018;
-  double kick_tol_yaw_rad = 0.08;
-  double kick_stop_fraction = 0.5;
+  /// (robot/robot_profile.hpp), set by sim; the defaults are profiles/ideal's.
+  robot::KickZone kick_zone;
   double approach_standoff_m = 0.30;  ///< q1/q2 stop this far behind the ball
   double ball_clearance_m = 0.25;     ///< keep the body this far from the ball while circling
   double look_goal_s = 1.8;        ///< q2 looks at the left post, right post and keeper this long

@@ -48,9 +48,9 @@ std::vector<bool> Symbolizer::conditions(const WorldBelief& b, const BehaviorInp
              offset < params_.aligned_offset_m);
 
   const double foot_y = b.foot == robot::Foot::left ? params_.foot_y_m : -params_.foot_y_m;
-  const bool at_spot = std::abs(rel.x() - params_.kick_spot_x_m) < params_.kick_tol_x_m &&
-                       std::abs(rel.y() - foot_y) < params_.kick_tol_y_m &&
-                       yaw_err < params_.kick_tol_yaw_rad;
+  const robot::KickZone& zone = params_.kick_zone;
+  const bool at_spot = std::abs(rel.x() - params_.kick_spot_x_m) < zone.tol_x_m &&
+                       std::abs(rel.y() - foot_y) < zone.tol_y_m && yaw_err < zone.tol_yaw_rad;
   const bool stopped = in.velocity.head<2>().norm() < 0.01 && std::abs(in.velocity.z()) < 0.05;
   set(5, at_spot && stopped && !in.kicking);
   return holds;

@@ -44,6 +44,7 @@ GaitPlayer::GaitPlayer(const RobotModel& model, GaitParams params, Pose2 start, 
     motions = own_motions_.get();
   }
   motions_ = motions;
+  get_up_ = &motions_->get("get_up");
   for (Foot f : {Foot::left, Foot::right}) {
     const Motion& k = motions_->kick(f);
     if (std::abs(k.pelvis_height_m - params_.hip_height_m) > 1e-6)
@@ -184,22 +185,22 @@ void GaitPlayer::start_kick(const KickRequest& kick) {
   kick_spot_x_ = kick.spot_x_m;
   const Motion& motion = motions_->kick(kick.foot);
   const double stretch = 1.0 / (std::clamp(kick.strength, 0.3, 1.0) * kick_error_.speed_scale);
-  // The body twists on its support foot over the wind-up, before the swing starts.
-  kick_twist_s_ = 0.0;
+  // The body turns over the wind-up, before the swing starts.
+  kick_turn_s_ = 0.0;
   for (const Keyframe& key : motion.keys) {
     if (key.swing) break;
-    kick_twist_s_ += key.duration_s;
+    kick_turn_s_ += key.duration_s;
   }
-  kick_twisted_ = 0.0;
+  kick_turned_ = 0.0;
   play(motion, MotionRequest::Kind::kick, stretch);
 }
 
-void GaitPlayer::twist_on_support_foot() {
-  if (kick_error_.yaw_offset_rad == 0.0 || kick_twist_s_ <= 0.0) return;
-  const double ramp = std::min(1.0, motion_time_ / kick_twist_s_);
-  const double d = ramp * kick_error_.yaw_offset_rad - kick_twisted_;
+void GaitPlayer::turn_by_kick_error() {
+  if (kick_error_.yaw_offset_rad == 0.0 || kick_turn_s_ <= 0.0) return;
+  const double ramp = std::min(1.0, motion_time_ / kick_turn_s_);
+  const double d = ramp * kick_error_.yaw_offset_rad - kick_turned_;
   if (d == 0.0) return;
-  kick_twisted_ += d;
+  kick_turned_ += d;
   // A rotation by D about where the robot expects the ball (so the swing meets it turned but
   // at the same point of the foot): the robot frame and both feet turn with it.
   const double side = kick_foot_ == Foot::left ? 1.0 : -1.0;
@@ -216,7 +217,7 @@ void GaitPlayer::twist_on_support_foot() {
 
 void GaitPlayer::advance_motion(double dt) {
   motion_time_ += dt;
-  if (playing_kind_ == MotionRequest::Kind::kick) twist_on_support_foot();
+  if (playing_kind_ == MotionRequest::Kind::kick) turn_by_kick_error();
   if (motion_time_ >= playing_->duration_s(motion_stretch_)) {
     if (playing_kind_ == MotionRequest::Kind::dive) {
       ++dives_done_;
@@ -263,17 +264,18 @@ void GaitPlayer::start_fall(bool forward) {
 
 void GaitPlayer::advance_fall(double dt) {
   fall_time_ += dt;
-  const Motion& get_up = motions_->get("get_up");
   const double side = fall_forward_ ? 1.0 : -1.0;
   if (fall_ == FallPhase::falling) {
     // Accelerating over (a body tipping about its feet), into the get-up file's first pose.
     const double s = std::min(1.0, fall_time_ / kFallS);
     tilt_ = side * kFallTiltRad * s * s;
-    JointAngles lying = q_;
-    get_up.sample(0.0, 1.0, lying);
+    // Toward the get-up motion's first pose; the joints it does not drive (the head) toward
+    // where their controller has them now.
+    fall_to_q_ = q_;  // same size: no allocation
+    get_up_->sample(0.0, 1.0, fall_to_q_);
     const double e = cosine_ease(s);
     for (size_t j = 0; j < q_.size(); ++j)
-      q_[j] = fall_from_q_[j] + e * (lying[j] - fall_from_q_[j]);
+      q_[j] = fall_from_q_[j] + e * (fall_to_q_[j] - fall_from_q_[j]);
     if (s >= 1.0) {
       fall_ = FallPhase::lying;
       fall_time_ = 0.0;
@@ -284,9 +286,8 @@ void GaitPlayer::advance_fall(double dt) {
       fall_time_ = 0.0;
     }
   } else {
-    const double d = get_up.duration_s();
-    const double s = std::min(1.0, fall_time_ / d);
-    get_up.sample(fall_time_, 1.0, q_);
+    const double s = std::min(1.0, fall_time_ / get_up_->duration_s());
+    get_up_->sample(fall_time_, 1.0, q_);
     tilt_ = side * kFallTiltRad * (1.0 - cosine_ease(s));
     if (s >= 1.0) {  // standing again, feet home, where it fell
       fall_ = FallPhase::none;

@@ -107,10 +107,10 @@ class GaitPlayer {
   Rng kick_rng_{0x6b69636b};
   KickError kick_error_;
   Foot kick_foot_ = Foot::right;
-  double kick_twist_s_ = 0.0;  // the wind-up's length: the twist is complete when the swing starts
-  double kick_twisted_ = 0.0;  // how far the body has twisted so far
-  double kick_spot_x_ = 0.15;  // the twist's pivot ahead of the robot origin
-  void twist_on_support_foot();
+  double kick_turn_s_ = 0.0;   // the wind-up's length: the turn is complete when the swing starts
+  double kick_turned_ = 0.0;   // how far the body has turned so far
+  double kick_spot_x_ = 0.15;  // the turn's pivot ahead of the robot origin
+  void turn_by_kick_error();
   std::shared_ptr<const MotionLibrary> own_motions_;  // made when none was passed in
   const MotionLibrary* motions_ = nullptr;
 
@@ -139,6 +139,8 @@ class GaitPlayer {
   double tilt_ = 0.0;                  // rad about the ground line under toes (+) or heels (-)
   double toe_x_ = 0.0, heel_x_ = 0.0;  // the standing figure's front and back, robot frame
   JointAngles fall_from_q_;            // the joint angles when the fall began
+  JointAngles fall_to_q_;  // where the fall takes them this step (kept to reuse its memory)
+  const Motion* get_up_ = nullptr;  // the motion library's get_up
   int falls_ = 0;
 
   const Motion* playing_ = nullptr;  // the playing kick or dive motion, null when walking

@@ -19,10 +19,10 @@ OptionOutput AdjustFoot::tick(OptionContext& ctx) {
   // Dead band: stop (so w5's "stopped" can hold) once within the profile's part of the kick
   // zone (ideal: half of it; a KidSize robot kicks as soon as the ball is inside).
   const Eigen::Vector2d rel = b.to_robot(Eigen::Vector2d(goal.x, goal.y));
-  const double f = ctx.params.kick_stop_fraction;
-  if (std::abs(rel.x()) < f * ctx.params.kick_tol_x_m &&
-      std::abs(rel.y()) < f * ctx.params.kick_tol_y_m &&
-      std::abs(wrap_angle(goal.yaw - b.robot.yaw)) < f * ctx.params.kick_tol_yaw_rad) {
+  const robot::KickZone& zone = ctx.params.kick_zone;
+  const double f = zone.stop_fraction;
+  if (std::abs(rel.x()) < f * zone.tol_x_m && std::abs(rel.y()) < f * zone.tol_y_m &&
+      std::abs(wrap_angle(goal.yaw - b.robot.yaw)) < f * zone.tol_yaw_rad) {
     out.motion = stand();
     return out;
   }

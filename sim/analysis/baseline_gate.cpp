@@ -13,20 +13,6 @@ namespace spotkick::sim {
 
 namespace {
 
-SampleMoments moments(const std::vector<double>& v) {
-  SampleMoments m;
-  m.n = static_cast<long long>(v.size());
-  if (v.empty()) return m;
-  double sum = 0.0;
-  for (double x : v) sum += x;
-  m.mean = sum / m.n;
-  if (m.n < 2) return m;
-  double ss = 0.0;
-  for (double x : v) ss += (x - m.mean) * (x - m.mean);
-  m.sd = std::sqrt(ss / (m.n - 1));
-  return m;
-}
-
 // log of n choose k, exact enough for the tail sums below (n up to millions).
 double log_choose(long long n, long long k) {
   return std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0);
@@ -69,8 +55,8 @@ std::vector<GateSample> gate_samples(const std::vector<EpisodeRecord>& records) 
       if (r->line.contains("provenance") && r->line["provenance"].contains("inputs"))
         digest = fnv1a64(r->line["provenance"]["inputs"].dump(), digest);
     }
-    s.time_to_shot_s = moments(times);
-    s.shot_speed_mps = moments(speeds);
+    s.time_to_shot_s = sample_moments(times);
+    s.shot_speed_mps = sample_moments(speeds);
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(digest));
     s.seeds_digest = hex;

@@ -29,13 +29,6 @@
 
 namespace spotkick::sim {
 
-/// Mean and sample standard deviation of one per-episode quantity.
-struct SampleMoments {
-  long long n = 0;
-  double mean = 0.0;
-  double sd = 0.0;  ///< sample sd (n - 1 denominator); 0 when n < 2
-};
-
 /// One scenario of a baseline (or of the run under test), as the gate compares it.
 struct GateSample {
   std::string scenario;

@@ -94,16 +94,6 @@ void read_robot(LineReader& in, EpisodeRecord& r) {
   }
 }
 
-// Sample standard deviation (n - 1); none below two values.
-std::optional<double> sample_sd(const std::vector<double>& x) {
-  if (x.size() < 2) return std::nullopt;
-  double mean = 0, ss = 0;
-  for (double v : x) mean += v;
-  mean /= x.size();
-  for (double v : x) ss += (v - mean) * (v - mean);
-  return std::sqrt(ss / (x.size() - 1));
-}
-
 }  // namespace
 
 EpisodeRecord parse_record(const std::string& text, const std::string& source, int line_no) {
@@ -136,6 +126,20 @@ EpisodeRecord parse_record(const std::string& text, const std::string& source, i
   return r;
 }
 
+SampleMoments sample_moments(const std::vector<double>& v) {
+  SampleMoments m;
+  m.n = static_cast<long long>(v.size());
+  if (v.empty()) return m;
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  m.mean = sum / m.n;
+  if (m.n < 2) return m;
+  double ss = 0.0;
+  for (double x : v) ss += (x - m.mean) * (x - m.mean);
+  m.sd = std::sqrt(ss / (m.n - 1));
+  return m;
+}
+
 Interval wilson_interval(long long k, long long n) {
   if (n <= 0) return {0.0, 1.0};
   const double z = 1.959963984540054, z2 = z * z;
@@ -158,24 +162,22 @@ std::vector<ScenarioStats> summarize(const std::vector<EpisodeRecord>& records) 
     s.episodes = static_cast<long long>(list.size());
     for (const std::string& o : outcome_names()) s.counts[o] = 0;
     std::vector<double> times, speeds, directions;
-    double speed_sum = 0.0;
-    long long shots = 0, falls = 0;
+    long long falls = 0;
     s.profile = list.front()->profile;
     for (const EpisodeRecord* r : list) {
       ++s.counts[r->outcome];
       if (r->time_to_shot_s) {
         times.push_back(*r->time_to_shot_s);
         speeds.push_back(r->shot_speed_mps);
-        speed_sum += r->shot_speed_mps;
-        ++shots;
       }
       if (r->kick_direction_error_deg) directions.push_back(*r->kick_direction_error_deg);
       falls += r->falls;
       if (r->profile != s.profile) s.profile = "mixed";
     }
-    s.kick_direction_sd_deg = sample_sd(directions);
-    if (const std::optional<double> sd = sample_sd(speeds); sd && speed_sum > 0)
-      s.shot_speed_rel_sd = *sd / (speed_sum / shots);
+    // A spread needs two values.
+    const SampleMoments dir = sample_moments(directions), speed = sample_moments(speeds);
+    if (dir.n >= 2) s.kick_direction_sd_deg = dir.sd;
+    if (speed.n >= 2 && speed.mean > 0) s.shot_speed_rel_sd = speed.sd / speed.mean;
     s.falls_per_episode = static_cast<double>(falls) / s.episodes;
     for (const std::string& o : outcome_names())
       s.intervals[o] = wilson_interval(s.counts[o], s.episodes);
@@ -183,7 +185,7 @@ std::vector<ScenarioStats> summarize(const std::vector<EpisodeRecord>& records) 
       std::sort(times.begin(), times.end());
       const size_t m = times.size() / 2;
       s.median_time_to_shot_s = times.size() % 2 ? times[m] : 0.5 * (times[m - 1] + times[m]);
-      s.mean_shot_speed_mps = speed_sum / shots;
+      s.mean_shot_speed_mps = speed.mean;
     }
     out.push_back(s);
   }

@@ -38,6 +38,16 @@ struct EpisodeRecord {
 /// Parses one line; throws InputError naming SOURCE and LINE_NO on a malformed line.
 EpisodeRecord parse_record(const std::string& text, const std::string& source, int line_no);
 
+/// Mean and sample standard deviation of one per-episode quantity.
+struct SampleMoments {
+  long long n = 0;
+  double mean = 0.0;
+  double sd = 0.0;  ///< sample sd (n - 1 denominator); 0 when n < 2
+};
+
+/// The moments of V (summed in order).
+SampleMoments sample_moments(const std::vector<double>& v);
+
 struct Interval {
   double lo = 0.0, hi = 1.0;
 };

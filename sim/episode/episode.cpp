@@ -123,11 +123,7 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   behavior::BehaviorParams params = behavior::load_behavior_params(scenario.kicker.params_file);
   params.foot_y_m = robot::LegGeometry::from_model(kicker, 'l').hip_in_root.y();
   params.camera_height_m = standing_camera_height(kicker, scenario.kicker.gait.hip_height_m);
-  const robot::KickZone& zone = scenario.kicker.profile.kick_zone;
-  params.kick_tol_x_m = zone.tol_x_m;
-  params.kick_tol_y_m = zone.tol_y_m;
-  params.kick_tol_yaw_rad = zone.tol_yaw_rad;
-  params.kick_stop_fraction = zone.stop_fraction;
+  const robot::KickZone& zone = params.kick_zone = scenario.kicker.profile.kick_zone;
   // The error-aware planner knows its body's execution error.
   params.shot.direction_sd_rad = scenario.kicker.gait.kick_direction_sd_rad;
   params.shot.speed_rel_sd = scenario.kicker.gait.kick_speed_rel_sd;
@@ -365,14 +361,14 @@ bool Episode::physics_step(double t) {
 }
 
 void Episode::watch_kick() {
+  // Every physics step: return before reading the ball unless there is something to record.
+  if (kicked_from_ ? result_.kick_direction_error_deg || !result_.aim : !gait_->kicking()) return;
   const Eigen::Vector2d ball = world_->ball().position.head<2>();
   if (!kicked_from_) {
-    if (!gait_->kicking()) return;
     kicked_from_ = ball;
     if (aim_y_) result_.aim = Eigen::Vector2d(*aim_y_, model_.scenario.ball.radius_m);
     return;
   }
-  if (result_.kick_direction_error_deg || !result_.aim) return;
   const Eigen::Vector2d moved = ball - *kicked_from_;
   if (moved.norm() < kKickHeadingM) return;
   const Eigen::Vector2d to_aim =

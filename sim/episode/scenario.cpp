@@ -1,10 +1,8 @@
 #include "sim/episode/scenario.hpp"
 
-#include <dirent.h>
-#include <sys/stat.h>
-#include <cmath>
-
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <map>
 
 #include "common/error.hpp"
@@ -38,22 +36,13 @@ std::string list(const std::vector<std::string>& names) {
   return known;
 }
 
-bool file_exists(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
-}
-
 // The stems of the shipped profiles, sorted.
 std::vector<std::string> shipped_profiles() {
+  namespace fs = std::filesystem;
   std::vector<std::string> names;
-  if (DIR* d = ::opendir((asset_dir() + "/profiles").c_str())) {
-    while (const dirent* e = ::readdir(d)) {
-      const std::string f = e->d_name;
-      if (f.size() > 5 && f.compare(f.size() - 5, 5, ".yaml") == 0)
-        names.push_back(f.substr(0, f.size() - 5));
-    }
-    ::closedir(d);
-  }
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(asset_dir() + "/profiles", ec))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -190,7 +179,8 @@ std::string find_profile(const std::string& base_dir, const std::string& name) {
                        (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0);
   if (is_path) return resolve(base_dir, name);
   const std::string path = asset_dir() + "/profiles/" + name + ".yaml";
-  return file_exists(path) ? path : "";
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec) ? path : "";
 }
 
 std::string unknown_profile(const std::string& name) {

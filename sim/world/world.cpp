@@ -12,6 +12,7 @@ namespace {
 constexpr int kStatic = 1, kBall = 2, kKicker = 4, kKeeper = 8;
 // Body user indices, to tell contacts apart.
 constexpr int kTagStatic = 0, kTagBall = 1, kTagKicker = 2, kTagKeeper = 3;
+constexpr double kGravityMps2 = 9.81;  // the world's gravity, also the rolling resistance's
 
 btTransform to_bt(const Eigen::Isometry3d& t) {
   const Eigen::Matrix3d r = t.linear();
@@ -121,7 +122,7 @@ World::World(const FieldDef& field, const GoalDef& goal, const BallDef& bd,
              const std::vector<Eigen::Isometry3d>& keeper_links)
     : bt_(std::make_unique<Bullet>()) {
   btDiscreteDynamicsWorld& w = bt_->world;
-  w.setGravity(btVector3(0, 0, -9.81));
+  w.setGravity(btVector3(0, 0, -kGravityMps2));
   w.getDispatchInfo().m_deterministicOverlappingPairs = true;
   // Push penetrations apart by split impulse only: Baumgarte (erp * depth / dt, Bullet's
   // default for depths under 4 cm) would throw the ball back out of the net at metres a second.
@@ -205,7 +206,7 @@ void World::resist_rolling(double dt) {
   if (wn == 0.0 || rolling_friction_m_ == 0.0) return;
   // The impulse Bullet's row would give (mu_r times the step's normal impulse m g dt), but
   // no more than stops the rolling.
-  const double limit = rolling_friction_m_ * 9.81 * dt / b->getInvMass();
+  const double limit = rolling_friction_m_ * kGravityMps2 * dt / b->getInvMass();
   const double stop = wn / b->getInvInertiaDiagLocal().x();  // a sphere: isotropic inertia
   b->applyTorqueImpulse(-w / wn * std::min(limit, stop));
 }

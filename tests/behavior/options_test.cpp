@@ -212,10 +212,10 @@ TEST(AdjustFoot, CreepsAtEightTenthsSpeedToTheKickPoseAndStopsWithinHalfTheToler
   const robot::Pose2 at = kick_pose(*s.belief.ball, s.belief.target, robot::Foot::right, s.params);
   for (const auto& [fraction, kind] :
        {std::pair{0.0, Kind::stand}, std::pair{0.4, Kind::stand}, std::pair{0.6, Kind::walk}}) {
-    s.belief.robot = at.moved(-fraction * s.params.kick_tol_x_m, 0.0, 0.0);
+    s.belief.robot = at.moved(-fraction * s.params.kick_zone.tol_x_m, 0.0, 0.0);
     EXPECT_EQ(s.tick(o, 0.3).motion.kind, kind) << fraction;
   }
-  s.belief.robot = at.moved(0.0, 0.0, 0.6 * s.params.kick_tol_yaw_rad);  // yaw off too far
+  s.belief.robot = at.moved(0.0, 0.0, 0.6 * s.params.kick_zone.tol_yaw_rad);  // yaw off too far
   EXPECT_EQ(s.tick(o, 0.4).motion.kind, Kind::walk);
   expect_looks_at(s.tick(o, 0.4).head, s.belief, *s.belief.ball, s.field.ball_radius_m);
 }

@@ -386,8 +386,7 @@ TEST(GaitPlayer, FallsPerStepAtTheProfilesRate) {
   std::cout << "[gait_player] steps before a fall: mean " << mean << " (expected " << expected
             << ")\n";
   EXPECT_NEAR(mean, expected, 4 * se);
-  // Without the probabilities nothing falls, and the slip draws are those of a profile-less
-  // player (the fall stream is its own).
+  // Without the probabilities nothing falls in 300 steps.
   EXPECT_EQ(steps_until_fall(m, GaitParams{}, 1, 300), -1);
 }
 
