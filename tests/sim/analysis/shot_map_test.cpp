@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <opencv2/imgcodecs.hpp>
 
 namespace spotkick::sim {
@@ -27,7 +29,10 @@ int count_colour(const cv::Mat& img, const cv::Vec3b& c) {
 }
 
 cv::Mat draw(const std::vector<EpisodeRecord>& r) {
-  const std::string path = ::testing::TempDir() + "/shot_map_test.png";
+  // One file per process: ctest runs each test as its own process, two at a time, and a
+  // shared name let one read the other's half-written PNG (libpng: bad adaptive filter).
+  const std::string path =
+      ::testing::TempDir() + "/shot_map_test_" + std::to_string(::getpid()) + ".png";
   write_shot_map(r, 2.6, 1.2, path, "test");
   return cv::imread(path, cv::IMREAD_COLOR);
 }
