@@ -8,6 +8,7 @@ add_executable(spotkick
   cmd_run.cpp
   cmd_stats.cpp
   cmd_vision.cpp
+  cmd_calibrate.cpp
   image_files.cpp
   overlay.cpp
   recorder.cpp

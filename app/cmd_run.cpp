@@ -44,9 +44,9 @@ int cmd_run(const RunArgs& args) {
   nlohmann::ordered_json j = sim::result_to_json(result);
   const sim::PhaseProfile& p = result.profile;
   const std::pair<const char*, double> phases[] = {
-      {"render", p.render_s},  {"vision", p.vision_s}, {"behavior", p.behavior_s},
-      {"gait", p.gait_s},      {"keeper", p.keeper_s}, {"physics", p.physics_s},
-      {"referee", p.referee_s}};
+      {"render", p.render_s},     {"camera", p.camera_s},  {"vision", p.vision_s},
+      {"behavior", p.behavior_s}, {"gait", p.gait_s},      {"keeper", p.keeper_s},
+      {"physics", p.physics_s},   {"referee", p.referee_s}};
   if (args.profile) {
     j["profile_s"] = nlohmann::ordered_json::object();
     for (const auto& [name, sec] : phases) j["profile_s"][name] = sec;

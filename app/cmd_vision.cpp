@@ -78,6 +78,21 @@ vision::CameraModel read_camera(const std::string& path) {
   cam.intrinsics.fy = number("fy");
   cam.intrinsics.cx = number("cx");
   cam.intrinsics.cy = number("cy");
+  // Lens coefficients in OpenCV's order; absent: an undistorted pinhole (older files).
+  if (j.contains("distortion")) {
+    const nlohmann::json& d = j["distortion"];
+    if (!d.is_array() || d.size() != 5)
+      throw_input_error(path, 0, "distortion", "expected 5 numbers [k1, k2, p1, p2, k3]");
+    double k[5];
+    for (size_t i = 0; i < 5; ++i) {
+      if (!d[i].is_number() || !std::isfinite(d[i].get<double>()) ||
+          std::abs(d[i].get<double>()) > 2.0)
+        throw_input_error(path, 0, "distortion",
+                          "element " + std::to_string(i) + " is not a number in -2..2");
+      k[i] = d[i].get<double>();
+    }
+    cam.intrinsics.distortion = {k[0], k[1], k[2], k[3], k[4]};
+  }
   const nlohmann::json& m =
       j.contains("world_from_camera") ? j["world_from_camera"] : nlohmann::json();
   if (!m.is_array() || m.size() != 16)
@@ -100,8 +115,7 @@ vision::CameraModel scenario_camera(const sim::Scenario& s) {
   const std::vector<Eigen::Isometry3d> links =
       robot::forward_kinematics(kicker, gait.joint_angles(), gait.robot_from_root());
   vision::CameraModel cam;
-  cam.intrinsics =
-      vision::CameraIntrinsics::from_hfov(s.camera.width, s.camera.height, s.camera.hfov_rad);
+  cam.intrinsics = s.camera.intrinsics();
   cam.parent_from_camera = sim::optical_from_link_pose(links[kicker.link_index("camera")]);
   return cam;
 }

@@ -24,9 +24,22 @@ struct RenderArgs {
   std::string scenario;
   std::uint64_t seed = 1;
   std::string out_png;
+  std::string labels_png;  ///< label image: 1 + colour class index per pixel, 0 none
   bool json = false;
 };
 int cmd_render(const RenderArgs& args);
+
+struct CalibrateArgs {
+  std::vector<std::string> images;     ///< IMAGE LABELS pairs
+  std::vector<std::string> scenarios;  ///< render labelled frames from these
+  int frames = 40;                     ///< per scenario
+  std::string colors;                  ///< base colour file (classes, kinds, lambda table)
+  std::string out;                     ///< write the calibrated colour file here
+  bool force = false;                  ///< replace an existing --out
+  bool keep_a = false;                 ///< keep the base file's formula (2) a
+  bool json = false;
+};
+int cmd_calibrate(const CalibrateArgs& args);
 
 struct VisionArgs {
   std::string image;

@@ -24,12 +24,13 @@ struct Cli {
   StatsArgs stats;
   VisionArgs vision;
   GaitgenArgs gaitgen;
+  CalibrateArgs calibrate;
   std::string run_seed = "1", render_seed = "1", batch_seed = "1";
   std::string table, word;
   bool fsm_json = false;
   CLI::App *run_cmd = nullptr, *render_cmd = nullptr, *batch_cmd = nullptr, *stats_cmd = nullptr,
            *vision_cmd = nullptr, *gaitgen_cmd = nullptr, *check_cmd = nullptr,
-           *fsm_run_cmd = nullptr, *batch_worker_cmd = nullptr;
+           *fsm_run_cmd = nullptr, *batch_worker_cmd = nullptr, *calibrate_cmd = nullptr;
 };
 
 // Options that replace part of every scenario a command runs (to compare variants).
@@ -59,6 +60,9 @@ void add_render(Cli& c) {
   cmd->add_option("scenario", c.render.scenario, "Scenario YAML file")->required();
   cmd->add_option("--seed", c.render_seed, "Episode seed (0 .. 2^64-1)");
   cmd->add_option("--out", c.render.out_png, "Write the frame to this PNG");
+  cmd->add_option("--labels", c.render.labels_png,
+                  "Write the frame's label image to this PNG (grey: 1 + the colour file's "
+                  "class index per pixel, 0 for none), for spotkick calibrate");
   cmd->add_flag("--json", c.render.json, "Print the ground truth as JSON");
 }
 
@@ -117,6 +121,23 @@ void add_vision_and_tools(Cli& c) {
   vision->add_option("--overlay", c.vision.overlay_png, "Draw the kept regions into this PNG");
   vision->add_flag("--json", c.vision.json, "Print regions (and percepts) as JSON");
 
+  CLI::App* cal = c.calibrate_cmd = c.app.add_subcommand(
+      "calibrate", "Measure a colour file's boxes from labelled images (the paper's practice)");
+  cal->add_option("images", c.calibrate.images,
+                  "IMAGE LABELS pairs: an RGB image and a grey PNG of 1 + class index per "
+                  "pixel (0: none), as spotkick render --labels writes");
+  cal->add_option("--scenario", c.calibrate.scenarios,
+                  "Render labelled frames of this scenario's episodes (repeatable)");
+  cal->add_option("--frames", c.calibrate.frames, "Frames per --scenario")
+      ->check(CLI::Range(1, 100000));
+  cal->add_option("--colors", c.calibrate.colors,
+                  "Base colour file: classes, kinds, lambda table (default: the first "
+                  "scenario's, else assets/colors/default.yaml)");
+  cal->add_option("--out", c.calibrate.out, "Write the calibrated colour file here");
+  cal->add_flag("--force", c.calibrate.force, "Replace an existing --out file");
+  cal->add_flag("--keep-a", c.calibrate.keep_a, "Keep the base file's a (formula 2)");
+  cal->add_flag("--json", c.calibrate.json, "Print the recall and precision as JSON");
+
   CLI::App* gaitgen = c.gaitgen_cmd =
       c.app.add_subcommand("gaitgen", "Generate the keyframe motion files off-line (leg IK)");
   gaitgen->add_option("--out", c.gaitgen.out_dir, "Output folder (default assets/motions)");
@@ -145,6 +166,7 @@ int dispatch(Cli& c) {
   if (*c.stats_cmd) return cmd_stats(c.stats);
   if (*c.vision_cmd) return cmd_vision(c.vision);
   if (*c.gaitgen_cmd) return cmd_gaitgen(c.gaitgen);
+  if (*c.calibrate_cmd) return cmd_calibrate(c.calibrate);
   if (*c.check_cmd) return cmd_fsm_check(c.table);
   if (*c.fsm_run_cmd) return cmd_fsm_run(c.table, c.word, c.fsm_json);
   return 2;

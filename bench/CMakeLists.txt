@@ -12,3 +12,7 @@ target_link_libraries(bench_episode PRIVATE spotkick::sim benchmark::benchmark)
 target_compile_definitions(bench_episode PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            SPOTKICK_PROGRAM="$<TARGET_FILE:spotkick>")
 add_dependencies(bench_episode spotkick)  # its process workers are the program
+
+# Not a timing benchmark: docs/perception.md's tables (detection and error by distance).
+add_executable(perception_table perception_table.cpp)
+target_link_libraries(perception_table PRIVATE spotkick::sim)

@@ -1,9 +1,10 @@
 # sim: five targets, one folder each, with one-way dependencies (enforced here):
 #
 #   render    EGL context, GL renderer, draw list          -> vision (camera model)
+#   camera    lens remap, image sensor, JPEG               -> vision (camera model)
 #   world     the Bullet world of one episode               -> robot
 #   analysis  statistics, shot map, regression gate         -> common (no Bullet, no EGL)
-#   episode   scenario, keeper, referee, oracle, Episode    -> world, render, behavior
+#   episode   scenario, keeper, referee, oracle, Episode    -> world, render, camera, behavior
 #   batch     seeded parallel batches, provenance           -> episode, analysis
 #
 # spotkick::sim is all of them (what the program, the benches and spotkick::spotkick use).
@@ -13,6 +14,11 @@ add_library(spotkick_render render/render_egl.cpp render/render_gl.cpp render/un
 target_link_libraries(spotkick_render
   PUBLIC spotkick::vision Eigen3::Eigen opencv_core
   PRIVATE PkgConfig::EGL PkgConfig::GLES opencv_imgproc)
+
+add_library(spotkick_camera camera/lens_remap.cpp camera/sensor.cpp camera/jpeg_codec.cpp)
+target_link_libraries(spotkick_camera
+  PUBLIC spotkick::vision spotkick::common opencv_core
+  PRIVATE opencv_imgproc JPEG::JPEG)
 
 add_library(spotkick_world world/world.cpp)
 target_link_libraries(spotkick_world PUBLIC spotkick::robot Eigen3::Eigen PRIVATE PkgConfig::BULLET)
@@ -39,15 +45,16 @@ add_library(spotkick_episode
 target_compile_definitions(spotkick_episode PRIVATE SPOTKICK_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
                            SPOTKICK_INSTALLED_ASSET_DIR="${CMAKE_INSTALL_PREFIX}/share/spotkick/assets")
 target_link_libraries(spotkick_episode
-  PUBLIC spotkick::world spotkick::render spotkick::behavior spotkick::vision spotkick::robot
+  PUBLIC spotkick::world spotkick::render spotkick::camera spotkick::behavior spotkick::vision spotkick::robot
          spotkick::common Eigen3::Eigen opencv_core nlohmann_json::nlohmann_json)
 
-add_library(spotkick_batch batch/batch.cpp batch/provenance.cpp batch/worker_process.cpp)
+add_library(spotkick_batch batch/batch.cpp batch/provenance.cpp batch/worker_process.cpp
+  batch/perception_probe.cpp)
 target_link_libraries(spotkick_batch PUBLIC spotkick::episode spotkick::analysis Threads::Threads)
 
 add_library(spotkick_sim INTERFACE)
 target_link_libraries(spotkick_sim INTERFACE spotkick_batch)
 
-foreach(t render world analysis episode batch sim)
+foreach(t render camera world analysis episode batch sim)
   add_library(spotkick::${t} ALIAS spotkick_${t})
 endforeach()

@@ -1,6 +1,7 @@
 # vision: image -> percepts. Algorithms use OpenCV core/imgproc and Eigen only; the colour
 # file loader uses common's strict YAML reader.
 add_library(spotkick_vision
+  calibrate.cpp
   camera_model.cpp
   color_cube.cpp
   color_cube_cache.cpp

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <opencv2/core.hpp>
 
 #include "behavior/behavior_params.hpp"
 #include "behavior/penalty_behavior.hpp"
@@ -39,6 +40,13 @@ void add_noise(cv::Mat& rgb, double sigma, Rng& rng) {
       row[i] = static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L));
     }
   }
+}
+
+// The colour classes' names, in the colour file's order (label images number them).
+std::vector<std::string> class_names(const EpisodeModel& model) {
+  std::vector<std::string> names;
+  for (const vision::ColorClass& c : model.pipeline.spec().classes) names.push_back(c.name);
+  return names;
 }
 
 // Empty when the state is sane, else what is wrong with it.
@@ -135,9 +143,18 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   vision::ColorSpec colors = vision::load_color_spec(scenario.colors_file);
   if (!scenario.perception.oracle) require_percept_classes(colors, scenario);
   vision::Pipeline pipeline(std::move(colors), geometry);
-  return EpisodeModel{scenario_path,      std::move(scenario),  std::move(kicker),
-                      std::move(motions), std::move(automaton), params,
-                      std::move(pipeline)};
+  std::shared_ptr<const LensRemap> lens;
+  if (scenario.camera.realistic) {
+    try {
+      lens = std::make_shared<const LensRemap>(scenario.camera.intrinsics());
+    } catch (const InputError& e) {
+      throw_input_error(scenario.file, scenario.section_line("camera"), "camera.distortion",
+                        e.what());
+    }
+  }
+  return EpisodeModel{scenario_path,       std::move(scenario),  std::move(kicker),
+                      std::move(motions),  std::move(automaton), params,
+                      std::move(pipeline), std::move(lens)};
 }
 
 // ---------------------------------------------------------------------------------------
@@ -148,7 +165,8 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
     : model_(model),
       options_(std::move(options)),
       referee_(model.scenario),
-      noise_rng_(Rng::split(seed, "camera_noise")) {
+      noise_rng_(Rng::split(seed, "camera_noise")),
+      drop_rng_(Rng::split(seed, "frame_drops")) {
   const Scenario& s = model.scenario;
   const robot::RobotModel& kicker = model.kicker;
   // Checked when the model was loaded; looked up once, not every tick.
@@ -159,7 +177,9 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
   result_.robot_profile = s.kicker.profile.name;
   // The factories were checked when the model was loaded.
   source_ = find_percept_source(s.perception.source)(model, seed);
-  policy_ = find_kicker_policy(s.kicker.policy)(model, seed);
+  policy_ = options_.policy
+                ? options_.policy
+                : std::shared_ptr<KickerPolicy>(find_kicker_policy(s.kicker.policy)(model, seed));
   gait_ = std::make_unique<robot::GaitPlayer>(kicker, s.kicker.gait, s.kicker.start,
                                               Rng::split(seed, "gait_slip"), &model.motions);
   gait_->set_kick_rng(Rng::split(seed, "kick_error"));
@@ -168,6 +188,8 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
   links_ = robot::forward_kinematics(kicker, gait_->joint_angles(), gait_->world_from_root());
   world_ = std::make_unique<World>(s.field, s.goal, s.ball, kicker, links_, keeper_->links());
 
+  view_.intrinsics = s.camera.intrinsics();
+  render_view_.intrinsics = view_.intrinsics;
   // Frames are drawn only when someone needs them: the source, a watcher or the overview.
   render_ = source_->needs_image() || static_cast<bool>(options_.on_frame);
   if (render_ || options_.overview_width > 0) {
@@ -176,14 +198,21 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
       context = own_context_.get();
     }
     context->make_current();
-    renderer_ = std::make_unique<Renderer>(*context, s.camera.width, s.camera.height);
+    if (render_ && model.lens) {
+      render_view_.intrinsics = model.lens->source();
+      sensor_ = std::make_unique<Sensor>(s.camera.sensor, s.camera.width, s.camera.height);
+      subframe_times_ = sensor_->begin_frame(0.0).times_s;
+    }
+    // The realistic camera's sensor takes linear light, unclipped.
+    renderer_ = std::make_unique<Renderer>(*context, render_view_.intrinsics.width,
+                                           render_view_.intrinsics.height, RenderMode::fast,
+                                           sensor_ ? PixelFormat::linear_float : PixelFormat::rgb8);
     if (options_.overview_width > 0)
       overview_ =
           std::make_unique<Renderer>(*context, options_.overview_width, options_.overview_height);
     field_items_ = static_scene(s);
+    if (options_.labels) label_items_ = static_scene(s, label_colors(class_names(model)));
   }
-  view_.intrinsics =
-      vision::CameraIntrinsics::from_hfov(s.camera.width, s.camera.height, s.camera.hfov_rad);
   dt_ = 1.0 / s.physics_rate_hz;
   max_steps_ = static_cast<long long>(std::ceil((s.time_limit_s + 1.0) / dt_));
 }
@@ -209,22 +238,71 @@ EpisodeTruth Episode::truth() const {
 // ---------------------------------------------------------------------------------------
 // Episode: the control tick's phases
 
-void Episode::render_phase(double) {
-  const Clock::time_point t0 = Clock::now();
-  view_.world_from_camera = optical_from_link_pose(links_[camera_link_]);
-  if (render_) {
-    DynamicScene dyn;
-    dyn.ball_position = world_->ball().position;
-    dyn.model = &model_.kicker;
-    dyn.kicker_links = &links_;
-    dyn.skip_link = head_link_;
-    dyn.keeper_links = &keeper_->links();
-    renderer_->render(build_draw_list(model_.scenario, field_items_, dyn), view_, image_);
-    ++result_.profile.frames_rendered;
-    const double sigma = model_.scenario.camera.noise_sigma;
-    if (sigma > 0) add_noise(image_, sigma, noise_rng_);
-  }
+DrawList Episode::head_draw_list() const {
+  DynamicScene dyn;
+  dyn.ball_position = world_->ball().position;
+  dyn.model = &model_.kicker;
+  dyn.kicker_links = &links_;
+  dyn.skip_link = head_link_;
+  dyn.keeper_links = &keeper_->links();
+  return build_draw_list(model_.scenario, field_items_, dyn);
+}
+
+void Episode::render_subframe(int i) {
+  Clock::time_point t0 = Clock::now();
+  CameraView view = render_view_;
+  view.world_from_camera = optical_from_link_pose(links_[camera_link_]);
+  renderer_->render(head_draw_list(), view, wide_);
+  ++result_.profile.subframes_rendered;
   result_.profile.render_s += seconds_since(t0);
+  t0 = Clock::now();
+  model_.lens->apply(wide_, subframe_);
+  if (options_.labels) label_subframe(i);
+  sensor_->add_subframe(i, subframe_,
+                        model_.scenario.lighting.level_at(subframe_times_[static_cast<size_t>(i)]));
+  result_.profile.camera_s += seconds_since(t0);
+}
+
+void Episode::render_phase(double) {
+  view_.world_from_camera = optical_from_link_pose(links_[camera_link_]);
+  if (!render_) return;
+  if (sensor_) {
+    // The sub-frames not yet taken during the physics steps (the last is due now).
+    while (next_subframe_ < subframe_times_.size())
+      render_subframe(static_cast<int>(next_subframe_++));
+    const Clock::time_point t0 = Clock::now();
+    if (result_.profile.frames_rendered == 0) sensor_->settle();  // the camera was on before
+    const double period_s = 1.0 / model_.scenario.camera.rate_hz;
+    sensor_->develop(noise_rng_, period_s, image_);
+    subframe_times_ = sensor_->begin_frame((last_tick_ + 1) * period_s).times_s;
+    next_subframe_ = 0;
+    ++result_.profile.frames_rendered;
+    result_.profile.camera_s += seconds_since(t0);
+    return;
+  }
+  const Clock::time_point t0 = Clock::now();
+  renderer_->render(head_draw_list(), view_, image_);
+  ++result_.profile.frames_rendered;
+  ++result_.profile.subframes_rendered;
+  const double sigma = model_.scenario.camera.noise_sigma;
+  if (sigma > 0) add_noise(image_, sigma, noise_rng_);
+  result_.profile.render_s += seconds_since(t0);
+}
+
+void Episode::deliver() {
+  const CameraDef& c = model_.scenario.camera;
+  // Nominal frame times (tick k at k / rate), so a latency of one frame is exactly one tick
+  // although ticks fall on the physics step grid.
+  const double nominal = last_tick_ / c.rate_hz;
+  if (c.drop_rate > 0 && drop_rng_.uniform() < c.drop_rate)
+    ++result_.profile.frames_dropped;
+  else
+    in_flight_.push_back({nominal + c.latency_s, captured_});
+  seen_ = vision::VisionResult{};
+  while (!in_flight_.empty() && in_flight_.front().arrives_s <= nominal + 1e-9) {
+    seen_ = std::move(in_flight_.front().result);
+    in_flight_.pop_front();
+  }
 }
 
 void Episode::vision_phase(double t) {
@@ -249,11 +327,12 @@ void Episode::vision_phase(double t) {
   // Down on the carpet the robot knows it (its IMU) and discards what its camera sees: the
   // pose its kinematics give the camera is an upright one.
   if (gait_->fallen()) {
-    seen_ = vision::VisionResult{};
+    captured_ = vision::VisionResult{};
   } else {
-    seen_ = source_->perceive(in);
+    captured_ = source_->perceive(in);
     if (in.image) ++result_.profile.frames_classified;
   }
+  deliver();
   result_.profile.vision_s += seconds_since(t0);
 }
 
@@ -282,6 +361,40 @@ void Episode::behavior_phase(double t) {
   result_.profile.behavior_s += seconds_since(t0);
 }
 
+void Episode::render_labels(cv::Mat& out) {
+  DynamicScene dyn;
+  dyn.ball_position = world_->ball().position;
+  dyn.model = &model_.kicker;
+  dyn.kicker_links = &links_;
+  dyn.skip_link = head_link_;
+  dyn.keeper_links = &keeper_->links();
+  DrawList list =
+      build_draw_list(model_.scenario, label_items_, dyn, label_colors(class_names(model_)));
+  list.light = flat_lighting();
+  list.background_rgb = Eigen::Vector3f::Zero();
+  CameraView view = render_view_;
+  view.world_from_camera = optical_from_link_pose(links_[camera_link_]);
+  renderer_->render(list, view, wide_);
+  cv::Mat red;
+  cv::extractChannel(wide_, red, 0);
+  if (red.depth() != CV_8U) red.convertTo(red, CV_8U, 255.0);  // rounds to the label
+  if (model_.lens)
+    model_.lens->apply_nearest(red, out);
+  else
+    out = red;
+}
+
+void Episode::label_subframe(int i) {
+  // A pixel keeps its label only when every sub-frame of the exposure shows the same class:
+  // where blur or the rolling shutter mixes two objects, it belongs to neither.
+  if (i == 0) {
+    render_labels(labels_);
+    return;
+  }
+  render_labels(sub_labels_);
+  labels_.setTo(0, sub_labels_ != labels_);
+}
+
 void Episode::notify_frame(double t) {
   if (!options_.on_frame) return;
   FrameInfo frame;
@@ -291,6 +404,10 @@ void Episode::notify_frame(double t) {
   frame.ball_position = world_->ball().position;
   frame.keeper_position = keeper_->pose().translation();
   frame.image = &image_;
+  if (options_.labels) {
+    if (!sensor_) render_labels(labels_);
+    frame.labels = &labels_;
+  }
   if (overview_) {
     DynamicScene dyn;
     dyn.ball_position = frame.ball_position;
@@ -303,7 +420,7 @@ void Episode::notify_frame(double t) {
     overview_->render(build_draw_list(model_.scenario, field_items_, dyn), view, overview_image_);
     frame.overview = &overview_image_;
   }
-  frame.vision = &seen_;
+  frame.vision = &captured_;
   frame.trace = &trace_;
   options_.on_frame(frame);
 }
@@ -357,6 +474,11 @@ bool Episode::physics_step(double t) {
   if (keeper_->present()) obs.keeper_xy = keeper_->pose().translation().head<2>();
   referee_.observe(obs);
   result_.profile.referee_s += seconds_since(t0);
+  // The realistic camera's sub-frames due by now, from the state the step left.
+  if (sensor_)
+    while (next_subframe_ < subframe_times_.size() &&
+           subframe_times_[next_subframe_] <= t + dt_ + 1e-9)
+      render_subframe(static_cast<int>(next_subframe_++));
   return true;
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -25,6 +26,8 @@
 #include "robot/gait_player.hpp"
 #include "robot/motion_library.hpp"
 #include "robot/robot_model.hpp"
+#include "sim/camera/lens_remap.hpp"
+#include "sim/camera/sensor.hpp"
 #include "sim/episode/referee.hpp"
 #include "sim/episode/scenario.hpp"
 #include "sim/render/render_egl.hpp"
@@ -43,6 +46,9 @@ struct EpisodeModel {
   /// The behaviour's thresholds (kicker.params) and the kicker's foot offset (from the model).
   behavior::BehaviorParams behavior_params;
   vision::Pipeline pipeline;
+  /// The realistic camera's lens remap (built once: it undistorts every pixel); null for
+  /// the ideal camera.
+  std::shared_ptr<const LensRemap> lens;
 
   /// Loads the scenario (with OVERRIDES) and everything it names; throws InputError.
   static EpisodeModel load(const std::string& scenario_path,
@@ -51,13 +57,15 @@ struct EpisodeModel {
 
 /// Wall time spent per phase, s (not deterministic; never part of a golden result).
 struct PhaseProfile {
-  double render_s = 0, vision_s = 0, behavior_s = 0, gait_s = 0, keeper_s = 0, physics_s = 0,
-         referee_s = 0;
+  double render_s = 0, camera_s = 0, vision_s = 0, behavior_s = 0, gait_s = 0, keeper_s = 0,
+         physics_s = 0, referee_s = 0;
   double total_s() const {
-    return render_s + vision_s + behavior_s + gait_s + keeper_s + physics_s + referee_s;
+    return render_s + camera_s + vision_s + behavior_s + gait_s + keeper_s + physics_s + referee_s;
   }
-  int frames_rendered = 0;    ///< head-camera frames drawn
-  int frames_classified = 0;  ///< of those, run through vision
+  int frames_rendered = 0;     ///< head-camera frames delivered
+  int subframes_rendered = 0;  ///< GL renders behind them (the realistic camera's sub-frames)
+  int frames_dropped = 0;      ///< realistic camera: frames lost before the behaviour
+  int frames_classified = 0;   ///< of those, run through vision
 };
 
 /// What a control tick saw and decided (for recording and tests).
@@ -68,11 +76,16 @@ struct FrameInfo {
   Eigen::Vector3d ball_position = Eigen::Vector3d::Zero();    ///< ground truth, field frame
   Eigen::Vector3d keeper_position = Eigen::Vector3d::Zero();  ///< ground truth, field frame
   const cv::Mat* image = nullptr;                             ///< RGB head-camera frame
+  /// When EpisodeOptions::labels: CV_8UC1, 1 + the colour class index of what each pixel
+  /// shows at the frame's readout (0: none), through the same lens.
+  const cv::Mat* labels = nullptr;
   const cv::Mat* overview =
       nullptr;  ///< RGB frame of the overview camera following the play (when asked)
   const vision::VisionResult* vision = nullptr;
   const behavior::TraceEntry* trace = nullptr;
 };
+
+class KickerPolicy;
 
 struct EpisodeOptions {
   bool keep_trace = false;                         ///< fill EpisodeResult::trace
@@ -80,6 +93,10 @@ struct EpisodeOptions {
   long long max_ticks = -1;                        ///< stop after this many ticks (-1: no limit)
   int overview_width = 0;  ///< > 0: also render the overview camera at this size per tick
   int overview_height = 0;
+  /// When set, drives the kicker instead of the scenario's kicker.policy (a program's own
+  /// policy object, e.g. a measurement harness); one episode at a time.
+  std::shared_ptr<KickerPolicy> policy;
+  bool labels = false;  ///< also render each frame's label image (FrameInfo::labels)
 };
 
 /// The kick's realised direction is read over this much of the ball's travel: past the
@@ -111,7 +128,6 @@ struct EpisodeResult {
 };
 
 class PerceptSource;
-class KickerPolicy;
 class World;
 class KeeperAgent;
 class Renderer;
@@ -149,7 +165,11 @@ class Episode {
   const cv::Mat& camera_frame() const {
     return image_;
   }  ///< last head-camera frame (RGB; empty if none)
-  const vision::VisionResult& percepts() const { return seen_; }  ///< last tick's vision result
+  /// Last tick's vision result on the frame just taken (what the behaviour gets later,
+  /// after the camera's latency, unless the frame drops).
+  const vision::VisionResult& percepts() const { return captured_; }
+  /// What the behaviour was given last tick (an empty result when nothing arrived).
+  const vision::VisionResult& delivered_percepts() const { return seen_; }
   const behavior::TraceEntry& last_trace() const {
     return trace_;
   }  ///< state path, letter, requests
@@ -158,6 +178,9 @@ class Episode {
 
  private:
   void render_phase(double t);
+  void render_subframe(int i);  // realistic camera: sub-frame I of the frame being exposed
+  DrawList head_draw_list() const;
+  void deliver();  // the percepts whose latency has passed, unless dropped
   void vision_phase(double t);
   void behavior_phase(double t);
   void notify_frame(double t);
@@ -172,17 +195,33 @@ class Episode {
   std::unique_ptr<EglContext> own_context_;
   std::unique_ptr<Renderer> renderer_, overview_;
   std::unique_ptr<PerceptSource> source_;
-  std::unique_ptr<KickerPolicy> policy_;
+  std::shared_ptr<KickerPolicy> policy_;
   std::unique_ptr<World> world_;
   std::unique_ptr<KeeperAgent> keeper_;
   std::unique_ptr<robot::GaitPlayer> gait_;
+  std::unique_ptr<LensRemap> lens_;  // realistic camera only
+  std::unique_ptr<Sensor> sensor_;
+  std::vector<double> subframe_times_;  // of the frame being exposed
+  size_t next_subframe_ = 0;
+  cv::Mat wide_, subframe_;
+  struct InFlight {
+    double arrives_s;
+    vision::VisionResult result;
+  };
+  std::deque<InFlight> in_flight_;
+  vision::VisionResult captured_;
   Referee referee_;
   Rng noise_rng_;
+  Rng drop_rng_;
   bool render_ = false;
   std::vector<DrawItem> field_items_;
-  CameraView view_;
+  CameraView view_;         // the delivered image's camera (lens included)
+  CameraView render_view_;  // the pinhole the GL renderer draws (wider when there is a lens)
   std::vector<Eigen::Isometry3d> links_;
-  cv::Mat image_, overview_image_;
+  cv::Mat image_, overview_image_, labels_, sub_labels_;
+  std::vector<DrawItem> label_items_;  // the static scene in label colours
+  void render_labels(cv::Mat& out);    // the scene as it is now, by class
+  void label_subframe(int i);          // realistic camera: labels agreed over the sub-frames
   vision::VisionResult seen_;
   behavior::TraceEntry trace_;
   robot::MotionRequest request_;

@@ -126,12 +126,75 @@ void read_keeper(YamlMap& m, KeeperDef& k) {
           "comes from the model");
 }
 
+// The realistic camera's keys (refused under model: ideal, which has none of them).
+void read_realistic_camera(YamlMap& m, CameraDef& c) {
+  SensorParams& p = c.sensor;
+  if (std::optional<YamlValue> v = m.maybe("distortion")) {
+    const std::vector<double> k = v->as_doubles(5);
+    for (double x : k) require_range(*v, x, -2.0, 2.0);
+    c.distortion = {k[0], k[1], k[2], k[3], k[4]};
+  }
+  p.exposure_max_s = m.get_double("exposure_max_ms", p.exposure_max_s * 1e3, 0.01, 1000.0) * 1e-3;
+  p.exposure_min_s = m.get_double("exposure_min_ms", p.exposure_min_s * 1e3, 0.01, 1000.0) * 1e-3;
+  p.gain_max = m.get_double("gain_max", p.gain_max, 1.0, 256.0);
+  p.readout_s = m.get_double("readout_ms", p.readout_s * 1e3, 0.0, 1000.0) * 1e-3;
+  p.subframes = static_cast<int>(m.get_int("subframes", p.subframes, 1, 16));
+  p.full_well_e = m.get_double("full_well_e", p.full_well_e, 10.0, 1e7);
+  p.read_noise_e = m.get_double("read_noise_e", p.read_noise_e, 0.0, 1e4);
+  p.ae_target = m.get_double("ae_target", p.ae_target, 0.01, 0.99);
+  p.ae_time_constant_s = m.get_double("ae_time_constant_s", p.ae_time_constant_s, 0.001, 100.0);
+  p.auto_white_balance = m.get_bool("auto_white_balance", p.auto_white_balance);
+  p.awb_time_constant_s = m.get_double("awb_time_constant_s", p.awb_time_constant_s, 0.001, 100.0);
+  p.jpeg_quality = static_cast<int>(m.get_int("jpeg_quality", p.jpeg_quality, 0, 100));
+  if (m.has("latency_ms")) c.latency_s = m.get_double("latency_ms", 0.0, 0.0, 10000.0) * 1e-3;
+  c.drop_rate = m.get_double("drop_rate", c.drop_rate, 0.0, 0.99);
+  const double period_s = 1.0 / c.rate_hz;
+  if (p.exposure_min_s > p.exposure_max_s) m.at("exposure_min_ms").fail("above exposure_max_ms");
+  if (p.exposure_max_s + p.readout_s >= period_s)
+    (m.has("readout_ms")        ? m.at("readout_ms")
+     : m.has("exposure_max_ms") ? m.at("exposure_max_ms")
+                                : m.at("rate_hz"))
+        .fail("exposure_max_ms + readout_ms must be shorter than a frame (" +
+              std::to_string(period_s * 1e3) + " ms at rate_hz)");
+  if (m.has("noise_sigma"))
+    m.at("noise_sigma")
+        .fail(
+            "the realistic camera's noise is shot + read noise (full_well_e, read_noise_e); "
+            "noise_sigma is the ideal camera's");
+}
+
 void read_camera(YamlMap& m, CameraDef& c) {
+  if (std::optional<YamlValue> v = m.maybe("model")) {
+    const std::string model = v->as_string();
+    if (model != "realistic" && model != "ideal")
+      v->fail("unknown camera model '" + model + "' (realistic, ideal)");
+    c.realistic = model == "realistic";
+  }
   c.width = static_cast<int>(m.get_int("width", c.width, 16, 4096));
   c.height = static_cast<int>(m.get_int("height", c.height, 16, 4096));
   c.hfov_rad = m.get_double("hfov_deg", c.hfov_rad / kDeg, 10.0, 170.0) * kDeg;
   c.rate_hz = m.get_double("rate_hz", c.rate_hz, 1.0, 240.0);
+  if (c.realistic) {
+    read_realistic_camera(m, c);
+    if (c.latency_s < 0) c.latency_s = 1.0 / c.rate_hz;
+    return;
+  }
   c.noise_sigma = m.get_double("noise_sigma", c.noise_sigma, 0.0, 100.0);
+  for (const std::string& key : m.keys())
+    if (key != "model" && key != "width" && key != "height" && key != "hfov_deg" &&
+        key != "rate_hz" && key != "noise_sigma")
+      m.at(key).fail(
+          "a realistic camera's key; the ideal camera has only width, height, "
+          "hfov_deg, rate_hz and noise_sigma");
+  c.distortion = {};
+  c.latency_s = 0.0;
+  c.drop_rate = 0.0;
+}
+
+void read_cloud(YamlMap& m, CloudDef& c) {
+  c.at_s = m.get_double("at_s", c.at_s, 0.0, 1e6);
+  c.duration_s = m.get_double("duration_s", c.duration_s, 0.01, 1e6);
+  c.depth = m.get_double("depth", c.depth, 0.0, 0.95);
 }
 
 void read_lighting(YamlMap& m, LightingDef& l) {
@@ -142,6 +205,7 @@ void read_lighting(YamlMap& m, LightingDef& l) {
       v->fail("unknown lighting profile '" + l.profile + "' (uniform, bright, dim, spot)");
   }
   l.color_temperature_k = m.get_double("color_temperature_k", l.color_temperature_k, 1500, 15000);
+  read_section(m, "cloud", [&](YamlMap& c) { read_cloud(c, l.cloud); });
 }
 
 // Cross-field checks: things that are each fine alone but impossible together.
@@ -260,6 +324,7 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
   s.kicker.gait = s.kicker.profile.gait;
   read_section(top, "keeper", [&](YamlMap& m) { read_keeper(m, s.keeper); });
   read_section(top, "camera", [&](YamlMap& m) { read_camera(m, s.camera); });
+  if (s.camera.latency_s < 0) s.camera.latency_s = 1.0 / s.camera.rate_hz;  // one frame
   read_section(top, "lighting", [&](YamlMap& m) { read_lighting(m, s.lighting); });
   read_section(top, "perception", [&](YamlMap& m) { read_perception(m, s.perception); });
   read_section(top, "fault", [&](YamlMap& m) {
@@ -269,7 +334,11 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
     s.physics_rate_hz = m.get_double("rate_hz", 500.0, 60.0, 5000.0);
   });
   s.time_limit_s = top.get_double("time_limit_s", s.time_limit_s, 1.0, 3600.0);
-  s.colors_file = resolve(base_dir, top.get_string("colors", asset_dir() + "/colors/default.yaml"));
+  // The shipped colour files are calibrated per camera (scripts/calibrate_colors.sh).
+  s.colors_file =
+      resolve(base_dir,
+              top.get_string("colors", asset_dir() + (s.camera.realistic ? "/colors/default.yaml"
+                                                                         : "/colors/ideal.yaml")));
   s.behavior_file =
       resolve(base_dir, top.get_string("behavior", asset_dir() + "/behavior/paper.yaml"));
   if (!overrides.behavior_table.empty()) s.behavior_file = overrides.behavior_table;
@@ -280,6 +349,18 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
 }
 
 }  // namespace
+
+double LightingDef::level_at(double t_s) const {
+  if (cloud.at_s < 0 || t_s < cloud.at_s || t_s > cloud.at_s + cloud.duration_s) return 1.0;
+  const double s = std::sin(M_PI * (t_s - cloud.at_s) / cloud.duration_s);
+  return 1.0 - cloud.depth * s * s;
+}
+
+vision::CameraIntrinsics CameraDef::intrinsics() const {
+  vision::CameraIntrinsics k = vision::CameraIntrinsics::from_hfov(width, height, hfov_rad);
+  k.distortion = distortion;
+  return k;
+}
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& file_name,
                         const std::string& base_dir, const ScenarioOverrides& overrides) {

@@ -10,7 +10,9 @@
 #include "robot/gait_params.hpp"
 #include "robot/pose2.hpp"
 #include "robot/robot_profile.hpp"
+#include "sim/camera/sensor.hpp"
 #include "sim/world/pitch.hpp"
+#include "vision/camera_model.hpp"
 
 namespace spotkick::sim {
 
@@ -45,12 +47,26 @@ struct KeeperDef {
   double reaction_jitter_s = 0.0;  ///< dive: std-dev of the seeded per-episode reaction delay
 };
 
+/// The kicker's head camera. `model: realistic` (the default) is a lens with distortion,
+/// a rolling-shutter sensor with motion blur, shot and read noise, auto exposure and white
+/// balance, latency and dropped frames (sim/camera/); `model: ideal` is the first version's
+/// flat pinhole: every frame exact, delivered in the tick it was taken. Defaults and their
+/// sources: assets/scenarios/README.md, docs/perception.md.
 struct CameraDef {
+  bool realistic = true;                 ///< model: realistic | ideal
   int width = 320;                       ///< px
   int height = 240;                      ///< px
-  double hfov_rad = 1.0471975511965976;  ///< 60 degrees
+  double hfov_rad = 1.0471975511965976;  ///< 60 degrees, of the pinhole (fx = 277 px at 320)
   double rate_hz = 30.0;
-  double noise_sigma = 0.0;  ///< Gaussian pixel noise, 8-bit levels
+  double noise_sigma = 0.0;  ///< ideal camera only: Gaussian pixel noise, 8-bit levels
+  /// Brown-Conrady coefficients; zero for the ideal camera.
+  vision::LensDistortion distortion{-0.30, 0.10, 0.0005, -0.0003, 0.0};
+  SensorParams sensor;
+  double latency_s = -1.0;  ///< capture to behaviour; negative: one frame period
+  double drop_rate = 0.01;  ///< share of frames lost on the way
+
+  /// The delivered image's intrinsics (the lens included).
+  vision::CameraIntrinsics intrinsics() const;
 };
 
 /// Where percepts come from: a registered PerceptSource by name (sim/episode/percept_source.hpp):
@@ -62,9 +78,20 @@ struct PerceptionDef {
   double oracle_miss_rate = 0.0;
 };
 
+/// A cloud passing over a hall's skylights (or a lamp dimming): the light level falls to
+/// 1 - depth and back, as 1 - depth sin^2(pi (t - at) / duration), over [at, at + duration].
+struct CloudDef {
+  double at_s = -1.0;  ///< negative: no cloud
+  double duration_s = 4.0;
+  double depth = 0.5;
+};
+
 struct LightingDef {
   std::string profile = "uniform";  ///< uniform, bright, dim, spot
   double color_temperature_k = 6500.0;
+  CloudDef cloud;
+  /// The light level at T_S relative to the profile's (1 without a cloud).
+  double level_at(double t_s) const;
 };
 
 struct Scenario {

@@ -1,5 +1,7 @@
 #include "sim/episode/scene_draw.hpp"
 
+#include "sim/camera/illuminant.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -77,16 +79,9 @@ Lighting make_lighting(const Scenario& s) {
     l.spot_radius_m = 4.0;
     l.spot_strength = 0.5f;
   }
-  // Colour temperature as an RGB gain, 1 at 6500 K (a linear fit to black-body white points
-  // between 3000 K and 10000 K; good enough to shift hues the way real lamps do).
-  const double dt = s.lighting.color_temperature_k - 6500.0;
-  if (dt < 0)
-    l.tint = Eigen::Vector3f(1.0f, static_cast<float>(1.0 + 0.00006 * dt),
-                             static_cast<float>(1.0 + 0.00014 * dt));
-  else
-    l.tint = Eigen::Vector3f(static_cast<float>(1.0 - 0.00004 * dt),
-                             static_cast<float>(1.0 - 0.00002 * dt), 1.0f);
-  l.tint = l.tint.cwiseMax(0.1f);
+  const cv::Vec3d tint = illuminant_rgb(s.lighting.color_temperature_k);
+  l.tint = Eigen::Vector3f(static_cast<float>(tint[0]), static_cast<float>(tint[1]),
+                           static_cast<float>(tint[2]));
   return l;
 }
 
@@ -138,6 +133,32 @@ std::vector<DrawItem> static_scene(const Scenario& s, const SceneColors& c) {
   return items;
 }
 
+SceneColors label_colors(const std::vector<std::string>& class_names) {
+  const auto label = [&](const char* name) {
+    for (size_t i = 0; i < class_names.size(); ++i)
+      if (class_names[i] == name)
+        return Eigen::Vector3f(static_cast<float>(i + 1) / 255.0f, 0.0f, 0.0f);
+    return Eigen::Vector3f(0.0f, 0.0f, 0.0f);
+  };
+  SceneColors c;
+  c.field = label("field");
+  c.line = label("line");
+  c.ball = label("ball");
+  c.goal = label("goal");
+  c.keeper = label("keeper");
+  c.kicker = Eigen::Vector3f(0.0f, 0.0f, 0.0f);
+  return c;
+}
+
+Lighting flat_lighting() {
+  Lighting l;
+  l.ambient = 1.0f;
+  l.diffuse = 0.0f;
+  l.spot_strength = 0.0f;
+  l.tint = Eigen::Vector3f::Ones();
+  return l;
+}
+
 DrawList build_draw_list(const Scenario& s, const std::vector<DrawItem>& static_items,
                          const DynamicScene& d, const SceneColors& c) {
   DrawList list;
@@ -151,7 +172,7 @@ DrawList build_draw_list(const Scenario& s, const std::vector<DrawItem>& static_
   ball.rgb = c.ball;
   list.items.push_back(ball);
   if (d.model && d.kicker_links)
-    append_robot(*d.model, *d.kicker_links, d.skip_link, nullptr, list);
+    append_robot(*d.model, *d.kicker_links, d.skip_link, c.kicker ? &*c.kicker : nullptr, list);
   if (d.model && d.keeper_links && !d.keeper_links->empty())
     append_robot(*d.model, *d.keeper_links, -1, &c.keeper, list);
   return list;

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "robot/robot_model.hpp"
@@ -19,7 +21,17 @@ struct SceneColors {
   Eigen::Vector3f ball{1.0f, 0.45f, 0.05f};
   Eigen::Vector3f goal{0.95f, 0.85f, 0.10f};
   Eigen::Vector3f keeper{0.05f, 0.20f, 0.90f};
+  /// The kicker's own body: its URDF colours when empty.
+  std::optional<Eigen::Vector3f> kicker;
 };
+
+/// The scene coloured by label instead of albedo, for label images: each object's colour is
+/// (1 + index of its class in CLASS_NAMES) / 255 in red, 0 where no class is ("field",
+/// "line", "ball", "goal", "keeper"; the kicker's body and the background are 0). Drawn
+/// with flat_lighting(), every pixel's red value is its label.
+SceneColors label_colors(const std::vector<std::string>& class_names);
+/// Light that draws every albedo exactly: ambient 1, no sun, no spot, no tint.
+Lighting flat_lighting();
 
 /// The light of a lighting profile and colour temperature.
 Lighting make_lighting(const Scenario& scenario);

@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <initializer_list>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -66,10 +67,11 @@ in highp vec2 v_spot;
 in highp float v_light;
 flat in vec3 v_color;          // albedo * tint
 uniform float u_spot_strength;
+uniform float u_max;  // 1: a frame's clipping; huge: linear light for a sensor
 out vec4 o_color;
 void main() {
   float spot = 1.0 - u_spot_strength * min(1.0, dot(v_spot, v_spot));
-  o_color = vec4(clamp(v_color * (v_light * spot), 0.0, 1.0), 1.0);
+  o_color = vec4(clamp(v_color * (v_light * spot), 0.0, u_max), 1.0);
 }
 )";
 
@@ -93,12 +95,13 @@ uniform vec3 u_to_sun;
 uniform float u_ambient;
 uniform float u_diffuse;
 uniform float u_spot_strength;
+uniform float u_max;
 out vec4 o_color;
 void main() {
   vec3 n = normalize(v_normal);
   float light = u_ambient + u_diffuse * max(0.0, dot(n, u_to_sun));
   float spot = 1.0 - u_spot_strength * min(1.0, dot(v_spot, v_spot));
-  o_color = vec4(clamp(u_color * light * spot, 0.0, 1.0), 1.0);
+  o_color = vec4(clamp(u_color * light * spot, 0.0, u_max), 1.0);
 }
 )";
 
@@ -115,6 +118,7 @@ enum Uniform {
   kInvSpotRadius,
   kSpotStrength,
   kTint,
+  kMax,
   kUniformCount
 };
 constexpr const char* kUniformNames[kUniformCount] = {"u_clip_from_shape",
@@ -127,7 +131,8 @@ constexpr const char* kUniformNames[kUniformCount] = {"u_clip_from_shape",
                                                       "u_spot_center",
                                                       "u_inv_spot_radius",
                                                       "u_spot_strength",
-                                                      "u_tint"};
+                                                      "u_tint",
+                                                      "u_max"};
 
 /// Throws RenderError when GL has recorded an error; WHAT names the step.
 void check_gl(const char* what) {
@@ -304,8 +309,13 @@ struct Renderer::Gl {
 };
 
 // Builds the program, the unit meshes at every level of detail and the framebuffer once.
-Renderer::Renderer(EglContext& context, int width, int height, RenderMode mode)
-    : context_(context), width_(width), height_(height), mode_(mode), gl_(std::make_unique<Gl>()) {
+Renderer::Renderer(EglContext& context, int width, int height, RenderMode mode, PixelFormat format)
+    : context_(context),
+      width_(width),
+      height_(height),
+      mode_(mode),
+      format_(format),
+      gl_(std::make_unique<Gl>()) {
   context_.make_current();
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
@@ -328,7 +338,16 @@ Renderer::Renderer(EglContext& context, int width, int height, RenderMode mode)
 
     glGenRenderbuffers(1, &g.color_rb);
     glBindRenderbuffer(GL_RENDERBUFFER, g.color_rb);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);  // single-sampled
+    const bool linear = format == PixelFormat::linear_float;
+    if (linear) {
+      const auto* ext = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+      if (!ext || !std::strstr(ext, "GL_EXT_color_buffer_float"))
+        throw RenderError("GL: float frames need GL_EXT_color_buffer_float, which " +
+                          std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) +
+                          " lacks");
+    }
+    glRenderbufferStorage(GL_RENDERBUFFER, linear ? GL_RGBA32F : GL_RGBA8, width,
+                          height);  // single-sampled
     glGenRenderbuffers(1, &g.depth_rb);
     glBindRenderbuffer(GL_RENDERBUFFER, g.depth_rb);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
@@ -346,7 +365,7 @@ Renderer::Renderer(EglContext& context, int width, int height, RenderMode mode)
     g.release();
     throw;
   }
-  g.rgba.create(height, width, CV_8UC4);
+  g.rgba.create(height, width, format == PixelFormat::linear_float ? CV_32FC4 : CV_8UC4);
 }
 
 // Frees the GL objects on the owning context (which must still exist).
@@ -498,12 +517,14 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
   set_frame_state(g, width_, height_, scene.background_rgb);
   glUseProgram(g.program);
   set_lighting(g, scene.light);
+  glUniform1f(g.uniform[kMax], format_ == PixelFormat::linear_float ? 1e30f : 1.0f);
   draw_items(g, scene, camera, mode_);
 
   // RGBA/UNSIGNED_BYTE is the one read format ES guarantees and llvmpipe's fast path; the
   // alpha is dropped with OpenCV's SIMD conversion.
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, g.rgba.data);
+  glReadPixels(0, 0, width_, height_, GL_RGBA,
+               format_ == PixelFormat::linear_float ? GL_FLOAT : GL_UNSIGNED_BYTE, g.rgba.data);
   check_gl("render");
   cv::cvtColor(g.rgba, out, cv::COLOR_RGBA2RGB);
 }

@@ -20,21 +20,31 @@ enum class RenderMode {
   reference
 };
 
+/// What a pixel holds.
+enum class PixelFormat {
+  rgb8,         ///< 8-bit RGB, light clipped at 1 (a camera's frame)
+  linear_float  ///< 32-bit float RGB, linear light unclipped (an image sensor's input)
+};
+
 class Renderer {
  public:
-  /// A renderer on CONTEXT (made current here) for images of WIDTH x HEIGHT.
-  Renderer(EglContext& context, int width, int height, RenderMode mode = RenderMode::fast);
+  /// A renderer on CONTEXT (made current here) for images of WIDTH x HEIGHT. LINEAR_FLOAT
+  /// needs EXT_color_buffer_float (llvmpipe and NVIDIA have it); RenderError otherwise.
+  Renderer(EglContext& context, int width, int height, RenderMode mode = RenderMode::fast,
+           PixelFormat format = PixelFormat::rgb8);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
   /// Draws SCENE seen by CAMERA (whose intrinsics must match the renderer's size) and
-  /// returns an 8-bit RGB image, row 0 at the top, in OUT (reallocated when needed).
+  /// returns an RGB image (CV_8UC3, or CV_32FC3 for linear_float), row 0 at the top, in OUT
+  /// (reallocated when needed).
   void render(const DrawList& scene, const CameraView& camera, cv::Mat& out);
 
   int width() const { return width_; }
   int height() const { return height_; }
   RenderMode mode() const { return mode_; }
+  PixelFormat format() const { return format_; }
 
   struct Gl;  // GL object names, defined in render_gl.cpp only (no GL header here)
 
@@ -43,6 +53,7 @@ class Renderer {
   int width_;
   int height_;
   RenderMode mode_;
+  PixelFormat format_;
   std::unique_ptr<Gl> gl_;
 };
 

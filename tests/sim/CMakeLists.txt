@@ -1,6 +1,8 @@
 # One binary per layer that needs different libraries: analysis_tests links only
 # spotkick::analysis, so it also proves that statistics need neither Bullet nor EGL.
 add_executable(sim_tests
+  camera/lens_remap_test.cpp
+  camera/sensor_test.cpp
   render/render_egl_test.cpp
   render/render_gl_test.cpp
   render/render_modes_test.cpp

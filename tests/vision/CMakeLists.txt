@@ -11,5 +11,6 @@ add_executable(vision_tests
   seed_fill_test.cpp
 )
 target_link_libraries(vision_tests PRIVATE spotkick::vision GTest::gtest_main opencv_imgproc
+  opencv_calib3d
   opencv_imgcodecs nlohmann_json::nlohmann_json)
 gtest_discover_tests(vision_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
