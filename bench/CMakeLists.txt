@@ -16,3 +16,6 @@ add_dependencies(bench_episode spotkick)  # its process workers are the program
 # Not a timing benchmark: docs/perception.md's tables (detection and error by distance).
 add_executable(perception_table perception_table.cpp)
 target_link_libraries(perception_table PRIVATE spotkick::sim)
+
+add_executable(bench_camera bench_camera.cpp)
+target_link_libraries(bench_camera PRIVATE spotkick::camera benchmark::benchmark opencv_imgproc)

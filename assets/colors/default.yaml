@@ -8,21 +8,21 @@ lambda_table: [[20, 0.15], [40, 0.25], [80, 0.45], [160, 0.5], [320, 0.5], [640,
 classes:
   - name: ball
     kind: chromatic
-    strict: {hue: [16, 18], sat_min: 175, int: [36, 255]}
-    loose:  {hue: [15, 19], sat_min: 164, int: [0, 255]}
+    strict: {hue: [16, 18], sat_min: 203, int: [0, 255]}
+    loose:  {hue: [15, 19], sat_min: 112, int: [0, 255]}
   - name: goal
     kind: chromatic
-    strict: {hue: [35, 40], sat_min: 206, int: [41, 255]}
-    loose:  {hue: [33, 41], sat_min: 148, int: [0, 255]}
+    strict: {hue: [35, 40], sat_min: 204, int: [38, 255]}
+    loose:  {hue: [33, 41], sat_min: 14, int: [32, 255]}
   - name: keeper
     kind: chromatic
-    strict: {hue: [162, 164], sat_min: 210, int: [0, 255]}
-    loose:  {hue: [161, 165], sat_min: 196, int: [0, 255]}
+    strict: {hue: [162, 164], sat_min: 209, int: [0, 255]}
+    loose:  {hue: [161, 165], sat_min: 180, int: [0, 255]}
   - name: field
     kind: chromatic
-    strict: {hue: [87, 89], sat_min: 212, int: [0, 255]}
-    loose:  {hue: [87, 89], sat_min: 5, int: [0, 255]}
+    strict: {hue: [87, 89], sat_min: 215, int: [0, 255]}
+    loose:  {hue: [87, 89], sat_min: 0, int: [0, 255]}
   - name: line
     kind: achromatic
-    strict: {int: [107, 255], sat_max: 9}
-    loose:  {int: [106, 255], sat_max: 11}
+    strict: {int: [105, 255], sat_max: 9}
+    loose:  {int: [105, 255], sat_max: 11}

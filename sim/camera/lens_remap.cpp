@@ -1,5 +1,6 @@
 #include "sim/camera/lens_remap.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -8,8 +9,9 @@
 
 namespace spotkick::sim {
 
-LensRemap::LensRemap(const vision::CameraIntrinsics& camera) : camera_(camera), source_(camera) {
-  identity_ = camera.distortion.is_zero();
+LensRemap::LensRemap(const vision::CameraIntrinsics& camera, double source_scale)
+    : camera_(camera), source_(camera) {
+  identity_ = camera.distortion.is_zero() && source_scale == 1.0;
   source_.distortion = {};
   if (identity_) return;
   // Every pixel's ideal normalised point, and their bounding box.
@@ -28,11 +30,13 @@ LensRemap::LensRemap(const vision::CameraIntrinsics& camera) : camera_(camera), 
       x0 = std::min(x0, xy->x()), x1 = std::max(x1, xy->x());
       y0 = std::min(y0, xy->y()), y1 = std::max(y1, xy->y());
     }
-  // Same focal lengths; a margin of two pixels for the bilinear neighbours.
-  const int left = static_cast<int>(std::ceil(-x0 * camera.fx)) + 2;
-  const int right = static_cast<int>(std::ceil(x1 * camera.fx)) + 2;
-  const int top = static_cast<int>(std::ceil(-y0 * camera.fy)) + 2;
-  const int bottom = static_cast<int>(std::ceil(y1 * camera.fy)) + 2;
+  // The focal lengths times the scale; a margin of two pixels for the bilinear neighbours.
+  source_.fx = camera.fx * source_scale;
+  source_.fy = camera.fy * source_scale;
+  const int left = static_cast<int>(std::ceil(-x0 * source_.fx)) + 2;
+  const int right = static_cast<int>(std::ceil(x1 * source_.fx)) + 2;
+  const int top = static_cast<int>(std::ceil(-y0 * source_.fy)) + 2;
+  const int bottom = static_cast<int>(std::ceil(y1 * source_.fy)) + 2;
   source_.width = left + right + 1;
   source_.height = top + bottom + 1;
   source_.cx = left;
@@ -46,6 +50,17 @@ LensRemap::LensRemap(const vision::CameraIntrinsics& camera) : camera_(camera), 
   cv::convertMaps(map_x, map_y, map_xy_, map_frac_, CV_16SC2);
   cv::Mat unused;
   cv::convertMaps(map_x, map_y, map_nearest_, unused, CV_16SC2, true);
+}
+
+std::vector<int> LensRemap::camera_row_of_source_row() const {
+  std::vector<int> rows(static_cast<size_t>(source_.height));
+  for (int y = 0; y < source_.height; ++y) {
+    const Eigen::Vector2d xy(0.0, (y - source_.cy) / source_.fy);
+    const double v = camera_.pixel_of(xy).y();
+    rows[static_cast<size_t>(y)] =
+        std::clamp(static_cast<int>(std::lround(v)), 0, camera_.height - 1);
+  }
+  return rows;
 }
 
 void LensRemap::apply(const cv::Mat& rendered, cv::Mat& out) const {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "vision/camera_model.hpp"
 
@@ -14,12 +15,17 @@ class LensRemap {
   /// For the camera CAMERA (its distortion may be zero: then the remap is the identity and
   /// source() is CAMERA itself). Throws InputError when some pixel of CAMERA cannot be
   /// undistorted (a lens model folding back inside the image).
-  explicit LensRemap(const vision::CameraIntrinsics& camera);
+  /// SOURCE_SCALE < 1 renders the wider pinhole with that fraction of the camera's focal
+  /// length (fewer pixels to draw; the image centre a little softer).
+  explicit LensRemap(const vision::CameraIntrinsics& camera, double source_scale = 1.0);
 
-  /// The pinhole to render: the camera's focal lengths (same sampling at the image centre),
-  /// a size and principal point that cover the undistorted image plus one pixel.
+  /// The pinhole to render: the camera's focal lengths times the source scale, a size and
+  /// principal point that cover the undistorted image plus two pixels.
   const vision::CameraIntrinsics& source() const { return source_; }
   bool identity() const { return identity_; }
+  /// For each source row, the camera row its centre column lands on (rounded, clamped): when
+  /// that row is read out (the rolling shutter's timing of a source row).
+  std::vector<int> camera_row_of_source_row() const;
 
   /// The camera's image from a SOURCE-sized render (8-bit, any channel count), bilinear.
   void apply(const cv::Mat& rendered, cv::Mat& out) const;

@@ -99,36 +99,57 @@ ExposureSchedule exposure_schedule(const SensorParams& p, double readout_end_s, 
 }
 
 Sensor::Sensor(const SensorParams& params, int width, int height)
-    : params_(params), width_(width), height_(height), exposure_s_(params.exposure_max_s) {}
+    : params_(params),
+      width_(width),
+      height_(height),
+      exposure_s_(params.exposure_max_s),
+      input_width_(width),
+      input_height_(height) {
+  for (int r = 0; r < height; ++r) row_of_.push_back(r);
+}
+
+void Sensor::set_optics(int input_width, int input_height, std::vector<int> sensor_row_of_input_row,
+                        Optics optics) {
+  CV_Assert(static_cast<int>(sensor_row_of_input_row.size()) == input_height);
+  input_width_ = input_width;
+  input_height_ = input_height;
+  row_of_ = std::move(sensor_row_of_input_row);
+  for (int& r : row_of_) r = std::clamp(r, 0, height_ - 1);
+  optics_ = std::move(optics);
+}
 
 const ExposureSchedule& Sensor::begin_frame(double readout_end_s) {
   schedule_ = exposure_schedule(params_, readout_end_s, exposure_s_, height_);
-  subs_.assign(schedule_.times_s.size(), cv::Mat());
-  light_.assign(schedule_.times_s.size(), 1.0);
+  exposure_sum_.create(input_height_, input_width_, CV_32FC3);
+  exposure_sum_.setTo(0.0f);
   return schedule_;
 }
 
 void Sensor::add_subframe(int i, const cv::Mat& rgb, double light_level) {
-  CV_Assert(rgb.type() == CV_32FC3 && rgb.rows == height_ && rgb.cols == width_);
-  rgb.copyTo(subs_.at(static_cast<size_t>(i)));
-  light_.at(static_cast<size_t>(i)) = light_level;
-}
-
-void Sensor::blend(cv::Mat& linear) const {
-  const size_t n = subs_.size();
-  linear.create(height_, width_, CV_32FC3);
-  std::vector<float> w(n);
-  for (int r = 0; r < height_; ++r) {
-    for (size_t i = 0; i < n; ++i)
-      w[i] = schedule_.weight[static_cast<size_t>(r) * n + i] * static_cast<float>(light_[i]);
-    float* out = linear.ptr<float>(r);
-    for (int k = 0; k < width_ * 3; ++k) out[k] = 0.0f;
-    for (size_t i = 0; i < n; ++i) {
-      if (w[i] == 0.0f) continue;
-      const float* in = subs_[i].ptr<float>(r);
-      for (int k = 0; k < width_ * 3; ++k) out[k] += w[i] * in[k];
+  CV_Assert((rgb.type() == CV_32FC3 || rgb.type() == CV_32FC4) && rgb.rows == input_height_ &&
+            rgb.cols == input_width_);
+  const size_t n = schedule_.times_s.size();
+  const int channels = rgb.channels();
+  for (int r = 0; r < input_height_; ++r) {
+    // This row's share of sub-frame I: its sensor row's exposure overlap, at I's light.
+    const float w = schedule_.weight[static_cast<size_t>(row_of_[static_cast<size_t>(r)]) * n +
+                                     static_cast<size_t>(i)] *
+                    static_cast<float>(light_level);
+    if (w == 0.0f) continue;
+    const float* in = rgb.ptr<float>(r);
+    float* out = exposure_sum_.ptr<float>(r);
+    for (int u = 0; u < input_width_; ++u, in += channels, out += 3) {
+      out[0] += w * in[0];
+      out[1] += w * in[1];
+      out[2] += w * in[2];
     }
   }
+}
+
+const cv::Mat& Sensor::light_on_sensor() {
+  if (!optics_) return exposure_sum_;
+  optics_(exposure_sum_, on_sensor_);
+  return on_sensor_;
 }
 
 void Sensor::expose(const cv::Mat& linear, Rng* rng, cv::Mat& out) const {
@@ -169,7 +190,7 @@ void Sensor::control(const cv::Mat& frame, double dt_s) {
       std::clamp(next * params_.exposure_max_s, params_.exposure_min_s, params_.exposure_max_s);
   gain_ = std::clamp(next * params_.exposure_max_s / exposure_s_, 1.0, params_.gain_max);
   if (!params_.auto_white_balance) return;
-  // Auto white balance along the lamp locus (illuminant.hpp): every 4th pixel each way,
+  // Auto white balance along the lamp locus (illuminant.hpp): every 6th pixel each way,
   // neither dark nor clipped, votes for the colour temperature between 2500 K and 7500 K (an
   // indoor hall's lamps) whose white it matches within 5 % in R/G and B/G, its colour taken
   // back through the current gains; the gains move toward the winner's inverse. A coloured
@@ -185,9 +206,9 @@ void Sensor::control(const cv::Mat& frame, double dt_s) {
   }();
   std::array<int, kCount> votes{};
   int sampled = 0;
-  for (int r = 0; r < frame.rows; r += 4) {
+  for (int r = 0; r < frame.rows; r += 6) {
     const unsigned char* p = frame.ptr<unsigned char>(r);
-    for (int u = 0; u < frame.cols; u += 4) {
+    for (int u = 0; u < frame.cols; u += 6) {
       const unsigned char* q = p + 3 * u;
       ++sampled;
       if (std::max({q[0], q[1], q[2]}) >= 250 || q[0] + q[1] + q[2] < 3 * 40 || q[1] == 0) continue;
@@ -212,16 +233,14 @@ void Sensor::control(const cv::Mat& frame, double dt_s) {
 }
 
 void Sensor::develop(Rng& rng, double frame_period_s, cv::Mat& out) {
-  cv::Mat linear;
-  blend(linear);
-  expose(linear, &rng, out);
+  expose(light_on_sensor(), &rng, out);
   if (params_.jpeg_quality > 0) jpeg_round_trip(out, params_.jpeg_quality, out);
   control(out, frame_period_s);
 }
 
 void Sensor::settle() {
-  cv::Mat linear, frame;
-  blend(linear);
+  const cv::Mat& linear = light_on_sensor();
+  cv::Mat frame;
   for (int k = 0; k < 40; ++k) {
     expose(linear, nullptr, frame);
     control(frame, 5.0 * std::max(params_.ae_time_constant_s, params_.awb_time_constant_s));

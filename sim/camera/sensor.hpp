@@ -12,6 +12,7 @@
 // exposure and unity gain it gives full scale. All randomness comes from the caller's Rng.
 #pragma once
 
+#include <functional>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -24,7 +25,7 @@ struct SensorParams {
   double exposure_min_s = 0.0005;
   double gain_max = 8.0;             ///< analog gain limit
   double readout_s = 0.020;          ///< rolling shutter: first row to last row
-  int subframes = 3;                 ///< renders per frame over exposure + readout (1: none)
+  int subframes = 2;                 ///< renders per frame over exposure + readout (1: none)
   double full_well_e = 6000.0;       ///< electrons at saturation (unity gain)
   double read_noise_e = 4.0;         ///< electrons, rms
   double ae_target = 0.18;           ///< mean linear frame intensity auto exposure aims at (0..1)
@@ -54,8 +55,16 @@ class Sensor {
   /// The schedule of the frame read out at READOUT_END_S, at the exposure auto exposure now
   /// chooses.
   const ExposureSchedule& begin_frame(double readout_end_s);
-  /// Sub-frame I of the current frame: linear light, CV_32FC3 (camera size, lens applied),
-  /// and the light level at its instant (1: the scenario's nominal light).
+  /// What lies before the sensor when sub-frames are not camera-sized: a lens (LensRemap)
+  /// taking INPUT_WIDTH x INPUT_HEIGHT renders to the camera's image. Sub-frames are then
+  /// blended where they are drawn, before the lens (one remap a frame instead of one per
+  /// sub-frame), each input row timed as the camera row SENSOR_ROW_OF_INPUT_ROW gives it.
+  using Optics = std::function<void(const cv::Mat& in, cv::Mat& out)>;
+  void set_optics(int input_width, int input_height, std::vector<int> sensor_row_of_input_row,
+                  Optics optics);
+  /// Sub-frame I of the current frame: linear light, CV_32FC3 or CV_32FC4 (RGBA, alpha
+  /// ignored), camera-sized or the optics' input size; and the light level at its instant
+  /// (1: the scenario's nominal light). Added into the frame's exposure at once (no copy).
   void add_subframe(int i, const cv::Mat& rgb, double light_level);
   /// The delivered frame (8-bit RGB) from the sub-frames added; then the control loops take
   /// their step of FRAME_PERIOD_S toward the new frame.
@@ -70,15 +79,18 @@ class Sensor {
   const SensorParams& params() const { return params_; }
 
  private:
-  void blend(cv::Mat& linear) const;  // sub-frames -> CV_32FC3 light, per-row weights
+  const cv::Mat& light_on_sensor();  // the exposure's light, through the optics
   void expose(const cv::Mat& linear, Rng* rng, cv::Mat& out) const;  // no rng: no noise
   void control(const cv::Mat& frame, double dt_s);
 
   SensorParams params_;
   int width_, height_;
   ExposureSchedule schedule_;
-  std::vector<cv::Mat> subs_;
-  std::vector<double> light_;
+  int input_width_, input_height_;
+  std::vector<int> row_of_;  // sensor row of each input row
+  Optics optics_;
+  cv::Mat exposure_sum_;  // input-sized CV_32FC3: the sub-frames added so far, weighted
+  cv::Mat on_sensor_;     // camera-sized, after the optics
   double exposure_s_, gain_ = 1.0;
   cv::Vec3d wb_{1.0, 1.0, 1.0};
 };

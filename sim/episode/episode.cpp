@@ -146,7 +146,8 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   std::shared_ptr<const LensRemap> lens;
   if (scenario.camera.realistic) {
     try {
-      lens = std::make_shared<const LensRemap>(scenario.camera.intrinsics());
+      lens = std::make_shared<const LensRemap>(scenario.camera.intrinsics(),
+                                               scenario.camera.render_scale);
     } catch (const InputError& e) {
       throw_input_error(scenario.file, scenario.section_line("camera"), "camera.distortion",
                         e.what());
@@ -201,6 +202,10 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
     if (render_ && model.lens) {
       render_view_.intrinsics = model.lens->source();
       sensor_ = std::make_unique<Sensor>(s.camera.sensor, s.camera.width, s.camera.height);
+      const std::shared_ptr<const LensRemap> lens = model.lens;
+      sensor_->set_optics(lens->source().width, lens->source().height,
+                          lens->camera_row_of_source_row(),
+                          [lens](const cv::Mat& in, cv::Mat& out) { lens->apply(in, out); });
       subframe_times_ = sensor_->begin_frame(0.0).times_s;
     }
     // The realistic camera's sensor takes linear light, unclipped.
@@ -256,10 +261,9 @@ void Episode::render_subframe(int i) {
   ++result_.profile.subframes_rendered;
   result_.profile.render_s += seconds_since(t0);
   t0 = Clock::now();
-  model_.lens->apply(wide_, subframe_);
-  if (options_.labels) label_subframe(i);
-  sensor_->add_subframe(i, subframe_,
+  sensor_->add_subframe(i, wide_,
                         model_.scenario.lighting.level_at(subframe_times_[static_cast<size_t>(i)]));
+  if (options_.labels) label_subframe(i);
   result_.profile.camera_s += seconds_since(t0);
 }
 

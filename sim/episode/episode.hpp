@@ -203,7 +203,7 @@ class Episode {
   std::unique_ptr<Sensor> sensor_;
   std::vector<double> subframe_times_;  // of the frame being exposed
   size_t next_subframe_ = 0;
-  cv::Mat wide_, subframe_;
+  cv::Mat wide_;  // the renderer's last image (float RGBA for the sensor)
   struct InFlight {
     double arrives_s;
     vision::VisionResult result;

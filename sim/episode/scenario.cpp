@@ -148,6 +148,7 @@ void read_realistic_camera(YamlMap& m, CameraDef& c) {
   p.jpeg_quality = static_cast<int>(m.get_int("jpeg_quality", p.jpeg_quality, 0, 100));
   if (m.has("latency_ms")) c.latency_s = m.get_double("latency_ms", 0.0, 0.0, 10000.0) * 1e-3;
   c.drop_rate = m.get_double("drop_rate", c.drop_rate, 0.0, 0.99);
+  c.render_scale = m.get_double("render_scale", c.render_scale, 0.5, 1.0);
   const double period_s = 1.0 / c.rate_hz;
   if (p.exposure_min_s > p.exposure_max_s) m.at("exposure_min_ms").fail("above exposure_max_ms");
   if (p.exposure_max_s + p.readout_s >= period_s)

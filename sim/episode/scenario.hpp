@@ -64,6 +64,9 @@ struct CameraDef {
   SensorParams sensor;
   double latency_s = -1.0;  ///< capture to behaviour; negative: one frame period
   double drop_rate = 0.01;  ///< share of frames lost on the way
+  /// The renderer draws the lens' wider pinhole at this fraction of the focal length
+  /// (sim/camera/lens_remap.hpp): a speed setting, not a property of the camera.
+  double render_scale = 0.8;
 
   /// The delivered image's intrinsics (the lens included).
   vision::CameraIntrinsics intrinsics() const;

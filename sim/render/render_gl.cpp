@@ -526,7 +526,10 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
   glReadPixels(0, 0, width_, height_, GL_RGBA,
                format_ == PixelFormat::linear_float ? GL_FLOAT : GL_UNSIGNED_BYTE, g.rgba.data);
   check_gl("render");
-  cv::cvtColor(g.rgba, out, cv::COLOR_RGBA2RGB);
+  if (format_ == PixelFormat::linear_float)
+    out = g.rgba;  // RGBA as read: the sensor skips the alpha, a conversion would cost a copy
+  else
+    cv::cvtColor(g.rgba, out, cv::COLOR_RGBA2RGB);
 }
 
 }  // namespace spotkick::sim

@@ -23,7 +23,7 @@ enum class RenderMode {
 /// What a pixel holds.
 enum class PixelFormat {
   rgb8,         ///< 8-bit RGB, light clipped at 1 (a camera's frame)
-  linear_float  ///< 32-bit float RGB, linear light unclipped (an image sensor's input)
+  linear_float  ///< 32-bit float RGBA, linear light unclipped (an image sensor's input)
 };
 
 class Renderer {
@@ -37,8 +37,9 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   /// Draws SCENE seen by CAMERA (whose intrinsics must match the renderer's size) and
-  /// returns an RGB image (CV_8UC3, or CV_32FC3 for linear_float), row 0 at the top, in OUT
-  /// (reallocated when needed).
+  /// returns an image, row 0 at the top, in OUT: 8-bit RGB (CV_8UC3, reallocated when
+  /// needed), or for linear_float the renderer's own RGBA float buffer (CV_32FC4, alpha 1;
+  /// OUT shares it until the next render).
   void render(const DrawList& scene, const CameraView& camera, cv::Mat& out);
 
   int width() const { return width_; }

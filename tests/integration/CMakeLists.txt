@@ -5,6 +5,7 @@ add_executable(integration_tests
   episode_test.cpp
   golden_test.cpp
   hostile_input_test.cpp
+  perception_test.cpp
   provenance_test.cpp
 )
 target_link_libraries(integration_tests PRIVATE spotkick::sim GTest::gtest_main nlohmann_json::nlohmann_json

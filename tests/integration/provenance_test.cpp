@@ -3,6 +3,7 @@
 // re-run, and a huge or deep --out request gives a clear answer.
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <cstdio>
 #include <fstream>
@@ -153,7 +154,12 @@ TEST(InputErrors, AColourFileWithoutAClassThePerceptsNeedIsRefused) {
   std::ofstream(path) << "name: c\ncolors: no_keeper.yaml\nkeeper: {script: static}\n";
   const CliResult r = run_cli("batch " + path + " --episodes 1 --out " + d + "/out");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("no_keeper.yaml:8: key 'classes': no class named 'keeper'"),
+  const std::string kept = colors.substr(0, from);
+  // The error names the line of the classes' list: its first item, the line after "classes:".
+  const long list_line =
+      2 + std::count(kept.begin(), kept.begin() + static_cast<long>(kept.find("classes:")), '\n');
+  EXPECT_NE(r.err.find("no_keeper.yaml:" + std::to_string(list_line) +
+                       ": key 'classes': no class named 'keeper'"),
             std::string::npos)
       << r.err;
   // Without a keeper the class is not needed.

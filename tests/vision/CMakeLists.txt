@@ -1,4 +1,5 @@
 add_executable(vision_tests
+  calibrate_test.cpp
   camera_model_test.cpp
   color_cube_cache_test.cpp
   color_cube_test.cpp

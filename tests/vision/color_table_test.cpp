@@ -149,7 +149,8 @@ void expect_covered(const ColorTable& table, int j, const double albedo[3], cons
     }
 }
 
-// The claims of assets/colors/README.md, on the albedos of sim/episode/scene_draw.hpp.
+// The claims of assets/colors/README.md for the ideal camera's files, on the albedos of
+// sim/episode/scene_draw.hpp.
 TEST(ColorTable, ShippedFilesCoverTheRenderedColours) {
   const double ball[3] = {1.0, 0.45, 0.05}, goal[3] = {0.95, 0.85, 0.10},
                keeper[3] = {0.05, 0.20, 0.90}, field[3] = {0.02, 0.50, 0.06},
@@ -157,7 +158,7 @@ TEST(ColorTable, ShippedFilesCoverTheRenderedColours) {
                feet[3] = {0.18, 0.18, 0.20};
   const std::initializer_list<double> any_face = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5,
                                                   0.6, 0.7, 0.8, 0.9, 1.0};
-  const ColorTable normal(shipped("default.yaml"));
+  const ColorTable normal(shipped("ideal.yaml"));
   for (const Profile& p : {kUniform, kBright, kSpot}) {
     expect_covered(normal, 0, ball, p, any_face, kSpotBall, "default ball");
     expect_covered(normal, 1, goal, p, any_face, kSpotGoal, "default goal");
@@ -165,7 +166,7 @@ TEST(ColorTable, ShippedFilesCoverTheRenderedColours) {
     expect_covered(normal, 3, field, p, {kGroundF}, 0.56, "default field");  // see README
     expect_covered(normal, 4, line, p, {kGroundF}, kSpotGround, "default line");
   }
-  const ColorTable dim(shipped("dim.yaml"));
+  const ColorTable dim(shipped("ideal_dim.yaml"));
   expect_covered(dim, 0, ball, kDim, any_face, 1.0, "dim ball");
   expect_covered(dim, 1, goal, kDim, any_face, 1.0, "dim goal");
   expect_covered(dim, 2, keeper, kDim, any_face, 1.0, "dim keeper");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <opencv2/core.hpp>
 
 #include "common/error.hpp"
 #include "sim/episode/kicker_policy.hpp"
@@ -89,10 +90,10 @@ TEST(Episode, SteppingByHandGivesTheSameResultAsRunEpisode) {
   EXPECT_EQ(*ep.referee().outcome(), r.outcome);
   ep.step();  // done: nothing more happens
   EXPECT_EQ(ep.result().trace_len, r.trace_len);
-  // Seven buckets, each used.
+  // Eight buckets, each used.
   const PhaseProfile& p = r.profile;
-  for (double sec :
-       {p.render_s, p.vision_s, p.behavior_s, p.gait_s, p.keeper_s, p.physics_s, p.referee_s})
+  for (double sec : {p.render_s, p.camera_s, p.vision_s, p.behavior_s, p.gait_s, p.keeper_s,
+                     p.physics_s, p.referee_s})
     EXPECT_GT(sec, 0.0);
 }
 
@@ -115,6 +116,86 @@ TEST(Episode, PerceptsAreInTheRobotFrameAndTheKeeperIsWhereTheRefereeSaysAtTheSh
   ASSERT_TRUE(ep.result().shot.keeper_at_shot.has_value());
   EXPECT_NEAR(ep.result().shot.keeper_at_shot->y(), 0.3, 0.02);
   EXPECT_NEAR(ep.result().shot.keeper_at_shot->x(), model.scenario.goal_line_x(), 0.2);
+}
+
+// The realistic camera's percepts reach the behaviour one frame after capture (the
+// default latency); with no latency in the same tick, as the ideal camera's.
+TEST(Episode, PerceptsArriveAfterTheCameraLatencyAndDroppedFramesNever) {
+  const std::string oracle = "keeper: {script: none}\nperception: {source: oracle}\n";
+  const EpisodeModel late =
+      EpisodeModel::load(scenario_file("late", oracle + "camera: {drop_rate: 0}\n"));
+  Episode ep(late, 4);
+  double previous = -1.0;
+  for (int tick = 0; tick < 12; ++tick) {
+    ep.step();
+    const vision::VisionResult& got = ep.delivered_percepts();
+    if (tick == 0) {
+      EXPECT_EQ(got.percepts.ball.status, vision::SeenStatus::not_seen);  // nothing arrived yet
+    } else {
+      ASSERT_EQ(got.percepts.ball.status, vision::SeenStatus::seen) << "tick " << tick;
+      EXPECT_DOUBLE_EQ(got.percepts.time_s, previous);  // taken the tick before
+    }
+    previous = ep.percepts().percepts.time_s;
+  }
+  const EpisodeModel now =
+      EpisodeModel::load(scenario_file("now", oracle + "camera: {latency_ms: 0, drop_rate: 0}\n"));
+  Episode at_once(now, 4);
+  at_once.step();
+  EXPECT_EQ(at_once.delivered_percepts().percepts.ball.status, vision::SeenStatus::seen);
+  // Half the frames dropped: about half the ticks get nothing (binomial: within 4 sd of
+  // ticks / 2), and each drop is a tick without percepts (besides the ticks the ball is
+  // out of view, after the kick).
+  const EpisodeModel lossy =
+      EpisodeModel::load(scenario_file("lossy", oracle + "camera: {drop_rate: 0.5}\n"));
+  EpisodeOptions options;
+  options.max_ticks = 400;
+  Episode dropping(lossy, 5, nullptr, options);
+  int empty = 0;
+  while (!dropping.done()) {
+    dropping.step();
+    empty += dropping.delivered_percepts().percepts.ball.status != vision::SeenStatus::seen;
+  }
+  const double ticks = static_cast<double>(dropping.result().trace_len);
+  const int dropped = dropping.result().profile.frames_dropped;
+  ASSERT_GT(ticks, 100);
+  EXPECT_NEAR(dropped, ticks / 2, 4 * std::sqrt(ticks / 4));
+  EXPECT_GE(empty, dropped);
+  EXPECT_LE(empty - dropped, 0.15 * ticks);
+}
+
+// The realistic camera's frame: sub-frames over the exposure, the label image alongside.
+TEST(Episode, TheRealisticCameraRendersSubframesAndLabelsWhatEachPixelShows) {
+  const EpisodeModel model = EpisodeModel::load(
+      scenario_file("labels", "keeper: {script: static}\nkicker: {start: [2.2, 0.0, 0]}\n"));
+  EpisodeOptions options;
+  options.labels = true;
+  options.max_ticks = 3;
+  cv::Mat labels, image;
+  Eigen::Vector3d ball = Eigen::Vector3d::Zero();
+  vision::CameraModel cam;
+  options.on_frame = [&](const FrameInfo& f) {
+    f.labels->copyTo(labels);
+    f.image->copyTo(image);
+    ball = f.ball_position;
+    cam.intrinsics = f.intrinsics;
+    cam.parent_from_camera = f.world_from_camera;
+  };
+  const EpisodeResult r = run_episode(model, 1, *EglContext::create(), options);
+  EXPECT_EQ(r.profile.frames_rendered, 3);
+  EXPECT_EQ(r.profile.subframes_rendered, 3 * model.scenario.camera.sensor.subframes);
+  ASSERT_EQ(labels.type(), CV_8UC1);
+  ASSERT_EQ(labels.size(), image.size());
+  // The ball's centre projects through the lens onto a ball label (class 1 + index 0).
+  const auto px = cam.project(ball);
+  ASSERT_TRUE(px.has_value());
+  EXPECT_EQ(labels.at<unsigned char>(static_cast<int>(std::lround(px->y())),
+                                     static_cast<int>(std::lround(px->x()))),
+            1);
+  // Field everywhere below the horizon but the ball and the lines; nothing above 5.
+  double lo, hi;
+  cv::minMaxLoc(labels, &lo, &hi);
+  EXPECT_LE(hi, 5.0);
+  EXPECT_GT(cv::countNonZero(labels == 4), labels.total() / 2);
 }
 
 // An oracle episode needs no EGL at all: run in a fresh process whose Mesa has no driver, it

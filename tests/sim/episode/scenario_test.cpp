@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -182,6 +183,56 @@ TEST(Scenario, ShippedScenariosLoad) {
   }
   EXPECT_GE(files, 10);     // the ten scenarios of the README's table
   EXPECT_GE(declared, 20);  // and the comparisons above saw the keys the files declare
+}
+
+}  // namespace
+}  // namespace spotkick::sim
+
+namespace spotkick::sim {
+namespace {
+
+TEST(Scenario, TheRealisticCameraIsTheDefaultAndIdealRestoresTheFlatPinhole) {
+  const Scenario s = parse_scenario("name: x\n", "dir/x.yaml", "dir");
+  EXPECT_TRUE(s.camera.realistic);
+  EXPECT_FALSE(s.camera.distortion.is_zero());
+  EXPECT_DOUBLE_EQ(s.camera.latency_s, 1.0 / 30.0);  // one frame
+  EXPECT_GT(s.camera.drop_rate, 0.0);
+  EXPECT_NE(s.colors_file.find("colors/default.yaml"), std::string::npos);
+  EXPECT_EQ(s.camera.intrinsics().distortion.k1, s.camera.distortion.k1);
+  const Scenario ideal =
+      parse_scenario("name: x\ncamera: {model: ideal, noise_sigma: 2}\n", "dir/x.yaml", "dir");
+  EXPECT_FALSE(ideal.camera.realistic);
+  EXPECT_TRUE(ideal.camera.distortion.is_zero());
+  EXPECT_EQ(ideal.camera.latency_s, 0.0);
+  EXPECT_EQ(ideal.camera.drop_rate, 0.0);
+  EXPECT_EQ(ideal.camera.noise_sigma, 2.0);
+  EXPECT_NE(ideal.colors_file.find("colors/ideal.yaml"), std::string::npos);
+}
+
+TEST(Scenario, ReadsTheRealisticCamerasKeysInTheirUnits) {
+  const Scenario s = parse_scenario(
+      "name: x\ncamera: {distortion: [-0.2, 0.05, 0.001, -0.002, 0.01], exposure_max_ms: 8,\n"
+      "  exposure_min_ms: 1, gain_max: 4, readout_ms: 12, subframes: 5, full_well_e: 9000,\n"
+      "  read_noise_e: 2.5, ae_target: 0.2, ae_time_constant_s: 0.5, auto_white_balance: false,\n"
+      "  awb_time_constant_s: 2, jpeg_quality: 85, latency_ms: 50, drop_rate: 0.1, rate_hz: 25}\n"
+      "lighting: {cloud: {at_s: 3, duration_s: 2, depth: 0.4}}\n",
+      "dir/x.yaml", "dir");
+  const SensorParams& p = s.camera.sensor;
+  EXPECT_EQ(s.camera.distortion.coefficients(),
+            (std::array<double, 5>{-0.2, 0.05, 0.001, -0.002, 0.01}));
+  EXPECT_DOUBLE_EQ(p.exposure_max_s, 0.008);
+  EXPECT_DOUBLE_EQ(p.exposure_min_s, 0.001);
+  EXPECT_DOUBLE_EQ(p.readout_s, 0.012);
+  EXPECT_EQ(p.subframes, 5);
+  EXPECT_EQ(p.jpeg_quality, 85);
+  EXPECT_FALSE(p.auto_white_balance);
+  EXPECT_DOUBLE_EQ(s.camera.latency_s, 0.05);
+  EXPECT_DOUBLE_EQ(s.camera.drop_rate, 0.1);
+  // The cloud: full light outside it, 1 - depth at its middle.
+  EXPECT_EQ(s.lighting.level_at(2.9), 1.0);
+  EXPECT_NEAR(s.lighting.level_at(4.0), 0.6, 1e-12);
+  EXPECT_NEAR(s.lighting.level_at(3.5), 1.0 - 0.4 * 0.5, 1e-12);
+  EXPECT_EQ(s.lighting.level_at(5.1), 1.0);
 }
 
 }  // namespace
