@@ -30,6 +30,7 @@ std::vector<std::string> worker_command(const BatchArgs& args) {
   if (!o.behavior_table.empty()) cmd.insert(cmd.end(), {"--behavior", o.behavior_table});
   if (!o.params_file.empty()) cmd.insert(cmd.end(), {"--params", o.params_file});
   if (!o.robot_profile.empty()) cmd.insert(cmd.end(), {"--robot-profile", o.robot_profile});
+  if (!o.camera_model.empty()) cmd.insert(cmd.end(), {"--camera", o.camera_model});
   cmd.push_back("--");
   cmd.insert(cmd.end(), args.scenarios.begin(), args.scenarios.end());
   return cmd;

@@ -39,6 +39,9 @@ void add_overrides(CLI::App* cmd, spotkick::sim::ScenarioOverrides& o) {
   cmd->add_option("--params", o.params_file, "Behaviour parameters replacing kicker.params");
   cmd->add_option("--robot-profile", o.robot_profile,
                   "Robot profile replacing kicker.profile: ideal, kidsize or a .yaml file");
+  cmd->add_option("--camera", o.camera_model,
+                  "Camera model replacing camera.model: realistic or ideal (the colour file "
+                  "follows where the scenario names one per model)");
 }
 
 void add_run(Cli& c) {

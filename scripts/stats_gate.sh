@@ -3,8 +3,9 @@
 # two blocks, their outcome tables, then two checks per block:
 #   - kidsize: the shipped scenarios as they are (robot profile kidsize, their default),
 #     EPISODES per scenario, baseline assets/gate_baseline.json;
-#   - ideal: the same scenarios with `--robot-profile ideal` (the bench's original robot),
-#     EPISODES / 2 per scenario, baseline assets/gate_baseline_ideal.json;
+#   - ideal: the same scenarios with `--robot-profile ideal --camera ideal` (the bench's
+#     original robot and camera: the first version's perfect world), EPISODES / 2 per
+#     scenario, baseline assets/gate_baseline_ideal.json;
 #   - the sanity bands of assets/expectations.yaml (wide, physical: fail only when the whole
 #     Wilson interval is on the wrong side; the ideal block has its own bands there);
 #   - the regression baseline: each scenario's goal rate (Fisher's exact test), mean shot
@@ -60,7 +61,7 @@ run_block() {
 
 run_block kidsize assets/gate_baseline.json "$episodes" "$baseline_episodes"
 run_block ideal assets/gate_baseline_ideal.json "$((episodes / 2))" "$((baseline_episodes / 2))" \
-  --robot-profile ideal
+  --robot-profile ideal --camera ideal
 if [ "$rebaseline" = 1 ]; then
   echo "stats_gate: review 'git diff assets/gate_baseline*.json' and commit it with the reason" \
        "for the change" >&2

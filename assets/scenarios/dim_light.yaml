@@ -1,4 +1,4 @@
 # Dim venue light (half the default) with the colour file measured for it.
 lighting: {profile: dim}
-colors: ../colors/dim.yaml
+colors: {realistic: ../colors/dim.yaml, ideal: ../colors/ideal_dim.yaml}
 keeper: {script: static, y_m: 0.0}

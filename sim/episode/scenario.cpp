@@ -164,13 +164,14 @@ void read_realistic_camera(YamlMap& m, CameraDef& c) {
             "noise_sigma is the ideal camera's");
 }
 
-void read_camera(YamlMap& m, CameraDef& c) {
+void read_camera(YamlMap& m, CameraDef& c, const std::string& model_override) {
   if (std::optional<YamlValue> v = m.maybe("model")) {
     const std::string model = v->as_string();
     if (model != "realistic" && model != "ideal")
       v->fail("unknown camera model '" + model + "' (realistic, ideal)");
     c.realistic = model == "realistic";
   }
+  if (!model_override.empty()) c.realistic = model_override == "realistic";
   c.width = static_cast<int>(m.get_int("width", c.width, 16, 4096));
   c.height = static_cast<int>(m.get_int("height", c.height, 16, 4096));
   c.hfov_rad = m.get_double("hfov_deg", c.hfov_rad / kDeg, 10.0, 170.0) * kDeg;
@@ -324,7 +325,17 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
   }
   s.kicker.gait = s.kicker.profile.gait;
   read_section(top, "keeper", [&](YamlMap& m) { read_keeper(m, s.keeper); });
-  read_section(top, "camera", [&](YamlMap& m) { read_camera(m, s.camera); });
+  if (!overrides.camera_model.empty() && overrides.camera_model != "realistic" &&
+      overrides.camera_model != "ideal")
+    throw InputError("--camera: unknown camera model '" + overrides.camera_model +
+                     "' (realistic, ideal)");
+  if (!top.has("camera") && !overrides.camera_model.empty()) {
+    s.camera.realistic = overrides.camera_model == "realistic";
+    if (!s.camera.realistic)
+      s.camera.distortion = {}, s.camera.latency_s = 0, s.camera.drop_rate = 0;
+  }
+  read_section(top, "camera",
+               [&](YamlMap& m) { read_camera(m, s.camera, overrides.camera_model); });
   if (s.camera.latency_s < 0) s.camera.latency_s = 1.0 / s.camera.rate_hz;  // one frame
   read_section(top, "lighting", [&](YamlMap& m) { read_lighting(m, s.lighting); });
   read_section(top, "perception", [&](YamlMap& m) { read_perception(m, s.perception); });
@@ -335,11 +346,22 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
     s.physics_rate_hz = m.get_double("rate_hz", 500.0, 60.0, 5000.0);
   });
   s.time_limit_s = top.get_double("time_limit_s", s.time_limit_s, 1.0, 3600.0);
-  // The shipped colour files are calibrated per camera (scripts/calibrate_colors.sh).
+  // The shipped colour files are calibrated per camera (scripts/calibrate_colors.sh): one
+  // file, or {realistic: FILE, ideal: FILE}.
   s.colors_file =
-      resolve(base_dir,
-              top.get_string("colors", asset_dir() + (s.camera.realistic ? "/colors/default.yaml"
-                                                                         : "/colors/ideal.yaml")));
+      asset_dir() + (s.camera.realistic ? "/colors/default.yaml" : "/colors/ideal.yaml");
+  if (std::optional<YamlValue> v = top.maybe("colors")) {
+    if (v->node().IsMap()) {
+      YamlMap per_camera = v->as_map();
+      s.colors_file =
+          per_camera.get_string(s.camera.realistic ? "realistic" : "ideal", s.colors_file);
+      per_camera.get_string(s.camera.realistic ? "ideal" : "realistic", "");  // may name both
+      per_camera.finish();
+    } else {
+      s.colors_file = v->as_string();
+    }
+  }
+  s.colors_file = resolve(base_dir, s.colors_file);
   s.behavior_file =
       resolve(base_dir, top.get_string("behavior", asset_dir() + "/behavior/paper.yaml"));
   if (!overrides.behavior_table.empty()) s.behavior_file = overrides.behavior_table;

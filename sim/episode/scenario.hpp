@@ -119,7 +119,7 @@ struct Scenario {
     const auto it = section_lines.find(section);
     return it == section_lines.end() ? 0 : it->second;
   }
-  std::string colors_file;    ///< resolved path
+  std::string colors_file;    ///< resolved path: `colors:` (one file, or one per camera model)
   std::string behavior_file;  ///< resolved path
 
   double goal_line_x() const { return sim::goal_line_x(field); }
@@ -132,6 +132,8 @@ struct ScenarioOverrides {
   std::string params_file;     ///< the behaviour's thresholds (kicker.params)
   std::string robot_profile;   ///< a shipped profile's name or a .yaml path (kicker.profile);
                                ///< the scenario's own profile: overrides still apply on top
+  std::string camera_model;    ///< "realistic" or "ideal" (camera.model): the scenario's
+                               ///< other camera keys must suit it
 };
 
 /// Reads and validates PATH; throws InputError naming file, line and key.

@@ -14,7 +14,7 @@ namespace {
 
 // The default scenario (assets/scenarios/default.yaml: keeper swaying 0.5 m over 5 s) with
 // seed 1 is deterministic (fixed physics steps, seeded noise, -ffp-contract=off), so its
-// result is pinned: a goal, and the values it had when recorded (2026-12-15, llvmpipe). A
+// result is pinned: a goal, and the values it had when recorded (2026-12-20, llvmpipe). A
 // change here means the episode changed; update the numbers only for an intended change.
 TEST(Episode, RunJsonHasTheContractKeysAndTheRecordedOutcome) {
   const std::string cmd = "run " + asset("scenarios/default.yaml") + " --seed 1 --json";
@@ -38,11 +38,11 @@ TEST(Episode, RunJsonHasTheContractKeysAndTheRecordedOutcome) {
   const double y = j["crossing"][0].get<double>(), z = j["crossing"][1].get<double>();
   EXPECT_LE(std::abs(y) + 0.07, 1.3);
   EXPECT_NEAR(z, 0.07, 0.005);
-  // Recorded under kidsize (0.777 under ideal): the aim left of the keeper's swept interval,
-  // the kick 2.65 deg further left.
-  EXPECT_NEAR(y, 1.038, 0.02);
-  EXPECT_NEAR(j["time_to_shot_s"].get<double>(), 9.73, 0.1);   // recorded
-  EXPECT_NEAR(j["shot_speed_mps"].get<double>(), 3.54, 0.05);  // recorded
+  // Recorded under kidsize and the realistic camera (1.038 under the ideal camera, 0.777 with
+  // the ideal robot too): the aim right of the keeper, the kick 3.3 deg back toward it.
+  EXPECT_NEAR(y, -0.852, 0.02);
+  EXPECT_NEAR(j["time_to_shot_s"].get<double>(), 9.48, 0.1);   // recorded
+  EXPECT_NEAR(j["shot_speed_mps"].get<double>(), 3.59, 0.05);  // recorded
   // The aim, the direction error and the crossing agree: from the mark 1.5 m out, a heading
   // off by the error from the aim's lands where the ball crossed (to the kick point's
   // offset from the mark and the roll's curve: 2 cm).

@@ -129,9 +129,12 @@ void expect_scenario_matches(const Scenario& s, const YAML::Node& y,
   EXPECT_EQ(s.lighting.profile,
             has("lighting", "profile") ? y["lighting"]["profile"].as<std::string>() : "uniform");
   // A relative colour file resolves against the scenario's folder.
+  // One colour file, or one per camera model (the shipped camera is the realistic one).
+  const YAML::Node named =
+      y["colors"] && y["colors"].IsMap() ? y["colors"]["realistic"] : y["colors"];
   const std::filesystem::path colors =
-      y["colors"] ? path.parent_path() / y["colors"].as<std::string>()
-                  : std::filesystem::path(SPOTKICK_SOURCE_DIR) / "assets/colors/default.yaml";
+      named ? path.parent_path() / named.as<std::string>()
+            : std::filesystem::path(SPOTKICK_SOURCE_DIR) / "assets/colors/default.yaml";
   EXPECT_EQ(std::filesystem::weakly_canonical(s.colors_file),
             std::filesystem::weakly_canonical(colors));
   EXPECT_TRUE(std::filesystem::is_regular_file(s.colors_file)) << s.colors_file;
@@ -207,6 +210,20 @@ TEST(Scenario, TheRealisticCameraIsTheDefaultAndIdealRestoresTheFlatPinhole) {
   EXPECT_EQ(ideal.camera.drop_rate, 0.0);
   EXPECT_EQ(ideal.camera.noise_sigma, 2.0);
   EXPECT_NE(ideal.colors_file.find("colors/ideal.yaml"), std::string::npos);
+  // A colour file per model; --camera switches the model and so the file.
+  const std::string both = "name: x\ncolors: {realistic: r.yaml, ideal: i.yaml}\n";
+  EXPECT_EQ(parse_scenario(both, "dir/x.yaml", "dir").colors_file, "dir/r.yaml");
+  ScenarioOverrides flat;
+  flat.camera_model = "ideal";
+  const Scenario switched = parse_scenario(both, "dir/x.yaml", "dir", flat);
+  EXPECT_FALSE(switched.camera.realistic);
+  EXPECT_TRUE(switched.camera.distortion.is_zero());
+  EXPECT_EQ(switched.colors_file, "dir/i.yaml");
+  flat.camera_model = "fisheye";
+  EXPECT_THROW(parse_scenario(both, "dir/x.yaml", "dir", flat), InputError);
+  EXPECT_THROW(parse_scenario("name: x\ncolors: {realistic: r.yaml, infrared: i.yaml}\n",
+                              "dir/x.yaml", "dir"),
+               InputError);
 }
 
 TEST(Scenario, ReadsTheRealisticCamerasKeysInTheirUnits) {
