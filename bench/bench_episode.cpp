@@ -1,11 +1,14 @@
 // Episode speed: real-time factor of one episode (320x240 head camera at 30 Hz, one
-// thread) with the wall time split by phase, and batch throughput with 1 and 2 jobs, as
-// threads and as worker processes. The baselines printed beside them: real time (factor 1)
-// for the episode, the 1-job batch for the 2-job batches.
+// thread) with the wall time split by phase, for the ideal camera, the shipped realistic one
+// and the realistic one less each feature (docs/perception.md, cost of each feature); and
+// batch throughput with 1 and 2 jobs, as threads and as worker processes. The baselines
+// printed beside them: real time (factor 1) and the ideal camera's episode for the episodes,
+// the 1-job batch for the 2-job batches.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "sim/batch/batch.hpp"
@@ -15,8 +18,35 @@ namespace {
 
 const std::string kScenario = std::string(SPOTKICK_SOURCE_DIR) + "/assets/scenarios/default.yaml";
 
+// The default scenario with its camera changed: the ideal camera (the baseline every
+// realism feature is priced against, in the same run), the shipped realistic camera, and
+// the realistic camera with one feature turned off (what that feature costs) or JPEG on.
+struct CameraVariant {
+  const char* name;
+  const char* camera;  // the scenario's camera: section
+};
+constexpr CameraVariant kVariants[] = {
+    {"ideal (baseline)", "{model: ideal}"},
+    {"realistic (shipped)", "{}"},
+    {"realistic, no lens", "{distortion: [0, 0, 0, 0, 0], render_scale: 1.0}"},
+    {"realistic, lens rendered at full focal length", "{render_scale: 1.0}"},
+    {"realistic, 1 sub-frame (no blur, no rolling shutter)", "{subframes: 1}"},
+    {"realistic, 3 sub-frames", "{subframes: 3}"},
+    {"realistic, no auto white balance", "{auto_white_balance: false}"},
+    {"realistic + JPEG q80", "{jpeg_quality: 80}"},
+};
+
+std::string variant_file(int v) {
+  const std::string path = "/tmp/spotkick_bench_camera_" + std::to_string(v) + ".yaml";
+  std::ofstream(path) << "name: default\nkeeper: {script: sway, amplitude_m: 0.5, period_s: 5.0}\n"
+                      << "camera: " << kVariants[v].camera << "\n";
+  return path;
+}
+
 void BM_Episode(benchmark::State& state) {
-  const spotkick::sim::EpisodeModel model = spotkick::sim::EpisodeModel::load(kScenario);
+  const int v = static_cast<int>(state.range(0));
+  state.SetLabel(kVariants[v].name);
+  const spotkick::sim::EpisodeModel model = spotkick::sim::EpisodeModel::load(variant_file(v));
   auto context = spotkick::sim::EglContext::create();
   double sim_s = 0, wall_s = 0;
   spotkick::sim::PhaseProfile total;
@@ -27,6 +57,7 @@ void BM_Episode(benchmark::State& state) {
     wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sim_s += r.sim_time_s;
     total.render_s += r.profile.render_s;
+    total.camera_s += r.profile.camera_s;
     total.vision_s += r.profile.vision_s;
     total.behavior_s += r.profile.behavior_s;
     total.gait_s += r.profile.gait_s;
@@ -37,16 +68,16 @@ void BM_Episode(benchmark::State& state) {
   state.counters["real_time_factor"] = sim_s / wall_s;
   state.counters["baseline_real_time"] = 1.0;
   state.counters["render_pct"] = 100 * total.render_s / wall_s;
+  state.counters["camera_pct"] = 100 * total.camera_s / wall_s;
   state.counters["vision_pct"] = 100 * total.vision_s / wall_s;
-  state.counters["behavior_pct"] = 100 * total.behavior_s / wall_s;
-  state.counters["gait_pct"] = 100 * total.gait_s / wall_s;
-  state.counters["keeper_pct"] = 100 * total.keeper_s / wall_s;
   state.counters["physics_pct"] = 100 * total.physics_s / wall_s;  // Bullet substeps only
-  state.counters["referee_pct"] = 100 * total.referee_s / wall_s;
-  state.counters["ms_per_tick_render"] = 1000 * total.render_s / (sim_s * 30.0);
-  state.counters["ms_per_tick_vision"] = 1000 * total.vision_s / (sim_s * 30.0);
+  const double ticks = sim_s * 30.0;
+  state.counters["ms_per_tick"] = 1000 * wall_s / ticks;
+  state.counters["ms_per_tick_render"] = 1000 * total.render_s / ticks;
+  state.counters["ms_per_tick_camera"] = 1000 * total.camera_s / ticks;
+  state.counters["ms_per_tick_vision"] = 1000 * total.vision_s / ticks;
 }
-BENCHMARK(BM_Episode)->Unit(benchmark::kMillisecond)->Iterations(6);
+BENCHMARK(BM_Episode)->DenseRange(0, 7)->Unit(benchmark::kMillisecond)->Iterations(4);
 
 /// Batch of 16 episodes with JOBS workers, threads or (PROCESSES) copies of the spotkick
 /// program started as batch-workers (what `spotkick batch` uses for --jobs > 1).

@@ -163,17 +163,23 @@ void Sensor::expose(const cv::Mat& linear, Rng* rng, cv::Mat& out) const {
   const float read2 = static_cast<float>(params_.read_noise_e * params_.read_noise_e);
   std::optional<FastNormal> normal;
   if (rng) normal.emplace(*rng);
+  // A row's normals first (in pixel and channel order), then one loop the compiler can
+  // vectorise: the same operations per value, so the same bits as one value at a time.
+  const size_t n = static_cast<size_t>(width_) * 3;
+  std::vector<float> z(n, 0.0f), gain_of(n);
+  for (size_t k = 0; k < n; ++k) gain_of[k] = dn[k % 3];
   for (int r = 0; r < height_; ++r) {
     const float* in = linear.ptr<float>(r);
     unsigned char* o = out.ptr<unsigned char>(r);
-    for (int u = 0; u < width_; ++u, in += 3, o += 3)
-      for (int c = 0; c < 3; ++c) {
-        float e = in[c] * e_unit;
-        if (normal) e += std::sqrt(e + read2) * normal->next();  // shot + read noise
-        // Clipped at saturation, rounded half up (v >= 0 here).
-        const float v = std::clamp(e * dn[c], 0.0f, 255.0f);
-        o[c] = static_cast<unsigned char>(static_cast<int>(v + 0.5f));
-      }
+    if (normal)
+      for (size_t k = 0; k < n; ++k) z[k] = normal->next();
+    for (size_t k = 0; k < n; ++k) {
+      float e = in[k] * e_unit;
+      e += std::sqrt(e + read2) * z[k];  // shot + read noise (z = 0: none)
+      // Clipped at saturation, rounded half up (v >= 0 here).
+      const float v = std::min(std::max(e * gain_of[k], 0.0f), 255.0f);
+      o[k] = static_cast<unsigned char>(static_cast<int>(v + 0.5f));
+    }
   }
 }
 
