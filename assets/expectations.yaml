@@ -2,9 +2,10 @@
 # `spotkick stats --expect`. A rate bound fails only when the whole Wilson 95% interval lies
 # on the wrong side of it, so sampling noise does not flap CI; the other metrics are checked
 # on their value. Two blocks: `scenarios:` for the shipped scenarios as they are (robot
-# profile kidsize, 100 episodes each, seed 2026) and `profiles: ideal:` for the same with
-# `--robot-profile ideal` (50 each): the bench's original, perfect robot, kept so the
-# mechanics stay checked apart from the robot's errors.
+# profile kidsize and the realistic camera, 60 episodes each, seed 2026) and `profiles: ideal:`
+# for the same with `--robot-profile ideal --camera ideal` (50 each): the bench's original,
+# perfect robot and camera, kept so the mechanics stay checked apart from the robot's and
+# the camera's errors.
 #
 # These are sanity bands, wide on purpose, set from what a robot of that kind can do, not
 # from this build's figures (docs/realism.md has those, next to the public figures). The
@@ -20,72 +21,77 @@
 #   ways: 0.15 .. 0.85, and it must save sometimes (save_rate min 0.10).
 # - kick_direction_sd_deg: the realised direction error (heading over the ball's first
 #   0.5 m against the aim) is the profile's 5 degrees plus lining up inside the +-5 degree
-#   kick zone and the contact: at least 4.25 (the profile's minus the 15 % the 200-kick
-#   test allows) and at most 10 (twice the profile's: more is a kick the profile does not
+#   kick zone and the contact: at least 3.5 (the profile's less 30 %: an sd measured on 60
+#   kicks reads 28 % low once in a thousand, chi-square with 59 degrees of freedom) and at
+#   most 10 (twice the profile's: more is a kick the profile does not
 #   describe). Under ideal it must stay small: at most 3 (the contact and lining up alone).
-# - shot_speed_rel_sd: at least the profile's 0.05 less 15 %, at most 0.3 (mis-hits and
+# - shot_speed_rel_sd: at least the profile's 0.05 less 30 % (60 kicks, as above), at most 0.3 (mis-hits and
 #   fallen-on balls widen it; more means the kick itself is broken); ideal at most 0.03.
 # - falls_per_episode: the profile's per-step and per-kick rates over ~35 steps and one
-#   kick give about 0.07; a band of 0.01 .. 0.3 catches falls switched off or exploding;
-#   ideal never falls (max 0).
+#   kick give about 0.07; at most 0.3 catches falls exploding. No lower bound: 60 episodes
+#   at 0.07 see no fall at all 1.5 % of the time, so per scenario it would flap; falls
+#   switched off are caught by the gait player's tests (tests/robot/gait_player_test.cpp).
+#   Ideal never falls (max 0).
 # - median_time_to_shot_s: at most 25 s (a KidSize penalty trial has 60 s).
 # - mean_shot_speed_mps: B-Human's range of NAO kick speeds, 0.5 to 5.4 m/s (published kick
 #   figures): a mean outside it is no kick a kid-size robot makes.
 # History: the first version measured 100% goals in 9 of 10 scenarios (keeper_dive 55-61%)
 # with a 0.7 degree kick; on 2026-12-15 the ball was calibrated to a real ball's roll and
-# the robot profiles came in (docs/realism.md).
+# the robot profiles came in (docs/realism.md); on 2026-12-20 the realistic camera became the
+# default (docs/perception.md) and the kidsize block went from 100 to 60 episodes per
+# scenario (each realistic episode costs about 3x on llvmpipe; CI stays under 30 min).
 scenarios:
   no_keeper:
-    episodes: {min: 100}
+    episodes: {min: 60}
     goal_rate: {min: 0.80}
     timeout_rate: {max: 0.05}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
-    kick_direction_sd_deg: {min: 4.25, max: 10}
-    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
-    falls_per_episode: {min: 0.01, max: 0.3}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+    shot_speed_rel_sd: {min: 0.035, max: 0.3}
+    falls_per_episode: {max: 0.3}
   keeper_static_centre:
     goal_rate: {min: 0.80}
     timeout_rate: {max: 0.05}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
-    kick_direction_sd_deg: {min: 4.25, max: 10}
-    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
-    falls_per_episode: {min: 0.01, max: 0.3}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+    shot_speed_rel_sd: {min: 0.035, max: 0.3}
+    falls_per_episode: {max: 0.3}
   keeper_static_left:
     goal_rate: {min: 0.80}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
-    kick_direction_sd_deg: {min: 4.25, max: 10}
-    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
-    falls_per_episode: {min: 0.01, max: 0.3}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+    shot_speed_rel_sd: {min: 0.035, max: 0.3}
+    falls_per_episode: {max: 0.3}
   keeper_sway:
     goal_rate: {min: 0.60}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
-    kick_direction_sd_deg: {min: 4.25, max: 10}
-    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
-    falls_per_episode: {min: 0.01, max: 0.3}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+    shot_speed_rel_sd: {min: 0.035, max: 0.3}
+    falls_per_episode: {max: 0.3}
   default:
     goal_rate: {min: 0.60}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
-    kick_direction_sd_deg: {min: 4.25, max: 10}
-    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
-    falls_per_episode: {min: 0.01, max: 0.3}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+    shot_speed_rel_sd: {min: 0.035, max: 0.3}
+    falls_per_episode: {max: 0.3}
   keeper_track:
     goal_rate: {min: 0.80}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
-    kick_direction_sd_deg: {min: 4.25, max: 10}
-    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
-    falls_per_episode: {min: 0.01, max: 0.3}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+    shot_speed_rel_sd: {min: 0.035, max: 0.3}
+    falls_per_episode: {max: 0.3}
   keeper_dive:
     # A two-sided band: the dive is meant to be a contest, neither hopeless nor harmless.
     goal_rate: {min: 0.15, max: 0.85}
@@ -93,33 +99,33 @@ scenarios:
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
-    kick_direction_sd_deg: {min: 4.25, max: 10}
-    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
-    falls_per_episode: {min: 0.01, max: 0.3}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+    shot_speed_rel_sd: {min: 0.035, max: 0.3}
+    falls_per_episode: {max: 0.3}
   ball_offset:
     goal_rate: {min: 0.80}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
-    kick_direction_sd_deg: {min: 4.25, max: 10}
-    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
-    falls_per_episode: {min: 0.01, max: 0.3}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+    shot_speed_rel_sd: {min: 0.035, max: 0.3}
+    falls_per_episode: {max: 0.3}
   dim_light:
     goal_rate: {min: 0.80}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
-    kick_direction_sd_deg: {min: 4.25, max: 10}
-    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
-    falls_per_episode: {min: 0.01, max: 0.3}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+    shot_speed_rel_sd: {min: 0.035, max: 0.3}
+    falls_per_episode: {max: 0.3}
   spot_light:
     goal_rate: {min: 0.80}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
     mean_shot_speed_mps: {min: 0.5, max: 5.4}
-    kick_direction_sd_deg: {min: 4.25, max: 10}
-    shot_speed_rel_sd: {min: 0.0425, max: 0.3}
-    falls_per_episode: {min: 0.01, max: 0.3}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+    shot_speed_rel_sd: {min: 0.035, max: 0.3}
+    falls_per_episode: {max: 0.3}
 profiles:
   # The ideal robot: the first version's bands (no keeper >= 95%, static centred keeper
   # >= 90%, swaying keeper >= 70%), which a perfect kicker must still meet.

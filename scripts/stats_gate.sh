@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The CI statistics gate (ctest label `stats`): seeded episodes of every shipped scenario in
 # two blocks, their outcome tables, then two checks per block:
-#   - kidsize: the shipped scenarios as they are (robot profile kidsize, their default),
-#     EPISODES per scenario, baseline assets/gate_baseline.json;
+#   - kidsize: the shipped scenarios as they are (robot profile kidsize and the realistic
+#     camera, their defaults), EPISODES per scenario (60: each costs about 3x an ideal-camera
+#     episode on llvmpipe), baseline assets/gate_baseline.json;
 #   - ideal: the same scenarios with `--robot-profile ideal --camera ideal` (the bench's
-#     original robot and camera: the first version's perfect world), EPISODES / 2 per
-#     scenario, baseline assets/gate_baseline_ideal.json;
+#     original robot and camera: the first version's perfect world), 5/6 of EPISODES (50)
+#     per scenario, baseline assets/gate_baseline_ideal.json;
 #   - the sanity bands of assets/expectations.yaml (wide, physical: fail only when the whole
 #     Wilson interval is on the wrong side; the ideal block has its own bands there);
 #   - the regression baseline: each scenario's goal rate (Fisher's exact test), mean shot
@@ -19,7 +20,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 gate_seed=2026
-baseline_episodes=100
+baseline_episodes=60
 rebaseline=0
 if [ "${1:-}" = --rebaseline ]; then
   rebaseline=1
@@ -60,7 +61,7 @@ run_block() {
 }
 
 run_block kidsize assets/gate_baseline.json "$episodes" "$baseline_episodes"
-run_block ideal assets/gate_baseline_ideal.json "$((episodes / 2))" "$((baseline_episodes / 2))" \
+run_block ideal assets/gate_baseline_ideal.json "$((episodes * 5 / 6))" "$((baseline_episodes * 5 / 6))" \
   --robot-profile ideal --camera ideal
 if [ "$rebaseline" = 1 ]; then
   echo "stats_gate: review 'git diff assets/gate_baseline*.json' and commit it with the reason" \

@@ -18,5 +18,5 @@ gtest_discover_tests(integration_tests PROPERTIES LABELS integration DISCOVERY_T
 # The statistics gate over the shipped scenarios (bounds in assets/expectations.yaml).
 add_test(NAME stats_gate
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/stats_gate.sh $<TARGET_FILE:spotkick>
-                 100 ${CMAKE_BINARY_DIR}/stats-gate)
+                 60 ${CMAKE_BINARY_DIR}/stats-gate)
 set_tests_properties(stats_gate PROPERTIES LABELS stats TIMEOUT 2400 RUN_SERIAL TRUE)

@@ -22,7 +22,10 @@ namespace {
 // Changed 2026-12-15: first values (oracle episodes of the humanoid keeper scripts); again
 // the same day: the ball calibrated to a real ball's roll and bounce (sim/world); and again:
 // the robot profiles (kidsize by default: kick error, kick zone, falls), the isotropic
-// rolling resistance and the result lines' new fields (profile, aim, falls, ...). The
+// rolling resistance and the result lines' new fields (profile, aim, falls, ...). Changed
+// 2026-12-20: the realistic camera by default (its latency of one frame and 1 % dropped
+// frames reach the oracle's percepts too) and the recalibrated colour file in the
+// provenance. The
 // same source gives other last bits under another compiler (clang's code for the ASan build
 // rounds differently from gcc's), so each compiler has its value; within one build the
 // hash holds across job counts and machines (no GL).
@@ -31,7 +34,7 @@ const char* kGolden =
     "a522148ba14be73c3cd3b1b336ea8e59885f0a2fc79c42fb68176c91dec857eb";  // clang 14, asan preset
 #else
 const char* kGolden =
-    "5bfe30052b10b00b63b453a2dc07c8750d3d7b3511c2b68821c09b945d5fb444";  // gcc 12, release
+    "65b7cb71076c4cbe1bd9df66366d461586b49ef15ba1427f0e65e3c50b63befa";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {
