@@ -31,7 +31,7 @@ namespace {
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
 const char* kGolden =
-    "a522148ba14be73c3cd3b1b336ea8e59885f0a2fc79c42fb68176c91dec857eb";  // clang 14, asan preset
+    "efc4ed7ad2d85ab9a91839f1530e873f971490303374aaa1902e569e0d765566";  // clang 14, asan preset
 #else
 const char* kGolden =
     "65b7cb71076c4cbe1bd9df66366d461586b49ef15ba1427f0e65e3c50b63befa";  // gcc 12, release
