@@ -39,7 +39,7 @@
 # with a 0.7 degree kick; on 2026-12-15 the ball was calibrated to a real ball's roll and
 # the robot profiles came in (docs/realism.md); on 2026-12-20 the realistic camera became the
 # default (docs/perception.md) and the kidsize block went from 100 to 60 episodes per
-# scenario (each realistic episode costs about 3x on llvmpipe; CI stays under 30 min).
+# scenario (each realistic episode costs about 5x on llvmpipe; CI stays under 30 min).
 scenarios:
   no_keeper:
     episodes: {min: 60}

@@ -2,7 +2,7 @@
 # The CI statistics gate (ctest label `stats`): seeded episodes of every shipped scenario in
 # two blocks, their outcome tables, then two checks per block:
 #   - kidsize: the shipped scenarios as they are (robot profile kidsize and the realistic
-#     camera, their defaults), EPISODES per scenario (60: each costs about 3x an ideal-camera
+#     camera, their defaults), EPISODES per scenario (60: each costs about 5x an ideal-camera
 #     episode on llvmpipe), baseline assets/gate_baseline.json;
 #   - ideal: the same scenarios with `--robot-profile ideal --camera ideal` (the bench's
 #     original robot and camera: the first version's perfect world), 5/6 of EPISODES (50)
