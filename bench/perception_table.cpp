@@ -71,6 +71,10 @@ int main(int argc, char** argv) {
       {"ideal, 3000 K", "camera: {model: ideal}\nlighting: {color_temperature_k: 3000}\n"},
       {"realistic, 3000 K", "lighting: {color_temperature_k: 3000}\n"},
       {"realistic, uniform, head sweeping 2 rad/s", "", 2.0},
+      // The light falls to 0.4 over [0.35, 0.95] s; the frames measured (0.5-0.63 s) catch
+      // auto exposure behind it (level 0.7 -> 0.4).
+      {"realistic, a cloud passing (light to 0.4)",
+       "lighting: {cloud: {at_s: 0.35, duration_s: 0.6, depth: 0.6}}\n"},
       {"realistic, uniform, JPEG q80", "camera: {jpeg_quality: 80}\n"},
   };
   const std::filesystem::path dir =
