@@ -1,7 +1,8 @@
 // spotkick calibrate: colour boxes from labelled images (vision/calibrate.hpp). Images come
 // as IMAGE LABELS pairs (a team's venue photos, labelled with any tool) or are rendered from
-// scenarios with their labels: frames every 0.5 s of seeded episodes of the scenario's own
-// behaviour, so the kicker walks, turns and kicks through its camera's blur and exposure.
+// scenarios with their labels: frames every 15 ticks (0.5 s at 30 Hz) of seeded episodes of the
+// scenario's own behaviour, so the kicker walks, turns and kicks through its camera's blur and
+// exposure.
 #include <cstdio>
 #include <fstream>
 #include <iostream>

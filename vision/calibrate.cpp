@@ -306,7 +306,7 @@ std::string color_spec_yaml(const ColorSpec& spec, const std::string& comment) {
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f", spec.a);
+  std::snprintf(buf, sizeof buf, "%.10g", spec.a);
   out << "a: " << buf << "                     # formula (2)\n";
   out << "lambda_table: [";
   for (size_t i = 0; i < spec.lambda_table.size(); ++i) {

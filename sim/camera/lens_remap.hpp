@@ -12,9 +12,9 @@ namespace spotkick::sim {
 
 class LensRemap {
  public:
-  /// For the camera CAMERA (its distortion may be zero: then the remap is the identity and
-  /// source() is CAMERA itself). Throws InputError when some pixel of CAMERA cannot be
-  /// undistorted (a lens model folding back inside the image).
+  /// For the camera CAMERA (with zero distortion and a source scale of 1 the remap is the
+  /// identity and source() is CAMERA itself). Throws InputError when some pixel of CAMERA
+  /// cannot be undistorted (a lens model folding back inside the image).
   /// SOURCE_SCALE < 1 renders the wider pinhole with that fraction of the camera's focal
   /// length (fewer pixels to draw; the image centre a little softer).
   explicit LensRemap(const vision::CameraIntrinsics& camera, double source_scale = 1.0);
@@ -27,7 +27,7 @@ class LensRemap {
   /// that row is read out (the rolling shutter's timing of a source row).
   std::vector<int> camera_row_of_source_row() const;
 
-  /// The camera's image from a SOURCE-sized render (8-bit, any channel count), bilinear.
+  /// The camera's image from a SOURCE-sized render (8-bit or float, any channel count), bilinear.
   void apply(const cv::Mat& rendered, cv::Mat& out) const;
   /// The same with the nearest source pixel (label images: no mixed values).
   void apply_nearest(const cv::Mat& rendered, cv::Mat& out) const;

@@ -3,7 +3,9 @@
 // exposure and the rolling-shutter readout (so moving things blur and lean), then
 //   linear light x exposure time  -> photo-electrons, with shot noise (Poisson, as a
 //   Gaussian of variance n) plus read noise, x analog gain x white-balance gains,
-//   clipped at saturation and quantised to 8 bits; optionally JPEG-compressed.
+//   clipped at the 8-bit output's saturation and quantised; optionally JPEG-compressed.
+//   The full well is not a clip of its own: a channel whose white-balance gain is below 1
+//   can hold more than full_well_e electrons unclipped (a simplification).
 // Auto exposure and auto white balance are first-order control loops on the delivered
 // frames, so a change of light is seen wrongly exposed until they catch up.
 //

@@ -150,7 +150,10 @@ void read_realistic_camera(YamlMap& m, CameraDef& c) {
   c.drop_rate = m.get_double("drop_rate", c.drop_rate, 0.0, 0.99);
   c.render_scale = m.get_double("render_scale", c.render_scale, 0.5, 1.0);
   const double period_s = 1.0 / c.rate_hz;
-  if (p.exposure_min_s > p.exposure_max_s) m.at("exposure_min_ms").fail("above exposure_max_ms");
+  if (p.exposure_min_s > p.exposure_max_s)
+    (m.has("exposure_min_ms") ? m.at("exposure_min_ms") : m.at("exposure_max_ms"))
+        .fail("exposure_min_ms (" + std::to_string(p.exposure_min_s * 1e3) +
+              ") above exposure_max_ms (" + std::to_string(p.exposure_max_s * 1e3) + ")");
   if (p.exposure_max_s + p.readout_s >= period_s)
     (m.has("readout_ms")        ? m.at("readout_ms")
      : m.has("exposure_max_ms") ? m.at("exposure_max_ms")
@@ -186,8 +189,8 @@ void read_camera(YamlMap& m, CameraDef& c, const std::string& model_override) {
     if (key != "model" && key != "width" && key != "height" && key != "hfov_deg" &&
         key != "rate_hz" && key != "noise_sigma")
       m.at(key).fail(
-          "a realistic camera's key; the ideal camera has only width, height, "
-          "hfov_deg, rate_hz and noise_sigma");
+          "a realistic camera's key; the camera is ideal here (camera.model or --camera), "
+          "and the ideal camera has only width, height, hfov_deg, rate_hz and noise_sigma");
   c.distortion = {};
   c.latency_s = 0.0;
   c.drop_rate = 0.0;
