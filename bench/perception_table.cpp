@@ -53,6 +53,15 @@ std::string pct1(double x) {
   return buf;
 }
 
+// The header of a table with one column per 0.5 m distance bin from 0.5 m.
+void print_bin_header(int bins) {
+  std::printf("| camera, light |");
+  for (int b = 1; b < bins; ++b) std::printf(" %.1f-%.1f m |", 0.5 * b, 0.5 * (b + 1));
+  std::printf("\n|---|");
+  for (int b = 1; b < bins; ++b) std::printf("---|");
+  std::printf("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -125,11 +134,7 @@ int main(int argc, char** argv) {
 
   std::printf(
       "Ball detection rate, %% of frames with the ball wholly in view (frames in view):\n\n");
-  std::printf("| camera, light |");
-  for (int b = 1; b < kBins; ++b) std::printf(" %.1f-%.1f m |", 0.5 * b, 0.5 * (b + 1));
-  std::printf("\n|---|");
-  for (int b = 1; b < kBins; ++b) std::printf("---|");
-  std::printf("\n");
+  print_bin_header(kBins);
   for (size_t c = 0; c < conditions.size(); ++c) {
     std::printf("| %s |", conditions[c].name.c_str());
     for (int b = 1; b < kBins; ++b) {
@@ -139,11 +144,7 @@ int main(int argc, char** argv) {
     std::printf("\n");
   }
   std::printf("\nMedian ball position error, %% of distance (frames where it was seen):\n\n");
-  std::printf("| camera, light |");
-  for (int b = 1; b < kBins; ++b) std::printf(" %.1f-%.1f m |", 0.5 * b, 0.5 * (b + 1));
-  std::printf("\n|---|");
-  for (int b = 1; b < kBins; ++b) std::printf("---|");
-  std::printf("\n");
+  print_bin_header(kBins);
   for (size_t c = 0; c < conditions.size(); ++c) {
     std::printf("| %s |", conditions[c].name.c_str());
     for (int b = 1; b < kBins; ++b)

@@ -77,20 +77,28 @@ HueWindow hue_window(const Histogram& h, double share, const HueWindow* inside) 
 // Formula (2)'s a that best splits the labelled pixels into chromatic and achromatic classes:
 // each class's pixels weigh 1 / its count (a large field must not drown a ball), and a
 // pixel is on the right side when s8 > floor(255 - a i8) matches its class's kind.
-double fit_a(const std::vector<std::vector<std::array<int, 2>>>& si, const ColorSpec& base) {
+// SI[c] counts class c's labelled pixels by (s8, i8), at s8 * 256 + i8: each candidate a is
+// judged on 65536 cells, not on millions of pixels.
+double fit_a(const std::vector<std::vector<long long>>& si, const ColorSpec& base) {
   double best_a = base.a, best_err = std::numeric_limits<double>::infinity();
+  std::vector<long long> total(si.size(), 0);
+  for (size_t c = 0; c < si.size(); ++c)
+    for (long long count : si[c]) total[c] += count;
   for (int k = 5; k <= 300; ++k) {
     const double a = 0.01 * k;
     double err = 0;
     for (size_t c = 0; c < si.size(); ++c) {
-      if (si[c].empty()) continue;
+      if (total[c] == 0) continue;
       const bool chromatic = base.classes[c].kind == ColorKind::chromatic;
       long long wrong = 0;
-      for (const auto& p : si[c]) {
-        const bool is_chromatic = p[0] > std::floor(255.0 - a * p[1]);
-        wrong += is_chromatic != chromatic;
-      }
-      err += static_cast<double>(wrong) / static_cast<double>(si[c].size());
+      for (int sat = 0; sat < 256; ++sat)
+        for (int in = 0; in < 256; ++in) {
+          const long long count = si[c][static_cast<size_t>(sat * 256 + in)];
+          if (count == 0) continue;
+          const bool is_chromatic = sat > std::floor(255.0 - a * in);
+          if (is_chromatic != chromatic) wrong += count;
+        }
+      err += static_cast<double>(wrong) / static_cast<double>(total[c]);
     }
     if (err < best_err - 1e-12) best_err = err, best_a = a;
   }
@@ -187,7 +195,8 @@ ColorSpec calibrate_colors(const ColorSpec& base, const std::vector<LabeledImage
   const size_t n = base.classes.size();
   std::vector<Histogram> hue(n), sat(n), in(n);
   for (size_t c = 0; c < n; ++c) hue[c].fill(0), sat[c].fill(0), in[c].fill(0);
-  std::vector<std::vector<std::array<int, 2>>> si(n);  // (s8, i8) per pixel, for a
+  // (s8, i8) counts per class, for a.
+  std::vector<std::vector<long long>> si(n, std::vector<long long>(256 * 256, 0));
   std::vector<Sample> all;  // every pixel, for the precision of the boxes
   for (const LabeledImage& im : images) {
     check_sizes(im);
@@ -208,14 +217,14 @@ ColorSpec calibrate_colors(const ColorSpec& base, const std::vector<LabeledImage
           if (!m[x]) continue;
           const Hsi8 q = lut.quantize(p[3 * x], p[3 * x + 1], p[3 * x + 2]);
           ++hue[c][q.h], ++sat[c][q.s], ++in[c][q.i];
-          si[c].push_back({q.s, q.i});
+          ++si[c][static_cast<size_t>(q.s) * 256 + q.i];
         }
       }
     }
   }
   ColorSpec out = base;
   for (size_t c = 0; c < n; ++c)
-    if (si[c].empty())
+    if (std::all_of(hue[c].begin(), hue[c].end(), [](long long k) { return k == 0; }))
       throw InputError("calibrate: no labelled pixel of class '" + base.classes[c].name +
                        "' (label " + std::to_string(c + 1) + ") in any image");
   if (o.fit_a) out.a = fit_a(si, base);

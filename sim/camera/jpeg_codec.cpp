@@ -16,19 +16,28 @@ namespace spotkick::sim {
 
 namespace {
 
+void on_message(j_common_ptr) {}
+
+// libjpeg reports errors through a callback that must not return: it jumps back to the
+// setjmp of the caller's frame with the text (setjmp itself must stay in that frame).
 struct JpegError {
   jpeg_error_mgr mgr;
   std::jmp_buf jump;
   char text[JMSG_LENGTH_MAX] = {0};
+
+  static void on_error(j_common_ptr info) {
+    auto* err = reinterpret_cast<JpegError*>(info->err);
+    info->err->format_message(info, err->text);
+    std::longjmp(err->jump, 1);
+  }
+  /// The error manager to hand to a (de)compressor.
+  jpeg_error_mgr* attach() {
+    jpeg_std_error(&mgr);
+    mgr.error_exit = on_error;
+    mgr.output_message = on_message;
+    return &mgr;
+  }
 };
-
-void on_error(j_common_ptr info) {
-  auto* err = reinterpret_cast<JpegError*>(info->err);
-  info->err->format_message(info, err->text);
-  std::longjmp(err->jump, 1);
-}
-
-void on_message(j_common_ptr) {}
 
 }  // namespace
 
@@ -40,9 +49,7 @@ void jpeg_round_trip(const cv::Mat& rgb, int quality, cv::Mat& out) {
   {
     jpeg_compress_struct c;
     JpegError err;
-    c.err = jpeg_std_error(&err.mgr);
-    err.mgr.error_exit = on_error;
-    err.mgr.output_message = on_message;
+    c.err = err.attach();
     if (setjmp(err.jump)) {
       jpeg_destroy_compress(&c);
       std::free(buffer);
@@ -68,9 +75,7 @@ void jpeg_round_trip(const cv::Mat& rgb, int quality, cv::Mat& out) {
   {
     jpeg_decompress_struct d;
     JpegError err;
-    d.err = jpeg_std_error(&err.mgr);
-    err.mgr.error_exit = on_error;
-    err.mgr.output_message = on_message;
+    d.err = err.attach();
     if (setjmp(err.jump)) {
       jpeg_destroy_decompress(&d);
       std::free(buffer);

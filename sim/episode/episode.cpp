@@ -216,7 +216,10 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
       overview_ =
           std::make_unique<Renderer>(*context, options_.overview_width, options_.overview_height);
     field_items_ = static_scene(s);
-    if (options_.labels) label_items_ = static_scene(s, label_colors(class_names(model)));
+    if (options_.labels) {
+      label_colors_ = label_colors(class_names(model));
+      label_items_ = static_scene(s, label_colors_);
+    }
   }
   dt_ = 1.0 / s.physics_rate_hz;
   max_steps_ = static_cast<long long>(std::ceil((s.time_limit_s + 1.0) / dt_));
@@ -243,14 +246,18 @@ EpisodeTruth Episode::truth() const {
 // ---------------------------------------------------------------------------------------
 // Episode: the control tick's phases
 
-DrawList Episode::head_draw_list() const {
+DynamicScene Episode::dynamic_scene(int skip_link) const {
   DynamicScene dyn;
   dyn.ball_position = world_->ball().position;
   dyn.model = &model_.kicker;
   dyn.kicker_links = &links_;
-  dyn.skip_link = head_link_;
+  dyn.skip_link = skip_link;
   dyn.keeper_links = &keeper_->links();
-  return build_draw_list(model_.scenario, field_items_, dyn);
+  return dyn;
+}
+
+DrawList Episode::head_draw_list() const {
+  return build_draw_list(model_.scenario, field_items_, dynamic_scene(head_link_));
 }
 
 void Episode::render_subframe(int i) {
@@ -366,14 +373,8 @@ void Episode::behavior_phase(double t) {
 }
 
 void Episode::render_labels(cv::Mat& out) {
-  DynamicScene dyn;
-  dyn.ball_position = world_->ball().position;
-  dyn.model = &model_.kicker;
-  dyn.kicker_links = &links_;
-  dyn.skip_link = head_link_;
-  dyn.keeper_links = &keeper_->links();
   DrawList list =
-      build_draw_list(model_.scenario, label_items_, dyn, label_colors(class_names(model_)));
+      build_draw_list(model_.scenario, label_items_, dynamic_scene(head_link_), label_colors_);
   list.light = flat_lighting();
   list.background_rgb = Eigen::Vector3f::Zero();
   CameraView view = render_view_;
@@ -413,11 +414,7 @@ void Episode::notify_frame(double t) {
     frame.labels = &labels_;
   }
   if (overview_) {
-    DynamicScene dyn;
-    dyn.ball_position = frame.ball_position;
-    dyn.model = &model_.kicker;
-    dyn.kicker_links = &links_;
-    dyn.keeper_links = &keeper_->links();
+    const DynamicScene dyn = dynamic_scene(-1);  // the overview shows the kicker's head
     const CameraView view = overview_camera(
         model_.scenario, options_.overview_width, options_.overview_height,
         gait_->world_from_root().translation().head<2>(), dyn.ball_position.head<2>());

@@ -30,6 +30,7 @@
 #include "sim/camera/sensor.hpp"
 #include "sim/episode/referee.hpp"
 #include "sim/episode/scenario.hpp"
+#include "sim/episode/scene_draw.hpp"
 #include "sim/render/render_egl.hpp"
 #include "sim/render/render_scene.hpp"
 #include "vision/pipeline.hpp"
@@ -179,6 +180,7 @@ class Episode {
  private:
   void render_phase(double t);
   void render_subframe(int i);  // realistic camera: sub-frame I of the frame being exposed
+  DynamicScene dynamic_scene(int skip_link) const;  // what moves, now (-1: draw every link)
   DrawList head_draw_list() const;
   void deliver();  // the percepts whose latency has passed, unless dropped
   void vision_phase(double t);
@@ -219,6 +221,7 @@ class Episode {
   CameraView render_view_;  // the pinhole the GL renderer draws (wider when there is a lens)
   std::vector<Eigen::Isometry3d> links_;
   cv::Mat image_, overview_image_, labels_, sub_labels_;
+  SceneColors label_colors_;           // each object's label as its colour
   std::vector<DrawItem> label_items_;  // the static scene in label colours
   void render_labels(cv::Mat& out);    // the scene as it is now, by class
   void label_subframe(int i);          // realistic camera: labels agreed over the sub-frames
