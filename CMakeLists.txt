@@ -9,6 +9,17 @@ option(SPOTKICK_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL}
 option(SPOTKICK_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(SPOTKICK_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see scripts/fuzz.sh)" OFF)
 
+# A compiler cache when one is installed (scripts/setup.sh installs ccache). Paths under the
+# tree are rewritten relative to it and the working directory is not hashed, so a fresh
+# clone of the same commit (what CI builds) is served from the cache; objects are the same
+# bytes either way. -DSPOTKICK_CCACHE=OFF compiles without it.
+option(SPOTKICK_CCACHE "Compile through ccache when it is installed" ON)
+find_program(SPOTKICK_CCACHE_PROGRAM ccache)
+if(SPOTKICK_CCACHE AND SPOTKICK_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      CCACHE_NOHASHDIR=true ${SPOTKICK_CCACHE_PROGRAM})
+endif()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -59,6 +70,9 @@ add_subdirectory(robot)
 add_subdirectory(behavior)
 add_subdirectory(sim)
 add_subdirectory(app)
+if(SPOTKICK_BUILD_TESTS OR SPOTKICK_BUILD_BENCH OR SPOTKICK_FUZZ)
+  add_subdirectory(tests/support)  # the tree's paths for tests, benchmarks and fuzzers
+endif()
 
 # ---- The installable library: `cmake --install` puts headers under include/spotkick/, the
 # static libraries, the assets under share/spotkick/assets, the program, and the CMake

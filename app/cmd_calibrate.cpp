@@ -94,6 +94,13 @@ int cmd_calibrate(const CalibrateArgs& args) {
   const vision::ColorSpec base = vision::load_color_spec(colors_file);
   vision::CalibrationOptions options;
   options.fit_a = !args.keep_a;
+  for (const std::string& pair : args.same_colour) {
+    const size_t comma = pair.find(',');
+    if (comma == std::string::npos || comma == 0 || comma + 1 == pair.size() ||
+        pair.find(',', comma + 1) != std::string::npos)
+      throw InputError("--same-colour: expected two class names as A,B, got '" + pair + "'");
+    options.same_colour.emplace_back(pair.substr(0, comma), pair.substr(comma + 1));
+  }
   const vision::ColorSpec fitted = vision::calibrate_colors(base, images, options);
   const std::vector<vision::ClassQuality> before = vision::evaluate_colors(base, images);
   const std::vector<vision::ClassQuality> after = vision::evaluate_colors(fitted, images);
@@ -106,6 +113,10 @@ int cmd_calibrate(const CalibrateArgs& args) {
     comment += "\nclasses and lambda table from " + colors_file + "; boxes hold " +
                std::to_string(options.strict_share) + " (strict) and " +
                std::to_string(options.loose_share) + " (loose) of each class's pixels.";
+    for (const auto& [a, b] : options.same_colour)
+      comment += "\n" + a + " and " + b +
+                 " share a colour (--same-colour): neither box is cut "
+                 "away from the other's pixels.";
     std::ofstream(args.out) << vision::color_spec_yaml(fitted, comment);
     vision::load_color_spec(args.out);  // what was written reads back
   }

@@ -30,13 +30,14 @@ struct RenderArgs {
 int cmd_render(const RenderArgs& args);
 
 struct CalibrateArgs {
-  std::vector<std::string> images;     ///< IMAGE LABELS pairs
-  std::vector<std::string> scenarios;  ///< render labelled frames from these
-  int frames = 40;                     ///< per scenario
-  std::string colors;                  ///< base colour file (classes, kinds, lambda table)
-  std::string out;                     ///< write the calibrated colour file here
-  bool force = false;                  ///< replace an existing --out
-  bool keep_a = false;                 ///< keep the base file's formula (2) a
+  std::vector<std::string> images;       ///< IMAGE LABELS pairs
+  std::vector<std::string> scenarios;    ///< render labelled frames from these
+  int frames = 40;                       ///< per scenario
+  std::string colors;                    ///< base colour file (classes, kinds, lambda table)
+  std::string out;                       ///< write the calibrated colour file here
+  bool force = false;                    ///< replace an existing --out
+  bool keep_a = false;                   ///< keep the base file's formula (2) a
+  std::vector<std::string> same_colour;  ///< "A,B": classes of one colour (white goals, lines)
   bool json = false;
 };
 int cmd_calibrate(const CalibrateArgs& args);

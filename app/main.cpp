@@ -139,6 +139,9 @@ void add_vision_and_tools(Cli& c) {
   cal->add_option("--out", c.calibrate.out, "Write the calibrated colour file here");
   cal->add_flag("--force", c.calibrate.force, "Replace an existing --out file");
   cal->add_flag("--keep-a", c.calibrate.keep_a, "Keep the base file's a (formula 2)");
+  cal->add_option("--same-colour", c.calibrate.same_colour,
+                  "A,B: two classes of one colour (white goals and lines); neither box is "
+                  "cut away from it (repeatable)");
   cal->add_flag("--json", c.calibrate.json, "Print the recall and precision as JSON");
 
   CLI::App* gaitgen = c.gaitgen_cmd =

@@ -39,7 +39,8 @@
 # with a 0.7 degree kick; on 2026-12-15 the ball was calibrated to a real ball's roll and
 # the robot profiles came in (docs/realism.md); on 2026-12-20 the realistic camera became the
 # default (docs/perception.md) and the kidsize block went from 100 to 60 episodes per
-# scenario (each realistic episode costs about 5x on llvmpipe; CI stays under 30 min).
+# scenario (each realistic episode costs about 5x on llvmpipe; CI stays under 30 min); the
+# realistic look (turf, venue, shadows) and the white-goal scenario came in the same day.
 scenarios:
   no_keeper:
     episodes: {min: 60}
@@ -126,6 +127,15 @@ scenarios:
     kick_direction_sd_deg: {min: 3.5, max: 10}
     shot_speed_rel_sd: {min: 0.035, max: 0.3}
     falls_per_episode: {max: 0.3}
+  white_goals:
+    # The default penalty with goals the lines' white: the swaying keeper's band.
+    goal_rate: {min: 0.60}
+    error_rate: {max: 0.0}
+    median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+    shot_speed_rel_sd: {min: 0.035, max: 0.3}
+    falls_per_episode: {max: 0.3}
 profiles:
   # The ideal robot: the first version's bands (no keeper >= 95%, static centred keeper
   # >= 90%, swaying keeper >= 70%), which a perfect kicker must still meet.
@@ -167,6 +177,14 @@ profiles:
         shot_speed_rel_sd: {max: 0.03}
         falls_per_episode: {max: 0.0}
       default:
+        goal_rate: {min: 0.70}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      white_goals:
         goal_rate: {min: 0.70}
         error_rate: {max: 0.0}
         median_time_to_shot_s: {max: 25}

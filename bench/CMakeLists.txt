@@ -1,16 +1,13 @@
 # Benchmarks: each prints the baseline it is compared with in the same run.
 add_executable(bench_vision bench_vision.cpp)
-target_link_libraries(bench_vision PRIVATE spotkick::vision benchmark::benchmark opencv_imgcodecs)
-target_compile_definitions(bench_vision PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_vision PRIVATE spotkick::vision benchmark::benchmark opencv_imgcodecs
+                      spotkick_source_paths)
 
 add_executable(bench_render bench_render.cpp)
-target_link_libraries(bench_render PRIVATE spotkick::sim benchmark::benchmark)
-target_compile_definitions(bench_render PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_render PRIVATE spotkick::sim benchmark::benchmark spotkick_source_paths)
 
 add_executable(bench_episode bench_episode.cpp)
-target_link_libraries(bench_episode PRIVATE spotkick::sim benchmark::benchmark)
-target_compile_definitions(bench_episode PRIVATE SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           SPOTKICK_PROGRAM="$<TARGET_FILE:spotkick>")
+target_link_libraries(bench_episode PRIVATE spotkick::sim benchmark::benchmark spotkick_source_paths)
 add_dependencies(bench_episode spotkick)  # its process workers are the program
 
 # Not a timing benchmark: docs/perception.md's tables (detection and error by distance).

@@ -13,17 +13,20 @@
 
 #include "sim/batch/batch.hpp"
 #include "sim/episode/episode.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace {
 
 const std::string kScenario = std::string(SPOTKICK_SOURCE_DIR) + "/assets/scenarios/default.yaml";
 
 // The default scenario with its camera changed: the ideal camera (the baseline every
-// realism feature is priced against, in the same run), the shipped realistic camera, and
-// the realistic camera with one feature turned off (what that feature costs) or JPEG on.
+// realism feature is priced against, in the same run; its look is the plain one), the
+// shipped realistic camera, and the realistic camera with one feature turned off (what that
+// feature costs) or JPEG on; the last two take the field look's parts away.
 struct CameraVariant {
   const char* name;
-  const char* camera;  // the scenario's camera: section
+  const char* camera;        // the scenario's camera: section
+  const char* scene = "{}";  // and its scene: section
 };
 constexpr CameraVariant kVariants[] = {
     {"ideal (baseline)", "{model: ideal}"},
@@ -34,12 +37,15 @@ constexpr CameraVariant kVariants[] = {
     {"realistic, 3 sub-frames", "{subframes: 3}"},
     {"realistic, no auto white balance", "{auto_white_balance: false}"},
     {"realistic + JPEG q80", "{jpeg_quality: 80}"},
+    {"realistic, plain look (no turf, venue, shadows)", "{}", "{look: plain}"},
+    {"realistic, no venue", "{}", "{venue: false}"},
 };
 
 std::string variant_file(int v) {
   const std::string path = "/tmp/spotkick_bench_camera_" + std::to_string(v) + ".yaml";
   std::ofstream(path) << "name: default\nkeeper: {script: sway, amplitude_m: 0.5, period_s: 5.0}\n"
-                      << "camera: " << kVariants[v].camera << "\n";
+                      << "camera: " << kVariants[v].camera << "\nscene: " << kVariants[v].scene
+                      << "\n";
   return path;
 }
 
@@ -77,7 +83,7 @@ void BM_Episode(benchmark::State& state) {
   state.counters["ms_per_tick_camera"] = 1000 * total.camera_s / ticks;
   state.counters["ms_per_tick_vision"] = 1000 * total.vision_s / ticks;
 }
-BENCHMARK(BM_Episode)->DenseRange(0, 7)->Unit(benchmark::kMillisecond)->Iterations(4);
+BENCHMARK(BM_Episode)->DenseRange(0, 9)->Unit(benchmark::kMillisecond)->Iterations(4);
 
 /// Batch of 16 episodes with JOBS workers, threads or (PROCESSES) copies of the spotkick
 /// program started as batch-workers (what `spotkick batch` uses for --jobs > 1).
@@ -92,7 +98,7 @@ void batch(benchmark::State& state, bool processes) {
     opt.episodes = episodes;
     opt.jobs = jobs;
     if (processes)
-      opt.worker_command = {SPOTKICK_PROGRAM, "batch-worker", "--seed", "1", "--", kScenario};
+      opt.worker_command = {SPOTKICK_BIN, "batch-worker", "--seed", "1", "--", kScenario};
     opt.out_dir = "/tmp/spotkick_bench_batch_" + std::to_string(jobs) + "_" + std::to_string(run++);
     std::system(("rm -rf " + opt.out_dir).c_str());
     const auto t0 = std::chrono::steady_clock::now();

@@ -20,6 +20,7 @@
 #include "sim/episode/scenario.hpp"
 #include "sim/episode/scene_draw.hpp"
 #include "sim/render/render_gl.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::sim {
 namespace {

@@ -15,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "tests/support/source_paths.hpp"
 #include "vision/color_cube.hpp"
 #include "vision/color_table.hpp"
 #include "vision/seed_fill.hpp"

@@ -55,7 +55,7 @@ std::string pct1(double x) {
 
 // The header of a table with one column per 0.5 m distance bin from 0.5 m.
 void print_bin_header(int bins) {
-  std::printf("| camera, light |");
+  std::printf("| camera, scene |");
   for (int b = 1; b < bins; ++b) std::printf(" %.1f-%.1f m |", 0.5 * b, 0.5 * (b + 1));
   std::printf("\n|---|");
   for (int b = 1; b < bins; ++b) std::printf("---|");
@@ -85,6 +85,12 @@ int main(int argc, char** argv) {
       {"realistic, a cloud passing (light to 0.4)",
        "lighting: {cloud: {at_s: 0.35, duration_s: 0.6, depth: 0.6}}\n"},
       {"realistic, uniform, JPEG q80", "camera: {jpeg_quality: 80}\n"},
+      // The field look: the realistic camera on the plain world, a rougher turf, white goals.
+      {"realistic, uniform, plain look", "scene: {look: plain}\n"},
+      {"realistic, uniform, turf grain 0.2 + stripes 0.1",
+       "scene: {turf_grain: 0.2, stripe_contrast: 0.1}\n"},
+      {"ideal, white goals", "camera: {model: ideal}\nscene: {goals: white}\n"},
+      {"realistic, white goals", "scene: {goals: white}\n"},
   };
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("spotkick-perception-" + std::to_string(getpid()));
@@ -154,7 +160,7 @@ int main(int argc, char** argv) {
   std::printf(
       "\nSummary (ball within 4 m; false balls over frames with the ball wholly out of view):\n\n");
   std::printf(
-      "| camera, light | ball detected <= 4 m | median error <= 4 m | false ball / frame | keeper "
+      "| camera, scene | ball detected <= 4 m | median error <= 4 m | false ball / frame | keeper "
       "detected | posts detected |\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (size_t c = 0; c < conditions.size(); ++c) {

@@ -11,12 +11,11 @@ function(spotkick_fuzzer name)
   add_executable(${name} ${name}.cpp)
   target_compile_features(${name} PRIVATE cxx_std_17)
   target_include_directories(${name} PRIVATE ${spotkick_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE SPOTKICK_SOURCE_DIR="${spotkick_SOURCE_DIR}")
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined
                       -fno-sanitize-recover=all)
-  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_libraries(${name} PRIVATE ${ARGN} spotkick_source_paths)
 endfunction()
 
 spotkick_fuzzer(fuzz_scenario spotkick::sim)

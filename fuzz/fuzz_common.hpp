@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::fuzz {
 

@@ -3,6 +3,9 @@
 # shipped scenarios' episodes through their (realistic) head camera:
 #   assets/colors/default.yaml  uniform, spot and sway-keeper scenarios (neutral light)
 #   assets/colors/dim.yaml      the dim scenario
+#   assets/colors/white_goals.yaml        the white-goal scenario (goals the lines' colour)
+#   assets/colors/ideal_white_goals.yaml  the same through the ideal camera (plain look)
+# (ideal.yaml and ideal_dim.yaml, the first version's hand-tuned files, are kept as they are.)
 # Run after changing the camera, the lighting or the scene's colours; then rebaseline the
 # gate (scripts/stats_gate.sh --rebaseline), since every percept may change.
 set -euo pipefail
@@ -15,5 +18,16 @@ frames="${SPOTKICK_CALIBRATE_FRAMES:-60}"
   --out assets/colors/default.yaml.new --force
 "$bin" calibrate --colors assets/colors/dim.yaml --frames "$frames" \
   --scenario assets/scenarios/dim_light.yaml --out assets/colors/dim.yaml.new --force
-mv assets/colors/default.yaml.new assets/colors/default.yaml
-mv assets/colors/dim.yaml.new assets/colors/dim.yaml
+# White goals: the goal class is achromatic (white, as the lines) in these two files, which
+# are their own base (kinds and class order come from the base).
+"$bin" calibrate --colors assets/colors/white_goals.yaml --frames "$frames" \
+  --scenario assets/scenarios/white_goals.yaml --same-colour goal,line --out assets/colors/white_goals.yaml.new --force
+# The ideal camera's white goals: the same scenario with the ideal camera (and its plain look).
+work=build/calibrate
+mkdir -p "$work"
+{ echo "name: white_goals_ideal"; echo "camera: {model: ideal}"; grep -v '^#' assets/scenarios/white_goals.yaml; } >"$work/white_goals_ideal.yaml"
+"$bin" calibrate --colors assets/colors/ideal_white_goals.yaml --frames "$frames" \
+  --scenario "$work/white_goals_ideal.yaml" --same-colour goal,line --out assets/colors/ideal_white_goals.yaml.new --force
+for f in default dim white_goals ideal_white_goals; do
+  mv "assets/colors/$f.yaml.new" "assets/colors/$f.yaml"
+done

@@ -16,6 +16,7 @@ SPOTKICK_PACKAGES=(
   git python3  # git describe in the provenance; scripts/mutants.py
   clang libclang-rt-14-dev  # the asan preset and the libFuzzer targets
   clang-format-14  # scripts/check_format.sh (the committed .clang-format)
+  ccache  # a compiler cache: a fresh clone of a built commit compiles in a minute
 )
 
 missing=()

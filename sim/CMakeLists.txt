@@ -42,8 +42,10 @@ add_library(spotkick_episode
   episode/scenario.cpp
   episode/scene_draw.cpp
 )
-target_compile_definitions(spotkick_episode PRIVATE SPOTKICK_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
-                           SPOTKICK_INSTALLED_ASSET_DIR="${CMAKE_INSTALL_PREFIX}/share/spotkick/assets")
+# Only the one object that needs the paths depends on them (a compiler cache shares the rest
+# between clones of the tree).
+set_source_files_properties(episode/asset_dir.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SPOTKICK_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\";SPOTKICK_INSTALLED_ASSET_DIR=\"${CMAKE_INSTALL_PREFIX}/share/spotkick/assets\"")
 target_link_libraries(spotkick_episode
   PUBLIC spotkick::world spotkick::render spotkick::camera spotkick::behavior spotkick::vision spotkick::robot
          spotkick::common Eigen3::Eigen opencv_core nlohmann_json::nlohmann_json)

@@ -2,8 +2,8 @@
 # sees every GoogleTest case through gtest_discover_tests.
 include(GoogleTest)
 
-# Tests find assets and testdata through this absolute path.
-add_compile_definitions(SPOTKICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Tests find assets, testdata and the program through tests/support/source_paths.hpp.
+link_libraries(spotkick_source_paths)
 
 add_subdirectory(common)
 add_subdirectory(vision)

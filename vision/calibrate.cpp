@@ -130,8 +130,9 @@ double f_beta(double tp, double fp, double fn, double beta) {
 // background press against) one at a time to the value with the best F-beta, the other
 // bounds held, twice over. The hue window stays the quantile one: hues of other objects
 // are far apart, and mixed edge pixels are what its tails hold.
+// Pixels whose label IGNORED marks count neither way (a class of the same colour).
 void refine(ColorBox& box, ColorKind kind, int label, const std::vector<Sample>& all, double beta,
-            const ColorBox* floor_box) {
+            const ColorBox* floor_box, const std::array<bool, 256>& ignored) {
   for (int round = 0; round < 2; ++round) {
     for (int dim = 0; dim < 2; ++dim) {  // 0: int_lo; 1: sat_min (chromatic) or sat_max
       std::array<double, 256> mine{}, other{};
@@ -143,7 +144,7 @@ void refine(ColorBox& box, ColorKind kind, int label, const std::vector<Sample>&
       else
         open.sat_max = 255;
       for (const Sample& p : all) {
-        if (!in_box(open, kind, p)) continue;
+        if (ignored[p.label] || !in_box(open, kind, p)) continue;
         const int v = dim == 0 ? p.i : p.s;
         (p.label == label ? mine : other)[static_cast<size_t>(v)] += 1;
       }
@@ -197,7 +198,8 @@ ColorSpec calibrate_colors(const ColorSpec& base, const std::vector<LabeledImage
   for (size_t c = 0; c < n; ++c) hue[c].fill(0), sat[c].fill(0), in[c].fill(0);
   // (s8, i8) counts per class, for a.
   std::vector<std::vector<long long>> si(n, std::vector<long long>(256 * 256, 0));
-  std::vector<Sample> all;  // every pixel, for the precision of the boxes
+  std::vector<Sample> all;                   // every pixel, for the precision of the strict boxes
+  std::vector<std::vector<Sample>> near(n);  // pixels near each class's, for the loose boxes
   for (const LabeledImage& im : images) {
     check_sizes(im);
     for (int y = 0; y < im.rgb.rows; ++y) {
@@ -209,6 +211,17 @@ ColorSpec calibrate_colors(const ColorSpec& base, const std::vector<LabeledImage
       }
     }
     for (size_t c = 0; c < n; ++c) {
+      cv::Mat reach = im.labels == static_cast<int>(c + 1);
+      const int r = std::max(0, o.loose_reach_px);
+      cv::dilate(reach, reach, cv::getStructuringElement(cv::MORPH_RECT, {2 * r + 1, 2 * r + 1}),
+                 {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
+      for (int y = 0; y < reach.rows; ++y) {
+        const unsigned char* m = reach.ptr<unsigned char>(y);
+        const Sample* row = all.data() + (all.size() - im.rgb.total()) +
+                            static_cast<size_t>(y) * static_cast<size_t>(im.rgb.cols);
+        for (int x = 0; x < reach.cols; ++x)
+          if (m[x]) near[c].push_back(row[x]);
+      }
       const cv::Mat mask = interior(im.labels, static_cast<int>(c + 1), o.erode_px);
       for (int y = 0; y < mask.rows; ++y) {
         const unsigned char* m = mask.ptr<unsigned char>(y);
@@ -222,6 +235,10 @@ ColorSpec calibrate_colors(const ColorSpec& base, const std::vector<LabeledImage
       }
     }
   }
+  for (const auto& [a, b] : o.same_colour)
+    for (const std::string& name : {a, b})
+      if (base.index_of(name) < 0)
+        throw InputError("calibrate: same colour: no class '" + name + "' in the colour file");
   ColorSpec out = base;
   for (size_t c = 0; c < n; ++c)
     if (std::all_of(hue[c].begin(), hue[c].end(), [](long long k) { return k == 0; }))
@@ -251,22 +268,31 @@ ColorSpec calibrate_colors(const ColorSpec& base, const std::vector<LabeledImage
       k.loose.sat_max = std::max(k.strict.sat_max, quantile(sat[c], o.loose_share));
     }
     // Only pixels on the kind's side of formula (2) can be classified as this class.
-    std::vector<Sample> side;
-    side.reserve(all.size());
     const bool chromatic = k.kind == ColorKind::chromatic;
-    for (const Sample& p : all)
-      if ((p.s > std::floor(255.0 - out.a * p.i)) == chromatic) side.push_back(p);
+    const auto on_side = [&](const std::vector<Sample>& from) {
+      std::vector<Sample> kept;
+      kept.reserve(from.size());
+      for (const Sample& p : from)
+        if ((p.s > std::floor(255.0 - out.a * p.i)) == chromatic) kept.push_back(p);
+      return kept;
+    };
     const int label = static_cast<int>(c + 1);
     if (o.refine) {
-      refine(k.strict, k.kind, label, side, 0.5, nullptr);
-      refine(k.loose, k.kind, label, side, 1.0, &k.strict);
+      std::array<bool, 256> ignored{};
+      for (const auto& [a, b] : o.same_colour) {
+        if (a == k.name) ignored[static_cast<size_t>(base.index_of(b) + 1)] = true;
+        if (b == k.name) ignored[static_cast<size_t>(base.index_of(a) + 1)] = true;
+      }
+      refine(k.strict, k.kind, label, on_side(all), 0.5, nullptr, ignored);
+      refine(k.loose, k.kind, label, on_side(near[c]), 1.0, &k.strict, ignored);
     }
   }
   return out;
 }
 
 std::vector<ClassQuality> evaluate_colors(const ColorSpec& spec,
-                                          const std::vector<LabeledImage>& images, int erode_px) {
+                                          const std::vector<LabeledImage>& images, int erode_px,
+                                          int loose_reach_px) {
   const ColorTable table(spec);
   const size_t n = spec.classes.size();
   std::vector<ClassQuality> q(n);
@@ -279,10 +305,15 @@ std::vector<ClassQuality> evaluate_colors(const ColorSpec& spec,
     for (size_t c = 0; c < n; ++c) {
       const std::uint32_t sb = 1u << c, lb = 1u << (c + 16);
       const cv::Mat inner = interior(im.labels, static_cast<int>(c + 1), erode_px);
+      cv::Mat reach = im.labels == static_cast<int>(c + 1);
+      const int r = std::max(0, loose_reach_px);
+      cv::dilate(reach, reach, cv::getStructuringElement(cv::MORPH_RECT, {2 * r + 1, 2 * r + 1}),
+                 {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
       for (int y = 0; y < masks.rows; ++y) {
         const std::int32_t* m = masks.ptr<std::int32_t>(y);
         const unsigned char* l = im.labels.ptr<unsigned char>(y);
         const unsigned char* i = inner.ptr<unsigned char>(y);
+        const unsigned char* near = reach.ptr<unsigned char>(y);
         for (int x = 0; x < masks.cols; ++x) {
           const auto bits = static_cast<std::uint32_t>(m[x]);
           const bool mine = l[x] == c + 1;
@@ -292,7 +323,7 @@ std::vector<ClassQuality> evaluate_colors(const ColorSpec& spec,
             loose_hit[c] += (bits & lb) != 0;
           }
           if (bits & sb) ++strict_all[c], strict_right[c] += mine;
-          if (bits & lb) ++loose_all[c], loose_right[c] += mine;
+          if ((bits & lb) && near[x]) ++loose_all[c], loose_right[c] += mine;
         }
       }
     }

@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vision/color_spec.hpp"
@@ -33,9 +34,18 @@ struct CalibrationOptions {
   int erode_px = 1;
   bool fit_a = true;  ///< measure formula (2)'s `a`; false keeps the base file's
   /// Then move the lower intensity and the saturation bounds to the best F-score against
-  /// every other pixel (F0.5 for strict: seeds must be right; F1 for loose), which the
-  /// quantiles alone ignore (a white line's noisy tail reaching a grey wall).
+  /// the other pixels (F0.5 for strict: seeds must be right; F1 for loose), which the
+  /// quantiles alone ignore (a white line's noisy tail reaching a grey wall). The strict box
+  /// is measured against every other pixel (a seed anywhere starts a region); the loose box
+  /// only against those within loose_reach_px of the class's own pixels, since it only grows
+  /// regions from seeds (dark noisy pixels of a wall far away cannot join the ball).
   bool refine = true;
+  int loose_reach_px = 4;
+  /// Pairs of classes the venue gives one colour (white goals and white lines): the
+  /// refinement of either ignores the other's pixels, so that neither box is cut away from
+  /// the shared colour (telling the two apart is the vision's shape tests' job). Precision
+  /// in evaluate_colors still counts them against each other.
+  std::vector<std::pair<std::string, std::string>> same_colour;
 };
 
 /// BASE's classes (names, kinds, order), lambda table and (unless fit_a) `a`, with boxes
@@ -51,10 +61,12 @@ struct ClassQuality {
 };
 
 /// Per class of SPEC: recall = share of its labelled interior pixels the box takes,
-/// precision = share of the pixels the box takes (anywhere) that are labelled with it.
+/// precision = share of the pixels the box takes that are labelled with it: anywhere for the
+/// strict box, within LOOSE_REACH_PX of the class's pixels for the loose box (what it can
+/// add to a region grown from a seed; CalibrationOptions::loose_reach_px).
 std::vector<ClassQuality> evaluate_colors(const ColorSpec& spec,
-                                          const std::vector<LabeledImage>& images,
-                                          int erode_px = 1);
+                                          const std::vector<LabeledImage>& images, int erode_px = 1,
+                                          int loose_reach_px = 4);
 
 /// SPEC as a colour file (parse_color_spec reads it back to the same spec), after COMMENT's
 /// lines as # comments.

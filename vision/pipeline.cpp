@@ -1,5 +1,8 @@
 // Percepts from regions. Conventions (all pixels with centres at integers, camera.hpp):
-// - Ball: the largest kept "ball" region. Image centre = its centroid, except that when the
+// - Ball: of the kept "ball" regions, the one whose percept is most confident (below:
+//   fill and size agreement; the larger on a tie), so that an orange cone or shirt, whose
+//   shape or size at its distance is wrong, or a region above the horizon, loses to the
+//   ball. Image centre = its centroid, except that when the
 //   bounding box touches an image border on one side the centre is placed one radius in
 //   from the opposite, unclipped edge (the centroid of a clipped disc is biased). Radius =
 //   half the larger bbox side (robust to one side being occluded). Position = the ray
@@ -7,11 +10,14 @@
 //   fill (pixels / (pi r^2), capped at 1) and size agreement (min/max of the measured
 //   radius and the one the ball would have at that distance), so a flat blob, a ring or a
 //   wrong-sized orange thing scores low.
-// - Goal posts: in each kept "goal" region, columns whose goal-pixel count is at least
-//   kPostColumnFraction of the region's tallest column are post columns (the crossbar is
+// - Goal posts: in each kept "goal" region, each column's longest vertical run of goal
+//   pixels (gaps of up to kPostGapPx bridged: noise) is its post run; columns whose run is
+//   at least kPostColumnFraction of the region's tallest are post columns (the crossbar is
 //   thin); runs of them that are at least twice as tall as wide are posts. Foot = bottom
-//   centre of the post, met with z = 0 (the near face of the post, not its axis). Posts
-//   whose bottom touches the image's last row are dropped (foot not visible).
+//   centre of the post's runs, met with z = 0 (the near face of the post, not its axis). A
+//   run, not a column's lowest pixel, so that white lines below a white post (the goal
+//   colour of today's rules is the lines') do not move its foot. Posts whose bottom touches
+//   the image's last row are dropped (foot not visible).
 // - Keeper: the bounding box of the largest kept "keeper" region together with every kept
 //   keeper region within one largest-region height of it (a humanoid's limbs can show as
 //   separate regions where the background shows between them); foot = bottom centre on
@@ -31,6 +37,7 @@ namespace {
 
 constexpr double kPostColumnFraction = 0.35;  // of the tallest column of the region
 constexpr int kPostMinHeightPx = 4;
+constexpr int kPostGapPx = 2;                 // bridged inside a post run
 constexpr double kPostMinAspect = 2.0;        // height / width
 constexpr double kCrossbarReachWidths = 2.0;  // bar beyond a lone post tells its side
 
@@ -91,13 +98,19 @@ struct PostCandidate {
 template <class LooseAt>
 void find_posts(const LooseAt& loose_at, const Region& r, std::vector<PostCandidate>& out) {
   const int n_cols = r.x1 - r.x0 + 1;
+  // Per column the longest run (first to last row, gaps bridged) and its last row.
   std::vector<int> count(n_cols, 0), bottom(n_cols, -1);
-  for (int y = r.y0; y <= r.y1; ++y) {
-    for (int k = 0; k < n_cols; ++k)
-      if (loose_at(r.x0 + k, y)) {
-        ++count[k];
-        bottom[k] = y;
+  for (int k = 0; k < n_cols; ++k) {
+    int start = -1, last = -1;
+    for (int y = r.y0; y <= r.y1; ++y) {
+      if (!loose_at(r.x0 + k, y)) continue;
+      if (start < 0 || y - last - 1 > kPostGapPx) start = y;
+      last = y;
+      if (last - start + 1 > count[k]) {
+        count[k] = last - start + 1;
+        bottom[k] = last;
       }
+    }
   }
   const int tallest = *std::max_element(count.begin(), count.end());
   const int need =
@@ -219,9 +232,19 @@ Percepts Pipeline::percepts(const std::vector<Region>& regions, const LooseAt& l
                             const cv::Size& image, const CameraModel& camera, double time_s) const {
   Percepts p;
   p.time_s = time_s;
-  if (ball_class_ >= 0)
-    if (const Region* r = largest_kept(regions, ball_class_))
-      p.ball = ball_percept(*r, camera, image, geometry_.ball_radius_m);
+  if (ball_class_ >= 0) {
+    const Region* chosen = nullptr;
+    for (const Region& r : regions) {
+      if (r.class_index != ball_class_ || !r.kept) continue;
+      const BallPercept b = ball_percept(r, camera, image, geometry_.ball_radius_m);
+      if (b.status != SeenStatus::seen) continue;
+      if (!chosen || b.confidence > p.ball.confidence ||
+          (b.confidence == p.ball.confidence && r.n_loose > chosen->n_loose)) {
+        chosen = &r;
+        p.ball = b;
+      }
+    }
+  }
   if (goal_class_ >= 0) p.goal = goal_percept(regions, loose_at, goal_class_, image, camera);
   if (keeper_class_ >= 0)
     if (const std::optional<Region> box = keeper_box(regions, keeper_class_))

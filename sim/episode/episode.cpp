@@ -215,7 +215,8 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
     if (options_.overview_width > 0)
       overview_ =
           std::make_unique<Renderer>(*context, options_.overview_width, options_.overview_height);
-    field_items_ = static_scene(s);
+    scene_colors_ = scene_colors(s);
+    field_items_ = static_scene(s, scene_colors_);
     if (options_.labels) {
       label_colors_ = label_colors(class_names(model));
       label_items_ = static_scene(s, label_colors_);
@@ -257,7 +258,7 @@ DynamicScene Episode::dynamic_scene(int skip_link) const {
 }
 
 DrawList Episode::head_draw_list() const {
-  return build_draw_list(model_.scenario, field_items_, dynamic_scene(head_link_));
+  return build_draw_list(model_.scenario, field_items_, dynamic_scene(head_link_), scene_colors_);
 }
 
 void Episode::render_subframe(int i) {
@@ -418,7 +419,8 @@ void Episode::notify_frame(double t) {
     const CameraView view = overview_camera(
         model_.scenario, options_.overview_width, options_.overview_height,
         gait_->world_from_root().translation().head<2>(), dyn.ball_position.head<2>());
-    overview_->render(build_draw_list(model_.scenario, field_items_, dyn), view, overview_image_);
+    overview_->render(build_draw_list(model_.scenario, field_items_, dyn, scene_colors_), view,
+                      overview_image_);
     frame.overview = &overview_image_;
   }
   frame.vision = &captured_;

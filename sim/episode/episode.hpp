@@ -216,6 +216,7 @@ class Episode {
   Rng noise_rng_;
   Rng drop_rng_;
   bool render_ = false;
+  SceneColors scene_colors_;  // the scenario's albedos (white goals or yellow)
   std::vector<DrawItem> field_items_;
   CameraView view_;         // the delivered image's camera (lens included)
   CameraView render_view_;  // the pinhole the GL renderer draws (wider when there is a lens)

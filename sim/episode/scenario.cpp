@@ -196,6 +196,52 @@ void read_camera(YamlMap& m, CameraDef& c, const std::string& model_override) {
   c.drop_rate = 0.0;
 }
 
+// The shipped colour file for a camera model and goal colour (scripts/calibrate_colors.sh).
+std::string default_colors_file(bool realistic_camera, bool white_goals) {
+  if (realistic_camera) return white_goals ? "white_goals.yaml" : "default.yaml";
+  return white_goals ? "ideal_white_goals.yaml" : "ideal.yaml";
+}
+
+// The scene section: the look (defaulting to the camera model's), the goal colour and the
+// realistic look's figures (refused under the plain look, which has none).
+void read_scene(YamlMap& m, SceneDef& d) {
+  if (std::optional<YamlValue> v = m.maybe("look")) {
+    const std::string look = v->as_string();
+    if (look != "realistic" && look != "plain")
+      v->fail("unknown look '" + look + "' (realistic, plain)");
+    d.realistic = look == "realistic";
+  }
+  if (std::optional<YamlValue> v = m.maybe("goals")) {
+    const std::string goals = v->as_string();
+    if (goals != "yellow" && goals != "white")
+      v->fail("unknown goal colour '" + goals + "' (yellow, white)");
+    d.white_goals = goals == "white";
+  }
+  if (!d.realistic) {
+    for (const std::string& key : m.keys())
+      if (key != "look" && key != "goals")
+        m.at(key).fail(
+            "a realistic look's key; the look is plain here (scene.look, or the ideal camera's "
+            "default), and the plain look has only goals");
+    return;
+  }
+  d.turf_grain = m.get_double("turf_grain", d.turf_grain, 0.0, 0.9);
+  d.turf_patches = m.get_double("turf_patches", d.turf_patches, 0.0, 0.9);
+  d.stripe_contrast = m.get_double("stripe_contrast", d.stripe_contrast, 0.0, 0.9);
+  d.stripe_width_m = m.get_double("stripe_width_m", d.stripe_width_m, 0.05, 100.0);
+  d.line_wear = m.get_double("line_wear", d.line_wear, 0.0, 1.0);
+  d.shadow_depth = m.get_double("shadow_depth", d.shadow_depth, 0.0, 1.0);
+  d.venue = m.get_bool("venue", d.venue);
+  if (d.turf_grain + d.turf_patches + d.stripe_contrast > 0.95)
+    m.at(m.has("stripe_contrast") ? "stripe_contrast"
+         : m.has("turf_patches")  ? "turf_patches"
+                                  : "turf_grain")
+        .fail(
+            "turf_grain + turf_patches + stripe_contrast must stay below 0.95 (the turf "
+            "would turn black), got " +
+            std::to_string(d.turf_grain + d.turf_patches + d.stripe_contrast));
+}
+
 void read_cloud(YamlMap& m, CloudDef& c) {
   c.at_s = m.get_double("at_s", c.at_s, 0.0, 1e6);
   c.duration_s = m.get_double("duration_s", c.duration_s, 0.01, 1e6);
@@ -341,6 +387,8 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
                [&](YamlMap& m) { read_camera(m, s.camera, overrides.camera_model); });
   if (s.camera.latency_s < 0) s.camera.latency_s = 1.0 / s.camera.rate_hz;  // one frame
   read_section(top, "lighting", [&](YamlMap& m) { read_lighting(m, s.lighting); });
+  s.scene.realistic = s.camera.realistic;  // the look follows the camera unless given
+  read_section(top, "scene", [&](YamlMap& m) { read_scene(m, s.scene); });
   read_section(top, "perception", [&](YamlMap& m) { read_perception(m, s.perception); });
   read_section(top, "fault", [&](YamlMap& m) {
     s.fault_corrupt_ball_at_s = m.get_double("corrupt_ball_at_s", -1.0, -1.0, 3600.0);
@@ -352,7 +400,7 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
   // The shipped colour files are calibrated per camera (scripts/calibrate_colors.sh): one
   // file, or {realistic: FILE, ideal: FILE}.
   s.colors_file =
-      asset_dir() + (s.camera.realistic ? "/colors/default.yaml" : "/colors/ideal.yaml");
+      asset_dir() + "/colors/" + default_colors_file(s.camera.realistic, s.scene.white_goals);
   if (std::optional<YamlValue> v = top.maybe("colors")) {
     if (v->node().IsMap()) {
       YamlMap per_camera = v->as_map();

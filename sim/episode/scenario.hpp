@@ -97,6 +97,25 @@ struct LightingDef {
   double level_at(double t_s) const;
 };
 
+/// How the world looks (the scenario's `scene:` section). The realistic look draws textured
+/// turf with mowing stripes, worn lines, soft shadows under the robots and the ball, and a
+/// venue around the field (boards, walls, spectators, an orange cone that is not a ball); the
+/// plain look the flat colours of the first version. The look follows the camera model
+/// unless `look:` is given (realistic camera: realistic look; ideal camera: plain). Every
+/// figure below is an estimate, not a measurement (docs/realism.md says so and
+/// docs/perception.md measures what each does to the vision).
+struct SceneDef {
+  bool realistic = true;       ///< look: realistic | plain
+  bool white_goals = false;    ///< goals: yellow (the paper's) | white (Humanoid League since 2015)
+  double turf_grain = 0.10;    ///< albedo contrast of the turf's 1.7 cm grain
+  double turf_patches = 0.06;  ///< ... of its 0.4 m patches (wear, pile direction)
+  double stripe_contrast = 0.05;  ///< ... of the mowing stripes
+  double stripe_width_m = 0.5;    ///< a football pitch's 18 stripes scaled to the field
+  double line_wear = 0.5;         ///< the most turf shows through the paint
+  double shadow_depth = 0.7;      ///< share of the direct light a shadow removes
+  bool venue = true;              ///< boards, walls, spectators and the cone around the field
+};
+
 struct Scenario {
   std::string name;  ///< file stem unless the file says otherwise
   std::string file;  ///< where it was read from
@@ -107,6 +126,7 @@ struct Scenario {
   KeeperDef keeper;
   CameraDef camera;
   LightingDef lighting;
+  SceneDef scene;
   PerceptionDef perception;
   double physics_rate_hz = 500.0;
   double time_limit_s = 60.0;

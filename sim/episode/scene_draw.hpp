@@ -14,7 +14,7 @@
 
 namespace spotkick::sim {
 
-/// Albedos of the scene (the colour files in assets/colors/ are tuned to these).
+/// Albedos of the scene (the colour files in assets/colors/ are calibrated on these).
 struct SceneColors {
   Eigen::Vector3f field{0.02f, 0.50f, 0.06f};
   Eigen::Vector3f line{0.95f, 0.95f, 0.95f};
@@ -23,11 +23,19 @@ struct SceneColors {
   Eigen::Vector3f keeper{0.05f, 0.20f, 0.90f};
   /// The kicker's own body: its URDF colours when empty.
   std::optional<Eigen::Vector3f> kicker;
+  /// Every venue item (boards, walls, spectators, the cone): their own colours when empty.
+  std::optional<Eigen::Vector3f> venue;
+  /// A label image's colours: the field look is off (flat labels, no texture or shadow).
+  bool labels = false;
 };
+
+/// The colours of SCENARIO's scene: the defaults, with white goals when scene.goals says so.
+SceneColors scene_colors(const Scenario& scenario);
 
 /// The scene coloured by label instead of albedo, for label images: each object's colour is
 /// (1 + index of its class in CLASS_NAMES) / 255 in red, 0 where no class is ("field",
-/// "line", "ball", "goal", "keeper"; the kicker's body and the background are 0). Drawn
+/// "line", "ball", "goal", "keeper"; the kicker's body, the venue and the background are
+/// 0). Goal colour and field look do not matter to a label image. Drawn
 /// with flat_lighting(), every pixel's red value is its label.
 SceneColors label_colors(const std::vector<std::string>& class_names);
 /// Light that draws every albedo exactly: ambient 1, no sun, no spot, no tint.
@@ -36,7 +44,12 @@ Lighting flat_lighting();
 /// The light of a lighting profile and colour temperature.
 Lighting make_lighting(const Scenario& scenario);
 
-/// Carpet, lines and goal of SCENARIO (built once per episode).
+/// The field look of SCENARIO (off under the plain look and for label colours); the shadows
+/// are added per frame by build_draw_list.
+SurfaceLook surface_look(const Scenario& scenario, const SceneColors& colors);
+
+/// Carpet, lines and goal of SCENARIO, and the venue around them under the realistic look
+/// (built once per episode).
 std::vector<DrawItem> static_scene(const Scenario& scenario, const SceneColors& colors = {});
 
 /// What moves, appended to a copy of the static items.
@@ -48,7 +61,8 @@ struct DynamicScene {
   const std::vector<Eigen::Isometry3d>* keeper_links = nullptr;  ///< null or empty: no keeper
 };
 
-/// The full draw list for one frame.
+/// The full draw list for one frame; under the field look with a soft shadow under the ball
+/// and under each robot's feet and body (the sun's direction of the scenario's light).
 DrawList build_draw_list(const Scenario& scenario, const std::vector<DrawItem>& static_items,
                          const DynamicScene& dynamic, const SceneColors& colors = {});
 

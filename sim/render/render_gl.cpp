@@ -1,9 +1,10 @@
 // Draws a DrawList with OpenGL ES 3.0 into an offscreen RGBA8 + depth24 framebuffer and
-// reads it back as 8-bit RGB. Deterministic by construction: no MSAA, no dithering, no
-// blending, back faces culled, one fixed draw order (the list's; in the fast mode the baked
-// static boxes first, then the other items in the list's order). Two modes (RenderMode in
-// render_gl.hpp): fast lights per vertex and picks a level of detail per round shape;
-// reference lights per fragment on the finest meshes.
+// reads it back as 8-bit RGB (or float RGBA for the sensor). Deterministic by construction:
+// no MSAA, no dithering, no blending, back faces culled, one fixed draw order (the list's; in
+// the fast mode the baked static boxes first, then the other items in the list's order). Two
+// modes (RenderMode in render_gl.hpp): fast lights per vertex and picks a level of detail per
+// round shape; reference lights per fragment on the finest meshes. Both apply the field look
+// (SurfaceLook: turf texture, worn paint, ground shadows) per fragment.
 #include "sim/render/render_gl.hpp"
 
 #include "sim/render/static_batch.hpp"
@@ -33,6 +34,7 @@ namespace {
 constexpr const char* kVertexHeader = R"(#version 300 es
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
+layout(location = 3) in float a_material;  // Material: per vertex when baked, else a constant
 uniform mat4 u_clip_from_shape;
 uniform mat4 u_world_from_shape;
 uniform mat3 u_normal_to_world;
@@ -42,6 +44,53 @@ uniform vec3 u_to_sun;
 uniform float u_ambient;
 uniform float u_diffuse;
 out highp vec2 v_spot;  // (p.xy - spot_center) / spot_radius: affine, so exact per fragment
+out highp vec2 v_xy;    // world xy, for the field look
+flat out float v_material;
+)";
+
+// The field look (sim::SurfaceLook), shared by both fragment shaders. The noise is an
+// integer hash of the cell index (exact and the same on every GL), so a frame depends only
+// on the scene. With u_look 0 or a plain material nothing changes, to the bit.
+constexpr const char* kSurfaceLook = R"(
+uniform float u_look;
+uniform float u_grain;
+uniform float u_patches;
+uniform float u_stripes;
+uniform float u_stripe_width;
+uniform float u_wear;
+uniform vec3 u_worn_rgb;  // worn_rgb * tint
+uniform vec3 u_shadows[8];  // centre x, y, radius (m)
+uniform int u_shadow_count;
+uniform float u_shadow_depth;
+uint cell_hash(ivec2 c) {
+  uint h = uint(c.x) * 0x8da6b343u + uint(c.y) * 0xd8163841u;
+  h ^= h >> 15; h *= 0x2c1b3c6du; h ^= h >> 12; h *= 0x297a2d39u; h ^= h >> 15;
+  return h;
+}
+float cell_value(vec2 c) { return float(cell_hash(ivec2(c)) >> 8) * (1.0 / 16777216.0); }
+float value_noise(vec2 p) {
+  vec2 i = floor(p), f = p - i;
+  f = f * f * (3.0 - 2.0 * f);
+  return mix(mix(cell_value(i), cell_value(i + vec2(1.0, 0.0)), f.x),
+             mix(cell_value(i + vec2(0.0, 1.0)), cell_value(i + vec2(1.0, 1.0)), f.x), f.y);
+}
+// The look of a ground fragment at XY: its albedo, and the sun term a shadow dims.
+void surface(vec2 xy, float material, inout vec3 albedo, inout float sun) {
+  if (u_look == 0.0 || material == 0.0) return;
+  float shade = 0.0;
+  for (int i = 0; i < u_shadow_count; ++i) {
+    vec3 c = u_shadows[i];
+    shade = max(shade, 1.0 - smoothstep(0.5 * c.z, c.z, length(xy - c.xy)));
+  }
+  sun *= 1.0 - u_shadow_depth * shade;
+  if (material == 1.0) {
+    float band = mod(floor(xy.x / u_stripe_width), 2.0) == 0.0 ? 1.0 : -1.0;
+    albedo *= 1.0 + u_grain * (2.0 * cell_value(floor(xy * 60.0)) - 1.0) +
+              u_patches * (2.0 * value_noise(xy * 2.5) - 1.0) + u_stripes * band;
+  } else {
+    albedo = mix(albedo, u_worn_rgb, u_wear * smoothstep(0.45, 0.85, value_noise(xy * 12.0)));
+  }
+}
 )";
 
 // Fast mode: the sun term per vertex (exact on the flat faces of boxes and caps, Gouraud on
@@ -52,26 +101,40 @@ constexpr const char* kFastVertexBody = R"(
 layout(location = 2) in vec3 a_color;  // albedo: per vertex when baked, else a constant
 uniform vec3 u_tint;
 out highp float v_light;
+out highp float v_sun;  // the sun's part of v_light (what a ground shadow dims)
 flat out vec3 v_color;
 void main() {
   v_color = a_color * u_tint;
-  v_spot = ((u_world_from_shape * vec4(a_position, 1.0)).xy - u_spot_center) * u_inv_spot_radius;
+  v_xy = (u_world_from_shape * vec4(a_position, 1.0)).xy;
+  v_spot = (v_xy - u_spot_center) * u_inv_spot_radius;
+  v_material = a_material;
   vec3 n = normalize(u_normal_to_world * a_normal);
-  v_light = u_ambient + u_diffuse * max(0.0, dot(n, u_to_sun));
+  v_sun = u_diffuse * max(0.0, dot(n, u_to_sun));
+  v_light = u_ambient + v_sun;
   gl_Position = u_clip_from_shape * vec4(a_position, 1.0);
 }
 )";
-constexpr const char* kFastFragment = R"(#version 300 es
+constexpr const char* kFastFragmentHeader = R"(#version 300 es
 precision highp float;
+precision highp int;
 in highp vec2 v_spot;
+in highp vec2 v_xy;
+flat in float v_material;
 in highp float v_light;
+in highp float v_sun;
 flat in vec3 v_color;          // albedo * tint
 uniform float u_spot_strength;
 uniform float u_max;  // 1: a frame's clipping; huge: linear light for a sensor
 out vec4 o_color;
+)";
+constexpr const char* kFastFragmentBody = R"(
 void main() {
+  vec3 albedo = v_color;
+  float sun = v_sun;
+  surface(v_xy, v_material, albedo, sun);
+  float light = v_light - (v_sun - sun);  // v_light itself when no shadow falls here
   float spot = 1.0 - u_spot_strength * min(1.0, dot(v_spot, v_spot));
-  o_color = vec4(clamp(v_color * (v_light * spot), 0.0, u_max), 1.0);
+  o_color = vec4(clamp(albedo * (light * spot), 0.0, u_max), 1.0);
 }
 )";
 
@@ -81,14 +144,19 @@ void main() {
 constexpr const char* kReferenceVertexBody = R"(
 out highp vec3 v_normal;
 void main() {
-  v_spot = ((u_world_from_shape * vec4(a_position, 1.0)).xy - u_spot_center) * u_inv_spot_radius;
+  v_xy = (u_world_from_shape * vec4(a_position, 1.0)).xy;
+  v_spot = (v_xy - u_spot_center) * u_inv_spot_radius;
+  v_material = a_material;
   v_normal = u_normal_to_world * a_normal;
   gl_Position = u_clip_from_shape * vec4(a_position, 1.0);
 }
 )";
-constexpr const char* kReferenceFragment = R"(#version 300 es
+constexpr const char* kReferenceFragmentHeader = R"(#version 300 es
 precision highp float;
+precision highp int;
 in highp vec2 v_spot;
+in highp vec2 v_xy;
+flat in float v_material;
 in highp vec3 v_normal;
 uniform vec3 u_color;          // albedo * tint
 uniform vec3 u_to_sun;
@@ -97,11 +165,16 @@ uniform float u_diffuse;
 uniform float u_spot_strength;
 uniform float u_max;
 out vec4 o_color;
+)";
+constexpr const char* kReferenceFragmentBody = R"(
 void main() {
   vec3 n = normalize(v_normal);
-  float light = u_ambient + u_diffuse * max(0.0, dot(n, u_to_sun));
+  vec3 albedo = u_color;
+  float sun = u_diffuse * max(0.0, dot(n, u_to_sun));
+  surface(v_xy, v_material, albedo, sun);
+  float light = u_ambient + sun;
   float spot = 1.0 - u_spot_strength * min(1.0, dot(v_spot, v_spot));
-  o_color = vec4(clamp(u_color * light * spot, 0.0, u_max), 1.0);
+  o_color = vec4(clamp(albedo * light * spot, 0.0, u_max), 1.0);
 }
 )";
 
@@ -119,6 +192,16 @@ enum Uniform {
   kSpotStrength,
   kTint,
   kMax,
+  kLook,
+  kGrain,
+  kPatches,
+  kStripes,
+  kStripeWidth,
+  kWear,
+  kWornRgb,
+  kShadows,
+  kShadowCount,
+  kShadowDepth,
   kUniformCount
 };
 constexpr const char* kUniformNames[kUniformCount] = {"u_clip_from_shape",
@@ -132,7 +215,17 @@ constexpr const char* kUniformNames[kUniformCount] = {"u_clip_from_shape",
                                                       "u_inv_spot_radius",
                                                       "u_spot_strength",
                                                       "u_tint",
-                                                      "u_max"};
+                                                      "u_max",
+                                                      "u_look",
+                                                      "u_grain",
+                                                      "u_patches",
+                                                      "u_stripes",
+                                                      "u_stripe_width",
+                                                      "u_wear",
+                                                      "u_worn_rgb",
+                                                      "u_shadows",
+                                                      "u_shadow_count",
+                                                      "u_shadow_depth"};
 
 /// Throws RenderError when GL has recorded an error; WHAT names the step.
 void check_gl(const char* what) {
@@ -165,7 +258,9 @@ GLuint link_program(RenderMode mode) {
   const bool fast = mode == RenderMode::fast;
   const GLuint vs =
       compile(GL_VERTEX_SHADER, {kVertexHeader, fast ? kFastVertexBody : kReferenceVertexBody});
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, {fast ? kFastFragment : kReferenceFragment});
+  const GLuint fs = compile(GL_FRAGMENT_SHADER,
+                            {fast ? kFastFragmentHeader : kReferenceFragmentHeader, kSurfaceLook,
+                             fast ? kFastFragmentBody : kReferenceFragmentBody});
   const GLuint program = glCreateProgram();
   glAttachShader(program, vs);
   glAttachShader(program, fs);
@@ -284,11 +379,14 @@ struct Renderer::Gl {
                  static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
                  mesh.indices.data(), GL_STATIC_DRAW);
     const GLsizei stride = BakedMesh::kFloatsPerVertex * sizeof(float);
-    for (GLuint a = 0; a < 3; ++a) {
+    for (GLuint a = 0; a < 3; ++a) {  // position, normal, albedo
       glEnableVertexAttribArray(a);
       glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride,
                             reinterpret_cast<const void*>(3 * a * sizeof(float)));
     }
+    glEnableVertexAttribArray(3);  // material
+    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(9 * sizeof(float)));
     glBindVertexArray(0);
     baked_count = static_cast<GLsizei>(mesh.indices.size());
   }
@@ -413,6 +511,30 @@ void set_lighting(const Renderer::Gl& g, const Lighting& light) {
   glUniform1f(g.uniform[kSpotStrength], light.spot_strength);
 }
 
+/// The field look's uniforms; TINT colours what shows through worn paint as it does the rest.
+void set_look(const Renderer::Gl& g, const SurfaceLook& look, const Eigen::Vector3f& tint) {
+  glUniform1f(g.uniform[kLook], look.enabled ? 1.0f : 0.0f);
+  if (!look.enabled) return;
+  glUniform1f(g.uniform[kGrain], look.grain);
+  glUniform1f(g.uniform[kPatches], look.patches);
+  glUniform1f(g.uniform[kStripes], look.stripes);
+  glUniform1f(g.uniform[kStripeWidth], look.stripe_width_m > 0.0f ? look.stripe_width_m : 1e30f);
+  glUniform1f(g.uniform[kWear], look.line_wear);
+  const Eigen::Vector3f worn = look.worn_rgb.cwiseProduct(tint);
+  glUniform3fv(g.uniform[kWornRgb], 1, worn.data());
+  std::array<float, 3 * SurfaceLook::kMaxShadows> shadows{};
+  const int n = static_cast<int>(std::min<size_t>(look.shadows.size(), SurfaceLook::kMaxShadows));
+  for (int i = 0; i < n; ++i) {
+    const GroundShadow& c = look.shadows[static_cast<size_t>(i)];
+    shadows[3 * i] = static_cast<float>(c.center.x());
+    shadows[3 * i + 1] = static_cast<float>(c.center.y());
+    shadows[3 * i + 2] = static_cast<float>(c.radius_m);
+  }
+  glUniform3fv(g.uniform[kShadows], SurfaceLook::kMaxShadows, shadows.data());
+  glUniform1i(g.uniform[kShadowCount], n);
+  glUniform1f(g.uniform[kShadowDepth], look.shadow_depth);
+}
+
 /// Detail level for a round item of radius R (m) whose bounding sphere of radius BOUND has
 /// its centre at CENTRE in the camera frame: judged at the nearest depth the shape can
 /// reach, so never too coarse; the finest when it may reach the near plane.
@@ -481,6 +603,7 @@ void draw_items(Renderer::Gl& g, const DrawList& scene, const CameraView& camera
     glUniformMatrix4fv(g.uniform[kClipFromShape], 1, GL_FALSE, clip_f.data());
     glUniformMatrix4fv(g.uniform[kWorldFromShape], 1, GL_FALSE, world_f.data());
     glUniformMatrix3fv(g.uniform[kNormalToWorld], 1, GL_FALSE, normal_f.data());
+    glVertexAttrib1f(3, static_cast<float>(item.material));  // a constant for unbaked items
     if (fast) {
       glVertexAttrib3fv(2, item.rgb.data());  // the colour attribute's constant value
     } else {
@@ -517,6 +640,7 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
   set_frame_state(g, width_, height_, scene.background_rgb);
   glUseProgram(g.program);
   set_lighting(g, scene.light);
+  set_look(g, scene.look, scene.light.tint);
   glUniform1f(g.uniform[kMax], format_ == PixelFormat::linear_float ? 1e30f : 1.0f);
   draw_items(g, scene, camera, mode_);
 

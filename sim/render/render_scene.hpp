@@ -12,6 +12,11 @@ namespace spotkick::sim {
 
 enum class ShapeKind { box, sphere, cylinder };
 
+/// What a surface is made of, for the field look (SurfaceLook): plain colour, artificial
+/// turf (grain, patches, mowing stripes) or line paint (worn through to the turf). Turf and
+/// paint are ground: they receive the ground shadows.
+enum class Material { plain = 0, turf = 1, paint = 2 };
+
 /// One primitive. Box: full extents (x, y, z). Sphere: radius in size.x(). Cylinder: radius
 /// in size.x(), length in size.z(), axis along the shape's local z.
 struct DrawItem {
@@ -19,6 +24,31 @@ struct DrawItem {
   Eigen::Vector3d size = Eigen::Vector3d::Ones();  ///< m
   Eigen::Isometry3d world_from_shape = Eigen::Isometry3d::Identity();
   Eigen::Vector3f rgb = Eigen::Vector3f::Ones();  ///< albedo, 0..1
+  Material material = Material::plain;
+};
+
+/// A soft round shadow on the ground: full inside half the radius, none beyond it.
+struct GroundShadow {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  ///< m, field frame
+  double radius_m = 0.1;
+};
+
+/// The field look, on turf and paint items only; off, every item is its plain albedo (the
+/// ideal camera's world and the label images). Albedo factors: turf * (1 + grain g +
+/// patches p + stripes s) with g, p uniform in [-1, 1] (g per 1.7 cm cell, p smooth over
+/// 0.4 m) and s = +1 / -1 in alternate bands across x; paint mixes toward worn_rgb by up to
+/// line_wear in patches. A shadow removes shadow_depth of the sun term (the ambient stays).
+struct SurfaceLook {
+  static constexpr int kMaxShadows = 8;
+  bool enabled = false;
+  float grain = 0.0f;
+  float patches = 0.0f;
+  float stripes = 0.0f;
+  float stripe_width_m = 0.5f;
+  float line_wear = 0.0f;
+  Eigen::Vector3f worn_rgb = Eigen::Vector3f::Zero();  ///< albedo under worn paint (the turf)
+  float shadow_depth = 0.0f;
+  std::vector<GroundShadow> shadows;  ///< the first kMaxShadows are drawn
 };
 
 /// Lighting of the scene. Colour = albedo * tint * (ambient + diffuse * max(0, n.l)) * spot,
@@ -40,6 +70,7 @@ struct DrawList {
   /// the fast render mode keeps their boxes baked in one mesh (re-baked when they change).
   size_t static_count = 0;
   Lighting light;
+  SurfaceLook look;
   Eigen::Vector3f background_rgb = Eigen::Vector3f(0.55f, 0.6f, 0.65f);  ///< walls / sky
 };
 

@@ -26,10 +26,11 @@ BakedMesh bake_static_boxes(const std::vector<DrawItem>& items, size_t count) {
                                 Eigen::Vector3d(unit[0], unit[1], unit[2]).cwiseProduct(item.size);
       const Eigen::Vector3d n =
           (normal_to_world * Eigen::Vector3d(unit[3], unit[4], unit[5])).normalized();
-      out.vertices.insert(out.vertices.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                               static_cast<float>(p.z()), static_cast<float>(n.x()),
-                                               static_cast<float>(n.y()), static_cast<float>(n.z()),
-                                               item.rgb.x(), item.rgb.y(), item.rgb.z()});
+      out.vertices.insert(
+          out.vertices.end(),
+          {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
+           static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z()),
+           item.rgb.x(), item.rgb.y(), item.rgb.z(), static_cast<float>(item.material)});
     }
     for (std::uint16_t index : box.indices) out.indices.push_back(first + index);
   }
@@ -40,7 +41,7 @@ bool same_prefix(const std::vector<DrawItem>& a, const std::vector<DrawItem>& b,
   if (a.size() < count || b.size() < count) return false;
   for (size_t i = 0; i < count; ++i) {
     const DrawItem &x = a[i], &y = b[i];
-    if (x.kind != y.kind || x.size != y.size || x.rgb != y.rgb ||
+    if (x.kind != y.kind || x.size != y.size || x.rgb != y.rgb || x.material != y.material ||
         x.world_from_shape.matrix() != y.world_from_shape.matrix())
       return false;
   }

@@ -12,9 +12,10 @@
 
 namespace spotkick::sim {
 
-/// Vertices x y z, nx ny nz (unit, world frame), r g b (albedo); indexed triangles.
+/// Vertices x y z, nx ny nz (unit, world frame), r g b (albedo), material (Material as a
+/// float); indexed triangles.
 struct BakedMesh {
-  static constexpr int kFloatsPerVertex = 9;
+  static constexpr int kFloatsPerVertex = 10;
   std::vector<float> vertices;
   std::vector<std::uint32_t> indices;
 };
@@ -25,7 +26,8 @@ bool is_baked(const DrawItem& item, size_t index, size_t count);
 /// The boxes among the first COUNT items of ITEMS in one mesh, in their order.
 BakedMesh bake_static_boxes(const std::vector<DrawItem>& items, size_t count);
 
-/// True when the first COUNT items of A and B are equal to the bit (kind, size, pose, colour).
+/// True when the first COUNT items of A and B are equal to the bit (kind, size, pose, colour,
+/// material).
 bool same_prefix(const std::vector<DrawItem>& a, const std::vector<DrawItem>& b, size_t count);
 
 }  // namespace spotkick::sim

@@ -2,7 +2,6 @@
 # message each must produce; bad_inputs_test runs the spotkick CLI on each.
 add_executable(bad_inputs_test bad_inputs_test.cpp)
 target_link_libraries(bad_inputs_test PRIVATE GTest::gtest_main)
-target_compile_definitions(bad_inputs_test PRIVATE SPOTKICK_BIN="$<TARGET_FILE:spotkick>")
 add_dependencies(bad_inputs_test spotkick)
 gtest_discover_tests(bad_inputs_test PROPERTIES LABELS bad_inputs DISCOVERY_TIMEOUT 30)
 # The test list comes from cases.txt at discovery time: rebuild (and so rediscover) when it

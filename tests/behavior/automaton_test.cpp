@@ -10,6 +10,7 @@
 
 #include "common/error.hpp"
 #include "common/rng.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::behavior {
 namespace {

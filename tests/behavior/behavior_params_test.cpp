@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::behavior {
 namespace {

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "common/error.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::behavior {
 namespace {

@@ -1,4 +1,5 @@
 #include "behavior/symbolizer.hpp"
+#include "tests/support/source_paths.hpp"
 
 #include <gtest/gtest.h>
 

@@ -11,7 +11,6 @@ add_executable(integration_tests
 target_link_libraries(integration_tests PRIVATE spotkick::sim GTest::gtest_main nlohmann_json::nlohmann_json
                       opencv_core opencv_imgcodecs Eigen3::Eigen)
 target_include_directories(integration_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(integration_tests PRIVATE SPOTKICK_BIN="$<TARGET_FILE:spotkick>")
 add_dependencies(integration_tests spotkick)
 gtest_discover_tests(integration_tests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 30)
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/integration/cli_runner.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::testing {
 namespace {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::testing {
 

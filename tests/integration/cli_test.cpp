@@ -36,12 +36,14 @@ TEST(CliRender, BallCentroidIsWithin2PxOfItsProjectionThroughTheReportedCamera) 
   const double u = cam["fx"].get<double>() * pc.x() / pc.z() + cam["cx"].get<double>();
   const double v = cam["fy"].get<double>() * pc.y() / pc.z() + cam["cy"].get<double>();
 
-  // Independent of the vision code: orange pixels by plain RGB ratios.
+  // Independent of the vision code: orange pixels by plain RGB ratios, within 40 px of the
+  // projection (the venue has other orange-red things: a cone, red boards, skin).
   const cv::Mat bgr = cv::imread(png, cv::IMREAD_COLOR);
   ASSERT_EQ(bgr.cols, cam["width"].get<int>());
   double sx = 0, sy = 0, n = 0;
   for (int y = 0; y < bgr.rows; ++y)
     for (int x = 0; x < bgr.cols; ++x) {
+      if (std::hypot(x - u, y - v) > 40.0) continue;
       const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
       const int b = p[0], g = p[1], rr = p[2];
       if (rr > 80 && rr > 1.6 * g && b < 0.4 * rr) {

@@ -38,9 +38,10 @@ TEST(Episode, RunJsonHasTheContractKeysAndTheRecordedOutcome) {
   const double y = j["crossing"][0].get<double>(), z = j["crossing"][1].get<double>();
   EXPECT_LE(std::abs(y) + 0.07, 1.3);
   EXPECT_NEAR(z, 0.07, 0.005);
-  // Recorded under kidsize and the realistic camera (1.038 under the ideal camera, 0.777 with
-  // the ideal robot too): the aim right of the keeper, the kick 3.3 deg back toward it.
-  EXPECT_NEAR(y, -0.852, 0.02);
+  // Recorded under kidsize, the realistic camera and the realistic look (1.038 under the
+  // ideal camera, 0.777 with the ideal robot too): the aim right of the keeper, the kick
+  // 3.5 deg back toward it.
+  EXPECT_NEAR(y, -0.830, 0.02);
   EXPECT_NEAR(j["time_to_shot_s"].get<double>(), 9.48, 0.1);   // recorded
   EXPECT_NEAR(j["shot_speed_mps"].get<double>(), 3.59, 0.05);  // recorded
   // The aim, the direction error and the crossing agree: from the mark 1.5 m out, a heading

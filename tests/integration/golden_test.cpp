@@ -31,10 +31,10 @@ namespace {
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
 const char* kGolden =
-    "efc4ed7ad2d85ab9a91839f1530e873f971490303374aaa1902e569e0d765566";  // clang 14, asan preset
+    "cbfc0c8ad98f5d3830a6974094adb84f3a1750030d366bfad57e4ed2332b4a00";  // clang 14, asan preset
 #else
 const char* kGolden =
-    "65b7cb71076c4cbe1bd9df66366d461586b49ef15ba1427f0e65e3c50b63befa";  // gcc 12, release
+    "52cbc92222c1349b06c84548497e327a57a3063038054680bbd9909844ea6bcd";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {

@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "robot/motion_library.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::robot {
 namespace {

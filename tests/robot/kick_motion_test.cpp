@@ -1,4 +1,5 @@
 #include "robot/kick_motion.hpp"
+#include "tests/support/source_paths.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "common/error.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::robot {
 namespace {

@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "robot/gait_generator.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::robot {
 namespace {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::robot {
 namespace {

@@ -10,6 +10,7 @@
 
 #include "common/error.hpp"
 #include "common/yaml_reader.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::robot {
 namespace {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/support/source_paths.hpp"
 #include "vision/color_cube.hpp"
 
 namespace spotkick::vision {

@@ -1,5 +1,6 @@
 // The compiled RGB cube against the three-array table it was built from.
 #include "vision/color_cube.hpp"
+#include "tests/support/source_paths.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::vision {
 namespace {

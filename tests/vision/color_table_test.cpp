@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "tests/support/source_paths.hpp"
 #include "vision/hsi.hpp"
 
 namespace spotkick::vision {

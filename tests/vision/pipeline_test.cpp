@@ -7,6 +7,7 @@
 // axis, a wrong focal length or principal point) cannot cancel out between the image and
 // its interpretation.
 #include "vision/pipeline.hpp"
+#include "tests/support/source_paths.hpp"
 
 #include <gtest/gtest.h>
 
@@ -283,6 +284,54 @@ TEST(Pipeline, ALonePostTakesItsSideFromTheCrossbar) {
   EXPECT_EQ(goal.unknown_post, SeenStatus::not_seen);
   EXPECT_NEAR(goal.left_post_m.y(), 1.3, 0.06);
   EXPECT_TRUE(goal.verify());
+}
+
+// An orange thing larger in the image than the ball (an upright 0.2 x 0.2 x 0.4 m box of
+// the ball's albedo, a training cone's colour) does not take the ball's place: its shape and
+// its size at its distance are a ball's nowhere near, so its percept's confidence is lower.
+TEST(Pipeline, AnOrangeThingOfTheWrongShapeLosesToTheSmallerBall) {
+  const Pipeline pipeline = default_pipeline();
+  const Pinhole cam = camera(0.5, 30.0 * M_PI / 180.0);
+  Scene scene;
+  const Eigen::Vector2d truth(1.5, 0.3);
+  scene.ball = Sphere{Eigen::Vector3d(truth.x(), truth.y(), 0.07), 0.07, kBall};
+  scene.boxes.push_back({{1.7, -0.6, 0.0}, {1.9, -0.4, 0.4}, kBall});
+  const VisionResult out = pipeline.process(render(scene, cam), cam.model(), 0);
+  const int ball_class = pipeline.spec().index_of("ball");
+  std::vector<const Region*> kept;
+  for (const Region& r : out.regions)
+    if (r.class_index == ball_class && r.kept) kept.push_back(&r);
+  ASSERT_EQ(kept.size(), 2u);
+  const Region* larger = kept[0]->n_loose > kept[1]->n_loose ? kept[0] : kept[1];
+  const BallPercept& ball = out.percepts.ball;
+  ASSERT_EQ(ball.status, SeenStatus::seen);
+  EXPECT_LT((ball.position_m - truth).norm(), 0.03 * truth.norm()) << ball.position_m.transpose();
+  EXPECT_GT(std::abs(larger->cx - ball.image_center_px.x()), 20.0);  // the box is elsewhere
+  EXPECT_GT(ball.confidence, 0.8);
+}
+
+// Lines of the goal's colour (white goals are the lines' white) touching the posts: the goal
+// line along their feet and the goal area's lines 1 m in front, all one region with the
+// goal. Each post's foot is where its run of goal pixels ends, on the goal line, not the
+// goal area's front line below it in the same columns.
+TEST(Pipeline, APostsFootIsWhereItsRunEndsNotALineBelowItOfTheSameColour) {
+  const Pipeline pipeline = default_pipeline();
+  const Pinhole cam = camera(0.45, 12.0 * M_PI / 180.0);
+  Scene scene = goal_scene(3.5, false);
+  const double w = 0.05;
+  scene.boxes.push_back({{3.45 - w, -1.6, 0}, {3.45, 1.6, 0.002}, kGoal});  // goal line
+  scene.boxes.push_back({{2.45 - w, -1.6, 0}, {2.45, 1.6, 0.002}, kGoal});  // goal area front
+  for (double y : {-1.6, 1.6 - w})
+    scene.boxes.push_back({{2.45 - w, y, 0}, {3.45, y + w, 0.002}, kGoal});  // its sides
+  const VisionResult out = pipeline.process(render(scene, cam), cam.model(), 0);
+  const GoalPercept& goal = out.percepts.goal;
+  ASSERT_EQ(goal.left_post, SeenStatus::seen);
+  ASSERT_EQ(goal.right_post, SeenStatus::seen);
+  // The run ends on the goal line's near edge (x = 3.40), one line width before the post.
+  EXPECT_NEAR(goal.left_post_m.x(), 3.42, 0.08);
+  EXPECT_NEAR(goal.right_post_m.x(), 3.42, 0.08);
+  EXPECT_NEAR(goal.left_post_m.y(), 1.3, 0.08);
+  EXPECT_NEAR(goal.right_post_m.y(), -1.3, 0.08);
 }
 
 TEST(Pipeline, MissingClassesAndEmptyImagesSeeNothing) {

@@ -16,6 +16,7 @@
 #include <string>
 #include <tuple>
 
+#include "tests/support/source_paths.hpp"
 #include "vision/pipeline.hpp"
 
 namespace spotkick::vision {

@@ -9,6 +9,7 @@
 #include "common/error.hpp"
 #include "sim/episode/kicker_policy.hpp"
 #include "sim/episode/percept_source.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::sim {
 namespace {

@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "robot/figure_bounds.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::sim {
 namespace {

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "common/error.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::sim {
 namespace {
@@ -132,9 +133,13 @@ void expect_scenario_matches(const Scenario& s, const YAML::Node& y,
   // One colour file, or one per camera model (the shipped camera is the realistic one).
   const YAML::Node named =
       y["colors"] && y["colors"].IsMap() ? y["colors"]["realistic"] : y["colors"];
-  const std::filesystem::path colors =
-      named ? path.parent_path() / named.as<std::string>()
-            : std::filesystem::path(SPOTKICK_SOURCE_DIR) / "assets/colors/default.yaml";
+  const bool white =
+      y["scene"] && y["scene"]["goals"] && y["scene"]["goals"].as<std::string>() == "white";
+  EXPECT_EQ(s.scene.white_goals, white);
+  const std::filesystem::path colors = named ? path.parent_path() / named.as<std::string>()
+                                             : std::filesystem::path(SPOTKICK_SOURCE_DIR) /
+                                                   "assets/colors" /
+                                                   (white ? "white_goals.yaml" : "default.yaml");
   EXPECT_EQ(std::filesystem::weakly_canonical(s.colors_file),
             std::filesystem::weakly_canonical(colors));
   EXPECT_TRUE(std::filesystem::is_regular_file(s.colors_file)) << s.colors_file;
@@ -224,6 +229,49 @@ TEST(Scenario, TheRealisticCameraIsTheDefaultAndIdealRestoresTheFlatPinhole) {
   EXPECT_THROW(parse_scenario("name: x\ncolors: {realistic: r.yaml, infrared: i.yaml}\n",
                               "dir/x.yaml", "dir"),
                InputError);
+}
+
+// The look follows the camera model unless scene.look says otherwise; the plain look has
+// only the goal colour; white goals pick the white-goal colour file of the camera model.
+TEST(Scenario, TheSceneLookFollowsTheCameraAndWhiteGoalsPickTheirColourFile) {
+  const Scenario real = parse_scenario("name: x\n", "dir/x.yaml", "dir");
+  EXPECT_TRUE(real.scene.realistic);
+  EXPECT_FALSE(real.scene.white_goals);
+  const Scenario ideal = parse_scenario("name: x\ncamera: {model: ideal}\n", "dir/x.yaml", "dir");
+  EXPECT_FALSE(ideal.scene.realistic);
+  ScenarioOverrides flat;
+  flat.camera_model = "ideal";
+  EXPECT_FALSE(parse_scenario("name: x\n", "dir/x.yaml", "dir", flat).scene.realistic);
+  EXPECT_TRUE(parse_scenario("name: x\nscene: {look: realistic}\n", "dir/x.yaml", "dir", flat)
+                  .scene.realistic);
+  const Scenario keys = parse_scenario(
+      "name: x\nscene: {goals: white, turf_grain: 0.2, turf_patches: 0.1, stripe_contrast: 0.03,\n"
+      "  stripe_width_m: 1.5, line_wear: 0.25, shadow_depth: 0.4, venue: false}\n",
+      "dir/x.yaml", "dir");
+  EXPECT_TRUE(keys.scene.white_goals);
+  EXPECT_EQ(keys.scene.turf_grain, 0.2);
+  EXPECT_EQ(keys.scene.turf_patches, 0.1);
+  EXPECT_EQ(keys.scene.stripe_contrast, 0.03);
+  EXPECT_EQ(keys.scene.stripe_width_m, 1.5);
+  EXPECT_EQ(keys.scene.line_wear, 0.25);
+  EXPECT_EQ(keys.scene.shadow_depth, 0.4);
+  EXPECT_FALSE(keys.scene.venue);
+  EXPECT_NE(keys.colors_file.find("colors/white_goals.yaml"), std::string::npos);
+  const Scenario white_ideal = parse_scenario(
+      "name: x\ncamera: {model: ideal}\nscene: {goals: white}\n", "dir/x.yaml", "dir");
+  EXPECT_NE(white_ideal.colors_file.find("colors/ideal_white_goals.yaml"), std::string::npos);
+  EXPECT_EQ(error_of("scene: {look: plain, line_wear: 0.2}\n"),
+            "s.yaml:1: key 'scene.line_wear': a realistic look's key; the look is plain here "
+            "(scene.look, or the ideal camera's default), and the plain look has only goals");
+  EXPECT_EQ(error_of("scene: {goals: blue}\n"),
+            "s.yaml:1: key 'scene.goals': unknown goal colour 'blue' (yellow, white)");
+  EXPECT_EQ(error_of("scene: {look: photo}\n"),
+            "s.yaml:1: key 'scene.look': unknown look 'photo' (realistic, plain)");
+  EXPECT_NE(error_of("scene: {turf_grain: 0.5, turf_patches: 0.3, stripe_contrast: 0.3}\n")
+                .find("key 'scene.stripe_contrast': turf_grain + turf_patches + stripe_contrast "
+                      "must stay below 0.95"),
+            std::string::npos);
+  EXPECT_EQ(error_of("scene: {shadows: 1}\n"), "s.yaml:1: key 'scene.shadows': unknown key");
 }
 
 TEST(Scenario, ReadsTheRealisticCamerasKeysInTheirUnits) {

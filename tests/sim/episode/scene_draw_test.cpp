@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
 #include "robot/kinematics.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::sim {
 namespace {
@@ -171,6 +173,87 @@ TEST(SceneDraw, DrawListPutsTheBallAndEveryLinkVisualAtTheGivenPoses) {
   for (const robot::Link& l : m.links()) visuals += l.visuals.size();
   d.keeper_links = nullptr;
   EXPECT_EQ(build_draw_list(s, fixed, d).items.size(), list.items.size() - visuals);
+  // The shadows: the ball's cast along the sun from its centre's height, then for each robot
+  // one under each of its two lowest links and one cast from its links' mean.
+  const std::vector<GroundShadow>& shadows = list.look.shadows;
+  ASSERT_EQ(shadows.size(), 7u);
+  const Eigen::Vector3d l = list.light.to_sun.normalized();
+  const Eigen::Vector2d ball_shadow = d.ball_position.head<2>() - 0.07 * l.head<2>() / l.z();
+  EXPECT_LT((shadows[0].center - ball_shadow).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(shadows[0].radius_m, 1.3 * s.ball.radius_m);
+  for (int robot = 0; robot < 2; ++robot) {
+    const std::vector<Eigen::Isometry3d>& links = robot == 0 ? kicker : keeper;
+    std::vector<double> z;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Eigen::Isometry3d& t : links)
+      z.push_back(t.translation().z()), mean += t.translation();
+    mean /= static_cast<double>(links.size());
+    std::sort(z.begin(), z.end());
+    for (int k = 0; k < 2; ++k) {
+      const GroundShadow& foot = shadows[1 + 3 * robot + k];
+      bool under_a_lowest_link = false;
+      for (const Eigen::Isometry3d& t : links)
+        under_a_lowest_link |=
+            t.translation().z() <= z[1] && (t.translation().head<2>() - foot.center).norm() < 1e-12;
+      EXPECT_TRUE(under_a_lowest_link) << robot << " " << k;
+    }
+    const Eigen::Vector2d body = mean.head<2>() - mean.z() * l.head<2>() / l.z();
+    EXPECT_LT((shadows[3 + 3 * robot].center - body).norm(), 1e-12) << robot;
+  }
+  // No field look (the plain look, or label colours): no shadows.
+  s.scene.realistic = false;
+  EXPECT_FALSE(build_draw_list(s, fixed, d).look.enabled);
+  EXPECT_TRUE(build_draw_list(s, fixed, d).look.shadows.empty());
+}
+
+// The realistic look adds the venue around the carpet (nothing of it on the field inside
+// the lines; the carpet is turf and the lines paint under either look: the draw list's look
+// decides); the plain look is the field alone; label colours draw the venue as background (0) and
+// turn the look off.
+TEST(SceneDraw, TheRealisticLookPutsAVenueAroundTheFieldAndTheLabelsSeeItAsBackground) {
+  Scenario s;
+  s.scene.realistic = false;
+  const std::vector<DrawItem> plain = static_scene(s);  // materials too: the look is off there
+  s.scene.realistic = true;
+  const std::vector<DrawItem> real = static_scene(s);
+  ASSERT_GT(real.size(), plain.size() + 20);  // boards, walls, floor, six people, the cone
+  EXPECT_EQ(real[0].material, Material::turf);
+  size_t painted = 0;
+  for (size_t i = 0; i < plain.size(); ++i) {
+    EXPECT_EQ(real[i].rgb, plain[i].rgb);  // the field itself is unchanged
+    EXPECT_EQ(real[i].material, plain[i].material);
+    painted += real[i].material == Material::paint;
+    EXPECT_EQ(real[i].material == Material::paint, real[i].rgb == SceneColors{}.line) << i;
+  }
+  EXPECT_EQ(painted, with_rgb(plain, SceneColors{}.line).size());
+  const double hx = 0.5 * s.field.length_m, hy = 0.5 * s.field.width_m;
+  bool orange = false;
+  for (size_t i = plain.size(); i < real.size(); ++i) {
+    const Eigen::Vector3d c = real[i].world_from_shape.translation();
+    EXPECT_TRUE(std::abs(c.x()) > hx || std::abs(c.y()) > hy || c.z() < -0.02) << i;
+    EXPECT_EQ(real[i].material, Material::plain);
+    orange |= real[i].rgb.x() > 0.9f && real[i].rgb.y() < 0.5f && real[i].rgb.z() < 0.1f;
+  }
+  EXPECT_TRUE(orange);  // the cone of the ball's hue
+  s.scene.venue = false;
+  EXPECT_EQ(static_scene(s).size(), plain.size());
+  s.scene.venue = true;
+  const SceneColors labels = label_colors({"field", "line", "ball", "goal", "keeper"});
+  const std::vector<DrawItem> labelled = static_scene(s, labels);
+  for (size_t i = plain.size(); i < labelled.size(); ++i)
+    EXPECT_EQ(labelled[i].rgb, Eigen::Vector3f::Zero()) << i;
+  EXPECT_FALSE(surface_look(s, labels).enabled);
+  EXPECT_TRUE(surface_look(s, SceneColors{}).enabled);
+  EXPECT_EQ(surface_look(s, SceneColors{}).worn_rgb, SceneColors{}.field);
+}
+
+TEST(SceneDraw, WhiteGoalsAreTheLinesWhite) {
+  Scenario s;
+  EXPECT_EQ(scene_colors(s).goal, SceneColors{}.goal);
+  s.scene.white_goals = true;
+  EXPECT_EQ(scene_colors(s).goal, SceneColors{}.line);
+  EXPECT_EQ(with_rgb(static_scene(s, scene_colors(s)), SceneColors{}.line).size(),
+            with_rgb(static_scene(s), SceneColors{}.line).size() + 3);  // two posts, one bar
 }
 
 }  // namespace

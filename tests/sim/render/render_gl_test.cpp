@@ -317,6 +317,112 @@ TEST_F(LightingTest, SpotDarkensQuadraticallyWithDistance) {
   }
 }
 
+/// The field look on LightingTest's ground: plain figures, every effect off until a test
+/// turns it on.
+SurfaceLook plain_look() {
+  SurfaceLook look;
+  look.enabled = true;
+  return look;
+}
+
+TEST_F(LightingTest, TheLookChangesNothingWhenOffOrOnAPlainMaterial) {
+  scene_.light.to_sun = Eigen::Vector3d(0.3, 0.2, 1.0).normalized();
+  renderer_->render(scene_, camera_, image_);
+  const cv::Mat before = image_.clone();
+  scene_.look = plain_look();  // on, but the ground is plain
+  scene_.look.grain = 0.3f;
+  scene_.look.shadow_depth = 1.0f;
+  scene_.look.shadows.push_back({Eigen::Vector2d::Zero(), 1.0});
+  renderer_->render(scene_, camera_, image_);
+  EXPECT_EQ(cv::norm(image_, before, cv::NORM_INF), 0.0);
+  scene_.items[0].material = Material::turf;  // turf, but the look off
+  scene_.look.enabled = false;
+  renderer_->render(scene_, camera_, image_);
+  EXPECT_EQ(cv::norm(image_, before, cv::NORM_INF), 0.0);
+}
+
+// Sun overhead: lit ground is albedo * (ambient + diffuse); inside half a shadow's radius
+// the sun term loses shadow_depth of itself, beyond its radius nothing.
+TEST_F(LightingTest, AShadowTakesItsDepthOfTheSunTermAndLeavesTheAmbient) {
+  scene_.light.to_sun = Eigen::Vector3d::UnitZ();
+  scene_.light.ambient = 0.3f;
+  scene_.light.diffuse = 0.5f;
+  scene_.items[0].material = Material::turf;
+  scene_.look = plain_look();
+  scene_.look.shadow_depth = 0.6f;
+  scene_.look.shadows.push_back({Eigen::Vector2d(0.0, 0.0), 0.4});
+  renderer_->render(scene_, camera_, image_);
+  EXPECT_TRUE(within_1lsb(at(160), bytes(albedo_ * (0.3f + 0.5f * 0.4f))));  // (0, 0)
+  EXPECT_TRUE(within_1lsb(at(10), bytes(albedo_ * 0.8f)));  // 1 m away, in full light
+  // The shadow is round, soft between half its radius and its radius.
+  const vision::CameraModel cam = model();
+  for (int u = 0; u < 320; u += 4) {
+    const double r = cam.intersect_plane_z(Eigen::Vector2d(u, 120), 0.0)->head<2>().norm();
+    const double g = at(u)[1];
+    if (r < 0.19) EXPECT_NEAR(g, 255 * 0.6 * 0.5, 1.0) << u;
+    if (r > 0.41) EXPECT_NEAR(g, 255 * 0.6 * 0.8, 1.0) << u;
+    if (r > 0.21 && r < 0.39) EXPECT_TRUE(g > 255 * 0.6 * 0.5 && g < 255 * 0.6 * 0.8) << u;
+  }
+}
+
+// Turf: each pixel's albedo factor stays within 1 +- (grain + stripes), and the mowing
+// stripes show as bands across x whose means differ by twice the stripe contrast.
+TEST_F(LightingTest, TurfGrainAndStripesStayInTheirBoundsAndAlternateAcrossX) {
+  scene_.light = flat_light();
+  scene_.items[0].material = Material::turf;
+  scene_.look = plain_look();
+  scene_.look.grain = 0.10f;
+  scene_.look.stripes = 0.05f;
+  scene_.look.stripe_width_m = 0.5f;
+  renderer_->render(scene_, camera_, image_);
+  const vision::CameraModel cam = model();
+  double sum[2] = {0, 0}, n[2] = {0, 0}, lo = 9, hi = 0;
+  for (int v = 0; v < 240; v += 2)
+    for (int u = 0; u < 320; u += 2) {
+      const Eigen::Vector3d p = *cam.intersect_plane_z(Eigen::Vector2d(u, v), 0.0);
+      const double x_in_band = p.x() / 0.5 - std::floor(p.x() / 0.5);
+      if (x_in_band < 0.05 || x_in_band > 0.95) continue;  // a pixel may straddle two bands
+      const double factor = image_.at<cv::Vec3b>(v, u)[1] / (255.0 * albedo_.y());
+      const int band = static_cast<int>(std::floor(p.x() / 0.5)) & 1;
+      sum[band] += factor, n[band] += 1;
+      lo = std::min(lo, factor), hi = std::max(hi, factor);
+    }
+  ASSERT_GT(n[0], 1000);
+  ASSERT_GT(n[1], 1000);
+  EXPECT_GE(lo, 1.0 - 0.15 - 0.01);
+  EXPECT_LE(hi, 1.0 + 0.15 + 0.01);
+  EXPECT_LT(lo, 0.93);  // the grain spans most of its range
+  EXPECT_GT(hi, 1.07);
+  EXPECT_NEAR(sum[0] / n[0] - sum[1] / n[1], 2 * 0.05, 0.01);  // even bands are the light ones
+}
+
+// Worn paint: each pixel is the paint mixed toward the turf by a share between 0 and
+// line_wear, in patches (some pixels unworn, some worn more than half the wear).
+TEST_F(LightingTest, WornPaintShowsTheTurfThroughByAtMostTheWear) {
+  scene_.light = flat_light();
+  const Eigen::Vector3f paint(0.95f, 0.95f, 0.95f), turf(0.05f, 0.5f, 0.05f);
+  scene_.items[0].rgb = paint;
+  scene_.items[0].material = Material::paint;
+  scene_.look = plain_look();
+  scene_.look.line_wear = 0.5f;
+  scene_.look.worn_rgb = turf;
+  renderer_->render(scene_, camera_, image_);
+  int unworn = 0, worn = 0;
+  for (int v = 0; v < 240; ++v)
+    for (int u = 0; u < 320; ++u) {
+      const cv::Vec3b p = image_.at<cv::Vec3b>(v, u);
+      const double share = (paint.x() - p[0] / 255.0) / (paint.x() - turf.x());  // from red
+      ASSERT_GE(share, -0.005) << u << "," << v;
+      ASSERT_LE(share, 0.5 + 0.005) << u << "," << v;
+      const double green = paint.y() + share * (turf.y() - paint.y());
+      ASSERT_NEAR(p[1], 255 * green, 1.0);  // one share for every channel: a mix
+      unworn += share < 0.01;
+      worn += share > 0.25;
+    }
+  EXPECT_GT(unworn, 240 * 320 / 10);
+  EXPECT_GT(worn, 240 * 320 / 50);
+}
+
 /// A scene with every shape kind and overlaps, for the determinism checks.
 DrawList busy_scene() {
   DrawList s;

@@ -18,6 +18,7 @@
 #include "robot/robot_profile.hpp"
 #include "sim/episode/scenario.hpp"
 #include "sim/world/world.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::sim {
 namespace {

@@ -9,6 +9,7 @@
 
 #include "robot/kinematics.hpp"
 #include "sim/episode/keeper_agent.hpp"
+#include "tests/support/source_paths.hpp"
 
 namespace spotkick::sim {
 namespace {

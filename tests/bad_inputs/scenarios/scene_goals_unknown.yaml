@@ -1,0 +1,2 @@
+# Goals come in yellow or white.
+scene: {goals: green}

@@ -1,0 +1,2 @@
+# A stripe width of NaN.
+scene: {stripe_width_m: .nan}
