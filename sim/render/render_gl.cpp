@@ -50,7 +50,10 @@ flat out float v_material;
 
 // The field look (sim::SurfaceLook), shared by both fragment shaders. The noise is an
 // integer hash of the cell index (exact and the same on every GL), so a frame depends only
-// on the scene. With u_look 0 or a plain material nothing changes, to the bit.
+// on the scene. With u_look 0 or a plain material nothing changes, to the bit. A scene
+// without the look is drawn by a second program whose surface() is empty (kPlainSurface):
+// llvmpipe runs the look's code even where it returns early, which more than doubled the
+// cost of a plain frame.
 constexpr const char* kSurfaceLook = R"(
 uniform float u_look;
 uniform float u_grain;
@@ -253,14 +256,20 @@ GLuint compile(GLenum stage, std::initializer_list<const char*> parts) {
   return shader;
 }
 
-/// Links the program of MODE; throws with the info log.
-GLuint link_program(RenderMode mode) {
+constexpr const char* kPlainSurface = R"(
+void surface(vec2 xy, float material, inout vec3 albedo, inout float sun) {}
+)";
+
+/// Links the program of MODE, with the field look's code or without it (LOOK); throws with
+/// the info log.
+GLuint link_program(RenderMode mode, bool look) {
   const bool fast = mode == RenderMode::fast;
   const GLuint vs =
       compile(GL_VERTEX_SHADER, {kVertexHeader, fast ? kFastVertexBody : kReferenceVertexBody});
-  const GLuint fs = compile(GL_FRAGMENT_SHADER,
-                            {fast ? kFastFragmentHeader : kReferenceFragmentHeader, kSurfaceLook,
-                             fast ? kFastFragmentBody : kReferenceFragmentBody});
+  const GLuint fs =
+      compile(GL_FRAGMENT_SHADER, {fast ? kFastFragmentHeader : kReferenceFragmentHeader,
+                                   look ? kSurfaceLook : kPlainSurface,
+                                   fast ? kFastFragmentBody : kReferenceFragmentBody});
   const GLuint program = glCreateProgram();
   glAttachShader(program, vs);
   glAttachShader(program, fs);
@@ -324,7 +333,9 @@ int mesh_slot(ShapeKind kind, int level) {
 }  // namespace
 
 struct Renderer::Gl {
-  GLuint program = 0;
+  GLuint program = 0;  // the one in use: programs[0] (plain) or programs[1] (the look)
+  std::array<GLuint, 2> programs{};
+  std::array<std::array<GLint, kUniformCount>, 2> locations{};
   GLuint fbo = 0;
   GLuint color_rb = 0;
   GLuint depth_rb = 0;
@@ -332,7 +343,14 @@ struct Renderer::Gl {
   std::array<GLuint, kMeshCount> vbo{};
   std::array<GLuint, kMeshCount> ibo{};
   std::array<GLsizei, kMeshCount> index_count{};
-  std::array<GLint, kUniformCount> uniform{};  // locations
+  std::array<GLint, kUniformCount> uniform{};  // locations in `program`
+
+  /// Makes the plain program or the look's the one in use.
+  void use(bool look) {
+    program = programs[look ? 1 : 0];
+    uniform = locations[look ? 1 : 0];
+    glUseProgram(program);
+  }
   // Fast mode: the static boxes in one mesh (static_batch.hpp), and the items it was baked
   // from.
   GLuint baked_vao = 0, baked_vbo = 0, baked_ibo = 0;
@@ -402,7 +420,7 @@ struct Renderer::Gl {
     glDeleteFramebuffers(1, &fbo);
     glDeleteRenderbuffers(1, &color_rb);
     glDeleteRenderbuffers(1, &depth_rb);
-    glDeleteProgram(program);
+    for (GLuint p : programs) glDeleteProgram(p);
   }
 };
 
@@ -423,9 +441,10 @@ Renderer::Renderer(EglContext& context, int width, int height, RenderMode mode, 
   }
   Gl& g = *gl_;
   try {
-    g.program = link_program(mode);
-    for (int i = 0; i < kUniformCount; ++i) {
-      g.uniform[i] = glGetUniformLocation(g.program, kUniformNames[i]);
+    for (int look = 0; look < 2; ++look) {
+      g.programs[look] = link_program(mode, look == 1);
+      for (int i = 0; i < kUniformCount; ++i)
+        g.locations[look][i] = glGetUniformLocation(g.programs[look], kUniformNames[i]);
     }
     g.upload(mesh_slot(ShapeKind::box, 0), unit_box());
     for (int level = 0; level < kLevels; ++level) {
@@ -638,7 +657,7 @@ void Renderer::render(const DrawList& scene, const CameraView& camera, cv::Mat& 
   context_.make_current();
   Gl& g = *gl_;
   set_frame_state(g, width_, height_, scene.background_rgb);
-  glUseProgram(g.program);
+  g.use(scene.look.enabled);
   set_lighting(g, scene.light);
   set_look(g, scene.look, scene.light.tint);
   glUniform1f(g.uniform[kMax], format_ == PixelFormat::linear_float ? 1e30f : 1.0f);

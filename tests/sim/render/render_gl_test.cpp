@@ -125,7 +125,7 @@ TEST_F(RendererTest, BoxEdgesLandOnProjectedPixelBoundaries) {
   // A fronto-parallel face at Z = 2 whose projected edges fall at u = 100.25, 200.25 and
   // v = 50.3, 180.7: exactly the columns 101..200 and rows 51..180 have their centres
   // inside. A half-pixel or row-flip error moves these by at least one.
-  camera_.intrinsics = {320, 240, 200.0, 200.0, 159.5, 119.5};
+  camera_.intrinsics = {320, 240, 200.0, 200.0, 159.5, 119.5, {}};
   const auto& k = camera_.intrinsics;
   const double z = 2.0, depth = 0.05;
   const double x0 = (100.25 - k.cx) * z / k.fx, x1 = (200.25 - k.cx) * z / k.fx;
@@ -359,9 +359,13 @@ TEST_F(LightingTest, AShadowTakesItsDepthOfTheSunTermAndLeavesTheAmbient) {
   for (int u = 0; u < 320; u += 4) {
     const double r = cam.intersect_plane_z(Eigen::Vector2d(u, 120), 0.0)->head<2>().norm();
     const double g = at(u)[1];
-    if (r < 0.19) EXPECT_NEAR(g, 255 * 0.6 * 0.5, 1.0) << u;
-    if (r > 0.41) EXPECT_NEAR(g, 255 * 0.6 * 0.8, 1.0) << u;
-    if (r > 0.21 && r < 0.39) EXPECT_TRUE(g > 255 * 0.6 * 0.5 && g < 255 * 0.6 * 0.8) << u;
+    if (r < 0.19) {
+      EXPECT_NEAR(g, 255 * 0.6 * 0.5, 1.0) << u;
+    } else if (r > 0.41) {
+      EXPECT_NEAR(g, 255 * 0.6 * 0.8, 1.0) << u;
+    } else if (r > 0.21 && r < 0.39) {
+      EXPECT_TRUE(g > 255 * 0.6 * 0.5 && g < 255 * 0.6 * 0.8) << u;
+    }
   }
 }
 
