@@ -316,22 +316,30 @@ TEST(Pipeline, AnOrangeThingOfTheWrongShapeLosesToTheSmallerBall) {
 // goal area's front line below it in the same columns.
 TEST(Pipeline, APostsFootIsWhereItsRunEndsNotALineBelowItOfTheSameColour) {
   const Pipeline pipeline = default_pipeline();
-  const Pinhole cam = camera(0.45, 12.0 * M_PI / 180.0);
-  Scene scene = goal_scene(3.5, false);
-  const double w = 0.05;
-  scene.boxes.push_back({{3.45 - w, -1.6, 0}, {3.45, 1.6, 0.002}, kGoal});  // goal line
-  scene.boxes.push_back({{2.45 - w, -1.6, 0}, {2.45, 1.6, 0.002}, kGoal});  // goal area front
-  for (double y : {-1.6, 1.6 - w})
-    scene.boxes.push_back({{2.45 - w, y, 0}, {3.45, y + w, 0.002}, kGoal});  // its sides
+  // Higher than a head and with 0.2 m lines, so that each line is a few pixels deep; the
+  // goal 4.5 m away, so that the goal area's corners are in view and join its lines.
+  const Pinhole cam = camera(0.6, 10.0 * M_PI / 180.0);
+  Scene scene = goal_scene(4.5, false);
+  const double w = 0.2, ay = 1.5;
+  scene.boxes.push_back({{4.45 - w, -ay, 0}, {4.45, ay, 0.002}, kGoal});  // goal line
+  scene.boxes.push_back({{3.45 - w, -ay, 0}, {3.45, ay, 0.002}, kGoal});  // goal area front
+  for (double y : {-ay, ay - w})
+    scene.boxes.push_back({{3.45 - w, y, 0}, {4.45, y + w, 0.002}, kGoal});  // its sides
   const VisionResult out = pipeline.process(render(scene, cam), cam.model(), 0);
+  // One region holds the goal and every line.
+  int goal_regions = 0;
+  const int goal_class = pipeline.spec().index_of("goal");
+  for (const Region& r : out.regions) goal_regions += r.class_index == goal_class && r.kept;
+  EXPECT_EQ(goal_regions, 1);
   const GoalPercept& goal = out.percepts.goal;
   ASSERT_EQ(goal.left_post, SeenStatus::seen);
   ASSERT_EQ(goal.right_post, SeenStatus::seen);
-  // The run ends on the goal line's near edge (x = 3.40), one line width before the post.
-  EXPECT_NEAR(goal.left_post_m.x(), 3.42, 0.08);
-  EXPECT_NEAR(goal.right_post_m.x(), 3.42, 0.08);
-  EXPECT_NEAR(goal.left_post_m.y(), 1.3, 0.08);
-  EXPECT_NEAR(goal.right_post_m.y(), -1.3, 0.08);
+  // The run ends on the goal line's near edge (x = 4.25), a line width before the post's
+  // face; the goal area's front line is 1 m nearer.
+  EXPECT_NEAR(goal.left_post_m.x(), 4.3, 0.15);
+  EXPECT_NEAR(goal.right_post_m.x(), 4.3, 0.15);
+  EXPECT_NEAR(goal.left_post_m.y(), 1.3, 0.1);
+  EXPECT_NEAR(goal.right_post_m.y(), -1.3, 0.1);
 }
 
 TEST(Pipeline, MissingClassesAndEmptyImagesSeeNothing) {
