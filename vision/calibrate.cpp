@@ -26,6 +26,15 @@ cv::Mat interior(const cv::Mat& labels, int label, int erode) {
   return mask;
 }
 
+// Pixels of LABEL and every pixel within REACH of one (a square neighbourhood).
+cv::Mat near_mask(const cv::Mat& labels, int label, int reach) {
+  cv::Mat mask = labels == label;
+  const int r = std::max(0, reach);
+  cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_RECT, {2 * r + 1, 2 * r + 1}),
+             {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
+  return mask;
+}
+
 void check_sizes(const LabeledImage& im) {
   if (im.rgb.type() != CV_8UC3 || im.labels.type() != CV_8UC1 || im.rgb.size() != im.labels.size())
     throw InputError(im.name +
@@ -211,10 +220,7 @@ ColorSpec calibrate_colors(const ColorSpec& base, const std::vector<LabeledImage
       }
     }
     for (size_t c = 0; c < n; ++c) {
-      cv::Mat reach = im.labels == static_cast<int>(c + 1);
-      const int r = std::max(0, o.loose_reach_px);
-      cv::dilate(reach, reach, cv::getStructuringElement(cv::MORPH_RECT, {2 * r + 1, 2 * r + 1}),
-                 {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
+      const cv::Mat reach = near_mask(im.labels, static_cast<int>(c + 1), o.loose_reach_px);
       for (int y = 0; y < reach.rows; ++y) {
         const unsigned char* m = reach.ptr<unsigned char>(y);
         const Sample* row = all.data() + (all.size() - im.rgb.total()) +
@@ -305,10 +311,7 @@ std::vector<ClassQuality> evaluate_colors(const ColorSpec& spec,
     for (size_t c = 0; c < n; ++c) {
       const std::uint32_t sb = 1u << c, lb = 1u << (c + 16);
       const cv::Mat inner = interior(im.labels, static_cast<int>(c + 1), erode_px);
-      cv::Mat reach = im.labels == static_cast<int>(c + 1);
-      const int r = std::max(0, loose_reach_px);
-      cv::dilate(reach, reach, cv::getStructuringElement(cv::MORPH_RECT, {2 * r + 1, 2 * r + 1}),
-                 {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
+      const cv::Mat reach = near_mask(im.labels, static_cast<int>(c + 1), loose_reach_px);
       for (int y = 0; y < masks.rows; ++y) {
         const std::int32_t* m = masks.ptr<std::int32_t>(y);
         const unsigned char* l = im.labels.ptr<unsigned char>(y);

@@ -50,12 +50,11 @@ flat out float v_material;
 
 // The field look (sim::SurfaceLook), shared by both fragment shaders. The noise is an
 // integer hash of the cell index (exact and the same on every GL), so a frame depends only
-// on the scene. With u_look 0 or a plain material nothing changes, to the bit. A scene
-// without the look is drawn by a second program whose surface() is empty (kPlainSurface):
-// llvmpipe runs the look's code even where it returns early, which more than doubled the
-// cost of a plain frame.
+// on the scene. On a plain material nothing changes, to the bit. A scene without the look is
+// drawn by a second program whose surface() is empty (kPlainSurface): llvmpipe runs the
+// look's code even where it returns early, which more than doubled the cost of a plain
+// frame.
 constexpr const char* kSurfaceLook = R"(
-uniform float u_look;
 uniform float u_grain;
 uniform float u_patches;
 uniform float u_stripes;
@@ -79,7 +78,7 @@ float value_noise(vec2 p) {
 }
 // The look of a ground fragment at XY: its albedo, and the sun term a shadow dims.
 void surface(vec2 xy, float material, inout vec3 albedo, inout float sun) {
-  if (u_look == 0.0 || material == 0.0) return;
+  if (material == 0.0) return;
   float shade = 0.0;
   for (int i = 0; i < u_shadow_count; ++i) {
     vec3 c = u_shadows[i];
@@ -195,7 +194,6 @@ enum Uniform {
   kSpotStrength,
   kTint,
   kMax,
-  kLook,
   kGrain,
   kPatches,
   kStripes,
@@ -219,7 +217,6 @@ constexpr const char* kUniformNames[kUniformCount] = {"u_clip_from_shape",
                                                       "u_spot_strength",
                                                       "u_tint",
                                                       "u_max",
-                                                      "u_look",
                                                       "u_grain",
                                                       "u_patches",
                                                       "u_stripes",
@@ -532,8 +529,7 @@ void set_lighting(const Renderer::Gl& g, const Lighting& light) {
 
 /// The field look's uniforms; TINT colours what shows through worn paint as it does the rest.
 void set_look(const Renderer::Gl& g, const SurfaceLook& look, const Eigen::Vector3f& tint) {
-  glUniform1f(g.uniform[kLook], look.enabled ? 1.0f : 0.0f);
-  if (!look.enabled) return;
+  if (!look.enabled) return;  // the plain program has none of these uniforms
   glUniform1f(g.uniform[kGrain], look.grain);
   glUniform1f(g.uniform[kPatches], look.patches);
   glUniform1f(g.uniform[kStripes], look.stripes);
