@@ -21,10 +21,13 @@ namespace spotkick::app {
 namespace {
 
 // FRAMES labelled frames of SCENARIO's episodes (seeds 1, 2, ...), one every 15 ticks.
-void scenario_frames(const std::string& scenario, int frames,
+void scenario_frames(const std::string& scenario, int frames, bool keeper_view,
                      std::vector<vision::LabeledImage>& out, std::string& colors_file) {
   const sim::EpisodeModel model = sim::EpisodeModel::load(scenario);
-  if (colors_file.empty()) colors_file = model.scenario.colors_file;
+  if (keeper_view && model.scenario.keeper.script != sim::KeeperScript::agent)
+    throw InputError(scenario + ": --view keeper needs the agent keeper (keeper.policy: agent)");
+  if (colors_file.empty())
+    colors_file = keeper_view ? model.scenario.keeper.colors_file : model.scenario.colors_file;
   std::unique_ptr<sim::EglContext> context = sim::EglContext::create();
   int taken = 0;
   for (std::uint64_t seed = 1; taken < frames && seed <= 1000; ++seed) {
@@ -35,8 +38,8 @@ void scenario_frames(const std::string& scenario, int frames,
       if (tick++ % 15 != 7 || taken >= frames) return;
       vision::LabeledImage im;
       im.name = scenario + " seed " + std::to_string(seed) + " t " + std::to_string(f.time_s);
-      f.image->copyTo(im.rgb);
-      f.labels->copyTo(im.labels);
+      (keeper_view ? f.keeper_image : f.image)->copyTo(im.rgb);
+      (keeper_view ? f.keeper_labels : f.labels)->copyTo(im.labels);
       out.push_back(std::move(im));
       ++taken;
     };
@@ -89,7 +92,8 @@ int cmd_calibrate(const CalibrateArgs& args) {
     images.push_back(std::move(im));
   }
   std::string colors_file = args.colors;
-  for (const std::string& s : args.scenarios) scenario_frames(s, args.frames, images, colors_file);
+  for (const std::string& s : args.scenarios)
+    scenario_frames(s, args.frames, args.view == "keeper", images, colors_file);
   if (colors_file.empty()) colors_file = sim::asset_dir() + "/colors/default.yaml";
   const vision::ColorSpec base = vision::load_color_spec(colors_file);
   vision::CalibrationOptions options;

@@ -5,6 +5,7 @@
 
 #include "app/commands.hpp"
 #include "behavior/automaton.hpp"
+#include "behavior/keeper/keeper_behavior.hpp"
 #include "behavior/penalty_behavior.hpp"
 #include "common/error.hpp"
 
@@ -12,11 +13,16 @@ namespace spotkick::app {
 
 int cmd_fsm_check(const std::string& table) {
   const behavior::Automaton a = behavior::Automaton::load(table);
-  // The table as the penalty behaviour uses it: an option for every state, only letters the
-  // symboliser emits.
-  const behavior::PenaltyBehavior check(a, behavior::FieldInfo{});
-  std::cout << table << ": ok, " << a.states().size() << " states, " << a.letters().size()
-            << " letters, " << a.transition_count() << " transitions\n";
+  // The table as its behaviour uses it: an option for every state, only letters the
+  // symboliser emits. A table of k letters is the agent keeper's (assets/behavior/keeper.yaml).
+  const bool keeper = !a.letters().empty() && a.letters().front().id.rfind('k', 0) == 0;
+  if (keeper)
+    const behavior::KeeperBehavior check(a, behavior::FieldInfo{}, behavior::KeeperParams{});
+  else
+    const behavior::PenaltyBehavior check(a, behavior::FieldInfo{});
+  std::cout << table << ": ok" << (keeper ? " (a keeper table)" : "") << ", " << a.states().size()
+            << " states, " << a.letters().size() << " letters, " << a.transition_count()
+            << " transitions\n";
   return 0;
 }
 

@@ -35,18 +35,34 @@ int cmd_run(const RunArgs& args) {
     options.overview_width = Recorder::kOverviewWidth;
     options.overview_height = Recorder::kOverviewHeight;
     options.on_frame = [&](const sim::FrameInfo& f) { recorder->add(f); };
+    options.keep_trace = true;  // for the agent keeper's trace
   }
   sim::Episode episode(model, args.seed, context.get(), options);
   const double startup_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   while (!episode.done()) episode.step();
   const sim::EpisodeResult result = episode.result();
+  if (recorder && !result.keeper_trace.empty()) {
+    // The agent keeper's automaton, one line per its camera tick (the kicker's: trace.jsonl).
+    std::ofstream out(args.record_dir + "/keeper_trace.jsonl");
+    for (const behavior::TraceEntry& e : result.keeper_trace)
+      out << sim::trace_to_json(e).dump() << "\n";
+    if (!out) throw InputError(args.record_dir + "/keeper_trace.jsonl: cannot write");
+  }
   nlohmann::ordered_json j = sim::result_to_json(result);
   const sim::PhaseProfile& p = result.profile;
   const std::pair<const char*, double> phases[] = {
-      {"render", p.render_s},     {"camera", p.camera_s},  {"vision", p.vision_s},
-      {"behavior", p.behavior_s}, {"gait", p.gait_s},      {"keeper", p.keeper_s},
-      {"physics", p.physics_s},   {"referee", p.referee_s}};
+      {"render", p.render_s},
+      {"camera", p.camera_s},
+      {"vision", p.vision_s},
+      {"behavior", p.behavior_s},
+      {"gait", p.gait_s},
+      {"keeper", p.keeper_s},
+      {"physics", p.physics_s},
+      {"referee", p.referee_s},
+      // The agent keeper's own camera and vision (zero for a scripted keeper).
+      {"keeper_render", result.keeper_profile.render_s + result.keeper_profile.camera_s},
+      {"keeper_vision", result.keeper_profile.vision_s}};
   if (args.profile) {
     j["profile_s"] = nlohmann::ordered_json::object();
     for (const auto& [name, sec] : phases) j["profile_s"][name] = sec;
@@ -63,7 +79,7 @@ int cmd_run(const RunArgs& args) {
                 << " z=" << result.shot.crossing->y();
     std::cout << ", shot " << result.shot.shot_speed_mps << " m/s\n";
     if (args.profile) {
-      const double total = p.total_s();
+      const double total = p.total_s() + result.keeper_profile.total_s();
       std::printf("start-up before the first tick: %.3f s\n", startup_s);
       std::printf("wall time per phase (%s):\n", context->renderer().c_str());
       for (const auto& [name, sec] : phases)

@@ -38,6 +38,7 @@ struct CalibrateArgs {
   bool force = false;                    ///< replace an existing --out
   bool keep_a = false;                   ///< keep the base file's formula (2) a
   std::vector<std::string> same_colour;  ///< "A,B": classes of one colour (white goals, lines)
+  std::string view = "kicker";           ///< --scenario frames of this camera: kicker | keeper
   bool json = false;
 };
 int cmd_calibrate(const CalibrateArgs& args);

@@ -142,6 +142,10 @@ void add_vision_and_tools(Cli& c) {
   cal->add_option("--same-colour", c.calibrate.same_colour,
                   "A,B: two classes of one colour (white goals and lines); neither box is "
                   "cut away from it (repeatable)");
+  cal->add_option("--view", c.calibrate.view,
+                  "Whose camera --scenario frames come from: kicker, or keeper (the agent "
+                  "keeper's own camera)")
+      ->check(CLI::IsMember({"kicker", "keeper"}));
   cal->add_flag("--json", c.calibrate.json, "Print the recall and precision as JSON");
 
   CLI::App* gaitgen = c.gaitgen_cmd =

@@ -136,6 +136,29 @@ scenarios:
     kick_direction_sd_deg: {min: 3.5, max: 10}
     shot_speed_rel_sd: {min: 0.035, max: 0.3}
     falls_per_episode: {max: 0.3}
+  keeper_agent:
+    # The agent keeper (its own camera, vision, filter and automaton): a contest like the
+    # scripted dive, and it must save sometimes (the issue's bar: saves >= 10 %).
+    goal_rate: {min: 0.15, max: 0.85}
+    save_rate: {min: 0.10}
+    error_rate: {max: 0.0}
+    median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+  keeper_agent_15hz:
+    # Its camera at half the rate: slower, so at most as good; still not a wall.
+    goal_rate: {min: 0.15}
+    error_rate: {max: 0.0}
+    median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
+  keeper_agent_dim:
+    # Both robots under the dim light with their dim colour files: not a wall.
+    goal_rate: {min: 0.15}
+    error_rate: {max: 0.0}
+    median_time_to_shot_s: {max: 25}
+    mean_shot_speed_mps: {min: 0.5, max: 5.4}
+    kick_direction_sd_deg: {min: 3.5, max: 10}
 profiles:
   # The ideal robot: the first version's bands (no keeper >= 95%, static centred keeper
   # >= 90%, swaying keeper >= 70%), which a perfect kicker must still meet.
@@ -227,6 +250,30 @@ profiles:
         falls_per_episode: {max: 0.0}
       spot_light:
         goal_rate: {min: 0.90}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      keeper_agent:
+        goal_rate: {min: 0.15}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      keeper_agent_15hz:
+        goal_rate: {min: 0.15}
+        error_rate: {max: 0.0}
+        median_time_to_shot_s: {max: 25}
+        mean_shot_speed_mps: {min: 0.5, max: 5.4}
+        kick_direction_sd_deg: {max: 3}
+        shot_speed_rel_sd: {max: 0.03}
+        falls_per_episode: {max: 0.0}
+      keeper_agent_dim:
+        goal_rate: {min: 0.15}
         error_rate: {max: 0.0}
         median_time_to_shot_s: {max: 25}
         mean_shot_speed_mps: {min: 0.5, max: 5.4}

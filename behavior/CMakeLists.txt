@@ -4,6 +4,17 @@ add_library(spotkick_behavior
   approach_planner.cpp
   automaton.cpp
   behavior_params.cpp
+  keeper/ball_tracker.cpp
+  keeper/keeper_behavior.cpp
+  keeper/keeper_belief.cpp
+  keeper/keeper_option.cpp
+  keeper/keeper_params.cpp
+  keeper/keeper_symbolizer.cpp
+  keeper/options/block.cpp
+  keeper/options/dive.cpp
+  keeper/options/position.cpp
+  keeper/options/recover.cpp
+  keeper/options/track.cpp
   option.cpp
   options/adjust_direction.cpp
   options/adjust_foot.cpp

@@ -22,12 +22,15 @@ const std::string kScenario = std::string(SPOTKICK_SOURCE_DIR) + "/assets/scenar
 // The default scenario with its camera changed: the ideal camera (the baseline every
 // realism feature is priced against, in the same run; its look is the plain one), the
 // shipped realistic camera, and the realistic camera with one feature turned off (what that
-// feature costs) or JPEG on; the last two take the field look's parts away.
+// feature costs) or JPEG on; then two take the field look's parts away; the last two put
+// the scripted diving keeper and the agent keeper (a second camera per tick) side by side.
 struct CameraVariant {
   const char* name;
   const char* camera;        // the scenario's camera: section
   const char* scene = "{}";  // and its scene: section
+  const char* keeper = "{script: sway, amplitude_m: 0.5, period_s: 5.0}";
 };
+const std::string kKeeperColors = std::string(SPOTKICK_SOURCE_DIR) + "/assets/colors/keeper.yaml";
 constexpr CameraVariant kVariants[] = {
     {"ideal (baseline)", "{model: ideal}"},
     {"realistic (shipped)", "{}"},
@@ -39,11 +42,17 @@ constexpr CameraVariant kVariants[] = {
     {"realistic + JPEG q80", "{jpeg_quality: 80}"},
     {"realistic, plain look (no turf, venue, shadows)", "{}", "{look: plain}"},
     {"realistic, no venue", "{}", "{venue: false}"},
+    {"realistic, scripted dive keeper", "{}", "{}",
+     "{script: dive, reaction_delay_s: 0.2, reaction_jitter_s: 0.05, dive_speed_mps: 1.2}"},
+    {"realistic, agent keeper (its own camera at 30 Hz)", "{}", "{}", "{policy: agent, colors: @}"},
 };
 
 std::string variant_file(int v) {
   const std::string path = "/tmp/spotkick_bench_camera_" + std::to_string(v) + ".yaml";
-  std::ofstream(path) << "name: default\nkeeper: {script: sway, amplitude_m: 0.5, period_s: 5.0}\n"
+  std::string keeper = kVariants[v].keeper;
+  if (const size_t at = keeper.find('@'); at != std::string::npos)
+    keeper.replace(at, 1, kKeeperColors);
+  std::ofstream(path) << "name: default\nkeeper: " << keeper << "\n"
                       << "camera: " << kVariants[v].camera << "\nscene: " << kVariants[v].scene
                       << "\n";
   return path;
@@ -56,6 +65,7 @@ void BM_Episode(benchmark::State& state) {
   auto context = spotkick::sim::EglContext::create();
   double sim_s = 0, wall_s = 0;
   spotkick::sim::PhaseProfile total;
+  double keeper_camera_s = 0;  // the agent keeper's render and sensor
   std::uint64_t seed = 1;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -70,6 +80,7 @@ void BM_Episode(benchmark::State& state) {
     total.keeper_s += r.profile.keeper_s;
     total.physics_s += r.profile.physics_s;
     total.referee_s += r.profile.referee_s;
+    keeper_camera_s += r.keeper_profile.render_s + r.keeper_profile.camera_s;
   }
   state.counters["real_time_factor"] = sim_s / wall_s;
   state.counters["baseline_real_time"] = 1.0;
@@ -82,8 +93,9 @@ void BM_Episode(benchmark::State& state) {
   state.counters["ms_per_tick_render"] = 1000 * total.render_s / ticks;
   state.counters["ms_per_tick_camera"] = 1000 * total.camera_s / ticks;
   state.counters["ms_per_tick_vision"] = 1000 * total.vision_s / ticks;
+  state.counters["ms_per_tick_keeper_camera"] = 1000 * keeper_camera_s / ticks;
 }
-BENCHMARK(BM_Episode)->DenseRange(0, 9)->Unit(benchmark::kMillisecond)->Iterations(4);
+BENCHMARK(BM_Episode)->DenseRange(0, 11)->Unit(benchmark::kMillisecond)->Iterations(4);
 
 /// Batch of 16 episodes with JOBS workers, threads or (PROCESSES) copies of the spotkick
 /// program started as batch-workers (what `spotkick batch` uses for --jobs > 1).

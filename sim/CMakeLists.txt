@@ -31,7 +31,9 @@ target_link_libraries(spotkick_analysis
 add_library(spotkick_episode
   episode/asset_dir.cpp
   episode/episode.cpp
+  episode/head_camera.cpp
   episode/keeper_agent.cpp
+  episode/keeper_agent_policy.cpp
   episode/keeper_policy.cpp
   episode/kicker_policy.cpp
   episode/oracle_percepts.cpp

@@ -12,7 +12,9 @@
 #include "common/yaml_reader.hpp"
 #include "robot/gait_player.hpp"
 #include "robot/kinematics.hpp"
+#include "sim/episode/head_camera.hpp"
 #include "sim/episode/keeper_agent.hpp"
+#include "sim/episode/keeper_agent_policy.hpp"
 #include "sim/episode/kicker_policy.hpp"
 #include "sim/episode/oracle_percepts.hpp"
 #include "sim/episode/penalty_layout.hpp"
@@ -31,21 +33,10 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Adds seeded Gaussian noise of SIGMA levels to every channel.
-void add_noise(cv::Mat& rgb, double sigma, Rng& rng) {
-  for (int y = 0; y < rgb.rows; ++y) {
-    unsigned char* row = rgb.ptr<unsigned char>(y);
-    for (int i = 0; i < rgb.cols * 3; ++i) {
-      const double v = row[i] + sigma * rng.normal();
-      row[i] = static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L));
-    }
-  }
-}
-
 // The colour classes' names, in the colour file's order (label images number them).
-std::vector<std::string> class_names(const EpisodeModel& model) {
+std::vector<std::string> class_names(const vision::Pipeline& pipeline) {
   std::vector<std::string> names;
-  for (const vision::ColorClass& c : model.pipeline.spec().classes) names.push_back(c.name);
+  for (const vision::ColorClass& c : pipeline.spec().classes) names.push_back(c.name);
   return names;
 }
 
@@ -61,16 +52,21 @@ std::string numerical_trouble(const BallState& ball, const Eigen::Isometry3d& ro
 // The colour classes the episode's percepts come from: ball and goal always (the kicker
 // aims from the posts), keeper when there is one. A missing class would make that percept
 // silently never seen.
-void require_percept_classes(const vision::ColorSpec& colors, const Scenario& s) {
-  std::vector<std::string> needed = {"ball", "goal"};
-  if (s.keeper.script != KeeperScript::none) needed.push_back("keeper");
+void require_classes(const vision::ColorSpec& colors, const std::string& file,
+                     const std::vector<std::string>& needed, const Scenario& s) {
   for (const std::string& name : needed)
     if (colors.index_of(name) < 0) {
-      const YamlDocument doc = YamlDocument::load(s.colors_file);
-      throw_input_error(s.colors_file, doc.root_map().at("classes").line(), "classes",
+      const YamlDocument doc = YamlDocument::load(file);
+      throw_input_error(file, doc.root_map().at("classes").line(), "classes",
                         "no class named '" + name + "': the " + name + " percept of " + s.name +
                             " (" + s.file + ") needs one");
     }
+}
+
+void require_percept_classes(const vision::ColorSpec& colors, const Scenario& s) {
+  std::vector<std::string> needed = {"ball", "goal"};
+  if (s.keeper.script != KeeperScript::none) needed.push_back("keeper");
+  require_classes(colors, s.colors_file, needed, s);
 }
 
 }  // namespace
@@ -143,6 +139,18 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   vision::ColorSpec colors = vision::load_color_spec(scenario.colors_file);
   if (!scenario.perception.oracle) require_percept_classes(colors, scenario);
   vision::Pipeline pipeline(std::move(colors), geometry);
+  std::shared_ptr<const vision::Pipeline> keeper_pipeline;
+  if (scenario.keeper.script == KeeperScript::agent) {
+    check_agent_keeper_files(scenario.keeper);
+    if (scenario.keeper.colors_file == scenario.colors_file) {
+      keeper_pipeline = std::make_shared<const vision::Pipeline>(pipeline);  // shares the cube
+    } else {
+      vision::ColorSpec keeper_colors = vision::load_color_spec(scenario.keeper.colors_file);
+      require_classes(keeper_colors, scenario.keeper.colors_file, {"ball"}, scenario);
+      keeper_pipeline =
+          std::make_shared<const vision::Pipeline>(std::move(keeper_colors), geometry);
+    }
+  }
   std::shared_ptr<const LensRemap> lens;
   if (scenario.camera.realistic) {
     try {
@@ -155,7 +163,7 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
   }
   return EpisodeModel{scenario_path,       std::move(scenario),  std::move(kicker),
                       std::move(motions),  std::move(automaton), params,
-                      std::move(pipeline), std::move(lens)};
+                      std::move(pipeline), std::move(lens),      std::move(keeper_pipeline)};
 }
 
 // ---------------------------------------------------------------------------------------
@@ -163,11 +171,7 @@ EpisodeModel EpisodeModel::load(const std::string& scenario_path,
 
 Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* context,
                  EpisodeOptions options)
-    : model_(model),
-      options_(std::move(options)),
-      referee_(model.scenario),
-      noise_rng_(Rng::split(seed, "camera_noise")),
-      drop_rng_(Rng::split(seed, "frame_drops")) {
+    : model_(model), options_(std::move(options)), referee_(model.scenario) {
   const Scenario& s = model.scenario;
   const robot::RobotModel& kicker = model.kicker;
   // Checked when the model was loaded; looked up once, not every tick.
@@ -186,40 +190,57 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
   gait_->set_kick_rng(Rng::split(seed, "kick_error"));
   gait_->set_fall_rng(Rng::split(seed, "falls"));
   keeper_ = std::make_unique<KeeperAgent>(s, kicker, model.motions, Rng::split(seed, "keeper"));
+  result_.keeper.policy = keeper_->present() ? s.keeper.policy : "none";
+  keeper_last_y_ = keeper_->pose().translation().y();
   links_ = robot::forward_kinematics(kicker, gait_->joint_angles(), gait_->world_from_root());
   world_ = std::make_unique<World>(s.field, s.goal, s.ball, kicker, links_, keeper_->links());
 
   view_.intrinsics = s.camera.intrinsics();
-  render_view_.intrinsics = view_.intrinsics;
-  // Frames are drawn only when someone needs them: the source, a watcher or the overview.
+  delivery_ = std::make_unique<PerceptDelivery>(s.camera, Rng::split(seed, "frame_drops"));
+  // Frames are drawn only when someone needs them: the source, a watcher, the overview or
+  // the agent keeper.
   render_ = source_->needs_image() || static_cast<bool>(options_.on_frame);
-  if (render_ || options_.overview_width > 0) {
+  const KeeperPolicy* keeper_policy = keeper_->policy();
+  const bool keeper_sees = keeper_policy && keeper_policy->needs_camera();
+  if (render_ || options_.overview_width > 0 || keeper_sees) {
     if (!context) {
       own_context_ = EglContext::create();
       context = own_context_.get();
     }
     context->make_current();
-    if (render_ && model.lens) {
-      render_view_.intrinsics = model.lens->source();
-      sensor_ = std::make_unique<Sensor>(s.camera.sensor, s.camera.width, s.camera.height);
-      const std::shared_ptr<const LensRemap> lens = model.lens;
-      sensor_->set_optics(lens->source().width, lens->source().height,
-                          lens->camera_row_of_source_row(),
-                          [lens](const cv::Mat& in, cv::Mat& out) { lens->apply(in, out); });
-      subframe_times_ = sensor_->begin_frame(0.0).times_s;
+    if (render_) {
+      camera_ = std::make_unique<HeadCamera>(
+          s.camera, s.lighting, model.lens, *context, Rng::split(seed, "camera_noise"),
+          result_.profile, [this] { return head_draw_list(); },
+          [this] { return optical_from_link_pose(links_[camera_link_]); });
+      if (options_.labels) camera_->set_after_subframe([this](int i) { label_subframe(false, i); });
     }
-    // The realistic camera's sensor takes linear light, unclipped.
-    renderer_ = std::make_unique<Renderer>(*context, render_view_.intrinsics.width,
-                                           render_view_.intrinsics.height, RenderMode::fast,
-                                           sensor_ ? PixelFormat::linear_float : PixelFormat::rgb8);
+    if (keeper_sees) {
+      // Its own camera: the scenario's model at its own rate, with its own streams.
+      CameraDef def = s.camera;
+      def.rate_hz = s.keeper.camera_rate_hz;
+      if (def.realistic) def.latency_s = 1.0 / def.rate_hz;  // one of its frames
+      keeper_camera_ = std::make_unique<HeadCamera>(
+          def, s.lighting, model.lens, *context, Rng::split(seed, "keeper_camera_noise"),
+          result_.keeper_profile, [this] { return keeper_draw_list(); },
+          [this] { return optical_from_link_pose(keeper_->links()[camera_link_]); });
+      keeper_delivery_ =
+          std::make_unique<PerceptDelivery>(def, Rng::split(seed, "keeper_frame_drops"));
+      if (options_.labels)
+        keeper_camera_->set_after_subframe([this](int i) { label_subframe(true, i); });
+    }
     if (options_.overview_width > 0)
       overview_ =
           std::make_unique<Renderer>(*context, options_.overview_width, options_.overview_height);
     scene_colors_ = scene_colors(s);
     field_items_ = static_scene(s, scene_colors_);
     if (options_.labels) {
-      label_colors_ = label_colors(class_names(model));
+      label_colors_ = label_colors(class_names(model.pipeline));
       label_items_ = static_scene(s, label_colors_);
+      if (keeper_camera_) {  // numbered by the keeper's own colour file
+        keeper_label_colors_ = label_colors(class_names(*model.keeper_pipeline));
+        keeper_label_items_ = static_scene(s, keeper_label_colors_);
+      }
     }
   }
   dt_ = 1.0 / s.physics_rate_hz;
@@ -229,6 +250,16 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
 Episode::~Episode() = default;
 
 double Episode::time_s() const { return n_ * dt_; }
+
+const cv::Mat& Episode::camera_frame() const {
+  static const cv::Mat none;
+  return camera_ ? camera_->image() : none;
+}
+
+const cv::Mat& Episode::keeper_camera_frame() const {
+  static const cv::Mat none;
+  return keeper_camera_ ? keeper_camera_->image() : none;
+}
 
 long long Episode::tick_of(long long n) const {
   return static_cast<long long>(std::floor(n * dt_ * model_.scenario.camera.rate_hz + 1e-9));
@@ -247,13 +278,14 @@ EpisodeTruth Episode::truth() const {
 // ---------------------------------------------------------------------------------------
 // Episode: the control tick's phases
 
-DynamicScene Episode::dynamic_scene(int skip_link) const {
+DynamicScene Episode::dynamic_scene(int skip_link, int keeper_skip) const {
   DynamicScene dyn;
   dyn.ball_position = world_->ball().position;
   dyn.model = &model_.kicker;
   dyn.kicker_links = &links_;
   dyn.skip_link = skip_link;
   dyn.keeper_links = &keeper_->links();
+  dyn.keeper_skip_link = keeper_skip;
   return dyn;
 }
 
@@ -261,60 +293,15 @@ DrawList Episode::head_draw_list() const {
   return build_draw_list(model_.scenario, field_items_, dynamic_scene(head_link_), scene_colors_);
 }
 
-void Episode::render_subframe(int i) {
-  Clock::time_point t0 = Clock::now();
-  CameraView view = render_view_;
-  view.world_from_camera = optical_from_link_pose(links_[camera_link_]);
-  renderer_->render(head_draw_list(), view, wide_);
-  ++result_.profile.subframes_rendered;
-  result_.profile.render_s += seconds_since(t0);
-  t0 = Clock::now();
-  sensor_->add_subframe(i, wide_,
-                        model_.scenario.lighting.level_at(subframe_times_[static_cast<size_t>(i)]));
-  if (options_.labels) label_subframe(i);
-  result_.profile.camera_s += seconds_since(t0);
+DrawList Episode::keeper_draw_list() const {
+  // The keeper's model is the kicker's: the same link index is its head.
+  return build_draw_list(model_.scenario, field_items_, dynamic_scene(-1, head_link_),
+                         scene_colors_);
 }
 
 void Episode::render_phase(double) {
   view_.world_from_camera = optical_from_link_pose(links_[camera_link_]);
-  if (!render_) return;
-  if (sensor_) {
-    // The sub-frames not yet taken during the physics steps (the last is due now).
-    while (next_subframe_ < subframe_times_.size())
-      render_subframe(static_cast<int>(next_subframe_++));
-    const Clock::time_point t0 = Clock::now();
-    if (result_.profile.frames_rendered == 0) sensor_->settle();  // the camera was on before
-    const double period_s = 1.0 / model_.scenario.camera.rate_hz;
-    sensor_->develop(noise_rng_, period_s, image_);
-    subframe_times_ = sensor_->begin_frame((last_tick_ + 1) * period_s).times_s;
-    next_subframe_ = 0;
-    ++result_.profile.frames_rendered;
-    result_.profile.camera_s += seconds_since(t0);
-    return;
-  }
-  const Clock::time_point t0 = Clock::now();
-  renderer_->render(head_draw_list(), view_, image_);
-  ++result_.profile.frames_rendered;
-  ++result_.profile.subframes_rendered;
-  const double sigma = model_.scenario.camera.noise_sigma;
-  if (sigma > 0) add_noise(image_, sigma, noise_rng_);
-  result_.profile.render_s += seconds_since(t0);
-}
-
-void Episode::deliver() {
-  const CameraDef& c = model_.scenario.camera;
-  // Nominal frame times (tick k at k / rate), so a latency of one frame is exactly one tick
-  // although ticks fall on the physics step grid.
-  const double nominal = last_tick_ / c.rate_hz;
-  if (c.drop_rate > 0 && drop_rng_.uniform() < c.drop_rate)
-    ++result_.profile.frames_dropped;
-  else
-    in_flight_.push_back({nominal + c.latency_s, captured_});
-  seen_ = vision::VisionResult{};
-  while (!in_flight_.empty() && in_flight_.front().arrives_s <= nominal + 1e-9) {
-    seen_ = std::move(in_flight_.front().result);
-    in_flight_.pop_front();
-  }
+  if (camera_) camera_->capture(last_tick_);
 }
 
 void Episode::vision_phase(double t) {
@@ -322,7 +309,7 @@ void Episode::vision_phase(double t) {
   const robot::RobotModel& kicker = model_.kicker;
   PerceptInput in;
   in.time_s = t;
-  in.image = source_->needs_image() ? &image_ : nullptr;
+  in.image = source_->needs_image() ? &camera_->image() : nullptr;
   // The camera pose the robot knows (its own kinematics, robot frame) and the true one.
   const std::vector<Eigen::Isometry3d> own =
       robot::forward_kinematics(kicker, gait_->joint_angles(), gait_->robot_from_root());
@@ -344,7 +331,7 @@ void Episode::vision_phase(double t) {
     captured_ = source_->perceive(in);
     if (in.image) ++result_.profile.frames_classified;
   }
-  deliver();
+  seen_ = delivery_->deliver(last_tick_, captured_, result_.profile);
   result_.profile.vision_s += seconds_since(t0);
 }
 
@@ -373,16 +360,20 @@ void Episode::behavior_phase(double t) {
   result_.profile.behavior_s += seconds_since(t0);
 }
 
-void Episode::render_labels(cv::Mat& out) {
+void Episode::render_labels(bool keeper_view, cv::Mat& out) {
+  HeadCamera& camera = keeper_view ? *keeper_camera_ : *camera_;
+  const DynamicScene dyn = keeper_view ? dynamic_scene(-1, head_link_) : dynamic_scene(head_link_);
   DrawList list =
-      build_draw_list(model_.scenario, label_items_, dynamic_scene(head_link_), label_colors_);
+      keeper_view ? build_draw_list(model_.scenario, keeper_label_items_, dyn, keeper_label_colors_)
+                  : build_draw_list(model_.scenario, label_items_, dyn, label_colors_);
   list.light = flat_lighting();
   list.background_rgb = Eigen::Vector3f::Zero();
-  CameraView view = render_view_;
-  view.world_from_camera = optical_from_link_pose(links_[camera_link_]);
-  renderer_->render(list, view, wide_);
+  CameraView view = camera.render_view();
+  view.world_from_camera =
+      optical_from_link_pose((keeper_view ? keeper_->links() : links_)[camera_link_]);
+  camera.renderer().render(list, view, label_wide_);
   cv::Mat red;
-  cv::extractChannel(wide_, red, 0);
+  cv::extractChannel(label_wide_, red, 0);
   if (red.depth() != CV_8U) red.convertTo(red, CV_8U, 255.0);  // rounds to the label
   if (model_.lens)
     model_.lens->apply_nearest(red, out);
@@ -390,15 +381,17 @@ void Episode::render_labels(cv::Mat& out) {
     out = red;
 }
 
-void Episode::label_subframe(int i) {
+void Episode::label_subframe(bool keeper_view, int i) {
   // A pixel keeps its label only when every sub-frame of the exposure shows the same class:
   // where blur or the rolling shutter mixes two objects, it belongs to neither.
+  cv::Mat& labels = keeper_view ? keeper_labels_ : labels_;
+  cv::Mat& sub = keeper_view ? keeper_sub_labels_ : sub_labels_;
   if (i == 0) {
-    render_labels(labels_);
+    render_labels(keeper_view, labels);
     return;
   }
-  render_labels(sub_labels_);
-  labels_.setTo(0, sub_labels_ != labels_);
+  render_labels(keeper_view, sub);
+  labels.setTo(0, sub != labels);
 }
 
 void Episode::notify_frame(double t) {
@@ -409,9 +402,9 @@ void Episode::notify_frame(double t) {
   frame.intrinsics = view_.intrinsics;
   frame.ball_position = world_->ball().position;
   frame.keeper_position = keeper_->pose().translation();
-  frame.image = &image_;
+  frame.image = &camera_->image();
   if (options_.labels) {
-    if (!sensor_) render_labels(labels_);
+    if (!camera_->realistic()) render_labels(false, labels_);
     frame.labels = &labels_;
   }
   if (overview_) {
@@ -422,6 +415,10 @@ void Episode::notify_frame(double t) {
     overview_->render(build_draw_list(model_.scenario, field_items_, dyn, scene_colors_), view,
                       overview_image_);
     frame.overview = &overview_image_;
+  }
+  if (keeper_camera_) {
+    frame.keeper_image = &keeper_camera_->image();
+    if (options_.labels) frame.keeper_labels = &keeper_frame_labels_;
   }
   frame.vision = &captured_;
   frame.trace = &trace_;
@@ -442,12 +439,23 @@ bool Episode::physics_step(double t) {
   result_.falls = gait_->falls();
   watch_kick();
 
-  t0 = Clock::now();
   const BallState before = world_->ball();
-  keeper_->step(t, dt_, before.position, before.velocity,
-                gait_->world_from_root().translation().head<2>());
+  const vision::Percepts* keeper_frame = nullptr;
+  if (keeper_camera_) {
+    const long long k = static_cast<long long>(std::floor(t * s.keeper.camera_rate_hz + 1e-9));
+    if (k != keeper_tick_) keeper_frame = &keeper_sense(t, k);
+  }
+  t0 = Clock::now();
+  Eigen::Vector3d ball_p = before.position, ball_v = before.velocity;
+  Eigen::Vector2d kicker_xy = gait_->world_from_root().translation().head<2>();
+  if (options_.keeper_truth_garbage) {
+    ball_p = ball_v = Eigen::Vector3d::Constant(NAN);
+    kicker_xy = Eigen::Vector2d::Constant(NAN);
+  }
+  keeper_->step(t, dt_, ball_p, ball_v, kicker_xy, keeper_frame, referee_.outcome().has_value());
   world_->set_keeper_links(keeper_->links());
   result_.profile.keeper_s += seconds_since(t0);
+  watch_keeper(t, before);
 
   t0 = Clock::now();
   world_->step(dt_);
@@ -477,12 +485,63 @@ bool Episode::physics_step(double t) {
   if (keeper_->present()) obs.keeper_xy = keeper_->pose().translation().head<2>();
   referee_.observe(obs);
   result_.profile.referee_s += seconds_since(t0);
-  // The realistic camera's sub-frames due by now, from the state the step left.
-  if (sensor_)
-    while (next_subframe_ < subframe_times_.size() &&
-           subframe_times_[next_subframe_] <= t + dt_ + 1e-9)
-      render_subframe(static_cast<int>(next_subframe_++));
+  // The realistic cameras' sub-frames due by now, from the state the step left.
+  if (camera_) camera_->expose_until(t + dt_);
+  if (keeper_camera_) keeper_camera_->expose_until(t + dt_);
   return true;
+}
+
+const vision::Percepts& Episode::keeper_sense(double t, long long k) {
+  keeper_tick_ = k;
+  keeper_camera_->capture(k);
+  if (options_.labels) {
+    // The labels of the frame just developed (the next exposure starts its own).
+    if (keeper_camera_->realistic())
+      keeper_labels_.copyTo(keeper_frame_labels_);
+    else
+      render_labels(true, keeper_frame_labels_);
+  }
+  const Clock::time_point t0 = Clock::now();
+  vision::VisionResult captured;
+  // Down on the carpet its kinematics no longer give its camera's pose: nothing is seen.
+  if (!keeper_->diving()) {
+    vision::CameraModel camera;
+    camera.intrinsics = view_.intrinsics;
+    camera.parent_from_camera = keeper_->camera_in_robot();
+    captured = model_.keeper_pipeline->process(keeper_camera_->image(), camera, t);
+    ++result_.keeper_profile.frames_classified;
+  }
+  keeper_seen_ = keeper_delivery_->deliver(k, captured, result_.keeper_profile).percepts;
+  result_.keeper_profile.vision_s += seconds_since(t0);
+  return keeper_seen_;
+}
+
+void Episode::watch_keeper(double t, const BallState& before) {
+  if (!keeper_->present()) return;
+  const double y = keeper_->pose().translation().y();
+  KeeperRecord& k = result_.keeper;
+  if (!in_play_since_ && ball_in_play(before.position.head<2>(), model_.scenario.ball.spot))
+    in_play_since_ = t;
+  if (keeper_->diving() && !k.dived) {
+    k.dived = true;
+    k.dive_side = keeper_->dive_toward_plus_y() ? "left" : "right";
+  }
+  if (in_play_since_ && !k.reaction_s) {
+    // Toward the ball: toward where its straight line crosses the goal line now.
+    const Eigen::Vector3d& p = before.position;
+    const Eigen::Vector3d& v = before.velocity;
+    const double line = model_.scenario.goal_line_x();
+    const double cross = v.x() > 1e-6 ? p.y() + v.y() / v.x() * (line - p.x()) : p.y();
+    const double vy = (y - keeper_last_y_) / dt_;
+    if (k.dived || (std::abs(vy) > kKeeperMoveMps && vy * (cross - keeper_last_y_) > 0))
+      k.reaction_s = t + dt_ - *in_play_since_;
+  }
+  keeper_last_y_ = y;
+  if (options_.keep_trace && keeper_->policy()) {
+    const behavior::TraceEntry* e = keeper_->policy()->last_trace();
+    if (e && (result_.keeper_trace.empty() || result_.keeper_trace.back().time_s != e->time_s))
+      result_.keeper_trace.push_back(*e);
+  }
 }
 
 void Episode::watch_kick() {

@@ -50,6 +50,8 @@ struct EpisodeModel {
   /// The realistic camera's lens remap (built once: it undistorts every pixel); null for
   /// the ideal camera.
   std::shared_ptr<const LensRemap> lens;
+  /// The agent keeper's vision (its colour file); null unless keeper.policy is `agent`.
+  std::shared_ptr<const vision::Pipeline> keeper_pipeline;
 
   /// Loads the scenario (with OVERRIDES) and everything it names; throws InputError.
   static EpisodeModel load(const std::string& scenario_path,
@@ -84,6 +86,9 @@ struct FrameInfo {
       nullptr;  ///< RGB frame of the overview camera following the play (when asked)
   const vision::VisionResult* vision = nullptr;
   const behavior::TraceEntry* trace = nullptr;
+  /// The agent keeper's last frame (RGB) and, with EpisodeOptions::labels, its labels.
+  const cv::Mat* keeper_image = nullptr;
+  const cv::Mat* keeper_labels = nullptr;
 };
 
 class KickerPolicy;
@@ -98,7 +103,22 @@ struct EpisodeOptions {
   /// policy object, e.g. a measurement harness); one episode at a time.
   std::shared_ptr<KickerPolicy> policy;
   bool labels = false;  ///< also render each frame's label image (FrameInfo::labels)
+  /// A test's probe: the keeper policy is handed NaN for the true ball and kicker (an agent
+  /// keeper must decide the same; a scripted one cannot).
+  bool keeper_truth_garbage = false;
 };
+
+/// What the keeper did (run --json `keeper`).
+struct KeeperRecord {
+  std::string policy;  ///< its policy's name ("none" without a keeper)
+  /// From the ball coming into play to the keeper's first move toward it: a dive, or a
+  /// side-step faster than kKeeperMoveMps toward where the ball's straight line crosses
+  /// the goal line at that moment (measured on the true states); empty if it never moved.
+  std::optional<double> reaction_s;
+  bool dived = false;
+  std::string dive_side;  ///< "left" (toward field +y, the kicker's left) or "right"; "" if none
+};
+inline constexpr double kKeeperMoveMps = 0.05;
 
 /// The kick's realised direction is read over this much of the ball's travel: past the
 /// contact, short of a keeper on its line (a penalty is kicked from 1.5 m).
@@ -125,13 +145,20 @@ struct EpisodeResult {
   int warnings = 0;   ///< numerical trouble detected (the episode then ends in error)
   std::string error;  ///< why the outcome is `error`
   std::vector<behavior::TraceEntry> trace;
+  KeeperRecord keeper;
+  /// The agent keeper's behaviour, one entry per its camera tick (when keep_trace).
+  std::vector<behavior::TraceEntry> keeper_trace;
   PhaseProfile profile;
+  PhaseProfile keeper_profile;  ///< the agent keeper's camera, vision and behaviour
 };
 
 class PerceptSource;
 class World;
 class KeeperAgent;
 class Renderer;
+class HeadCamera;
+struct BallState;
+class PerceptDelivery;
 
 /// The ground truth of the world between two ticks (for callers and tests, never for
 /// policies).
@@ -162,10 +189,10 @@ class Episode {
   /// The result so far; final once done().
   const EpisodeResult& result() const { return result_; }
 
-  double time_s() const;  ///< simulated time of the next step
-  const cv::Mat& camera_frame() const {
-    return image_;
-  }  ///< last head-camera frame (RGB; empty if none)
+  double time_s() const;                ///< simulated time of the next step
+  const cv::Mat& camera_frame() const;  ///< last head-camera frame (RGB; empty if none)
+  /// The agent keeper's last camera frame (RGB; empty if none).
+  const cv::Mat& keeper_camera_frame() const;
   /// Last tick's vision result on the frame just taken (what the behaviour gets later,
   /// after the camera's latency, unless the frame drops).
   const vision::VisionResult& percepts() const { return captured_; }
@@ -179,10 +206,13 @@ class Episode {
 
  private:
   void render_phase(double t);
-  void render_subframe(int i);  // realistic camera: sub-frame I of the frame being exposed
-  DynamicScene dynamic_scene(int skip_link) const;  // what moves, now (-1: draw every link)
+  // What moves, now (-1: draw every link; KEEPER_SKIP: a keeper link not to draw).
+  DynamicScene dynamic_scene(int skip_link, int keeper_skip = -1) const;
   DrawList head_draw_list() const;
-  void deliver();  // the percepts whose latency has passed, unless dropped
+  DrawList keeper_draw_list() const;
+  // The agent keeper's camera tick K at step time T: capture, vision, delivery.
+  const vision::Percepts& keeper_sense(double t, long long k);
+  void watch_keeper(double t, const BallState& before);  // the keeper's reaction and dive
   void vision_phase(double t);
   void behavior_phase(double t);
   void notify_frame(double t);
@@ -195,37 +225,38 @@ class Episode {
   EpisodeOptions options_;
   EpisodeResult result_;
   std::unique_ptr<EglContext> own_context_;
-  std::unique_ptr<Renderer> renderer_, overview_;
+  std::unique_ptr<HeadCamera> camera_;  // the kicker's (when something needs frames)
+  std::unique_ptr<PerceptDelivery> delivery_;
+  std::unique_ptr<Renderer> overview_;
   std::unique_ptr<PerceptSource> source_;
   std::shared_ptr<KickerPolicy> policy_;
   std::unique_ptr<World> world_;
   std::unique_ptr<KeeperAgent> keeper_;
   std::unique_ptr<robot::GaitPlayer> gait_;
-  std::unique_ptr<LensRemap> lens_;  // realistic camera only
-  std::unique_ptr<Sensor> sensor_;
-  std::vector<double> subframe_times_;  // of the frame being exposed
-  size_t next_subframe_ = 0;
-  cv::Mat wide_;  // the renderer's last image (float RGBA for the sensor)
-  struct InFlight {
-    double arrives_s;
-    vision::VisionResult result;
-  };
-  std::deque<InFlight> in_flight_;
+  // The agent keeper's senses (policy `agent`).
+  std::unique_ptr<HeadCamera> keeper_camera_;
+  std::unique_ptr<PerceptDelivery> keeper_delivery_;
+  long long keeper_tick_ = -1;
+  vision::Percepts keeper_seen_;
+  std::optional<double> in_play_since_;  // when the ball came into play
+  double keeper_last_y_ = 0.0;
+  cv::Mat label_wide_;  // the label render (float RGBA under the realistic camera)
   vision::VisionResult captured_;
   Referee referee_;
-  Rng noise_rng_;
-  Rng drop_rng_;
   bool render_ = false;
   SceneColors scene_colors_;  // the scenario's albedos (white goals or yellow)
   std::vector<DrawItem> field_items_;
-  CameraView view_;         // the delivered image's camera (lens included)
-  CameraView render_view_;  // the pinhole the GL renderer draws (wider when there is a lens)
+  CameraView view_;  // the delivered image's camera (lens included)
   std::vector<Eigen::Isometry3d> links_;
-  cv::Mat image_, overview_image_, labels_, sub_labels_;
+  cv::Mat overview_image_, labels_, sub_labels_;
   SceneColors label_colors_;           // each object's label as its colour
   std::vector<DrawItem> label_items_;  // the static scene in label colours
-  void render_labels(cv::Mat& out);    // the scene as it is now, by class
-  void label_subframe(int i);          // realistic camera: labels agreed over the sub-frames
+  // The scene as it is now, by class, through the kicker's camera or the keeper's.
+  void render_labels(bool keeper_view, cv::Mat& out);
+  void label_subframe(bool keeper_view, int i);  // realistic: labels agreed over sub-frames
+  cv::Mat keeper_labels_, keeper_sub_labels_, keeper_frame_labels_;
+  SceneColors keeper_label_colors_;  // numbered by the keeper's colour file
+  std::vector<DrawItem> keeper_label_items_;
   vision::VisionResult seen_;
   behavior::TraceEntry trace_;
   robot::MotionRequest request_;

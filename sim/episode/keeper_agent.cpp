@@ -6,6 +6,7 @@
 #include "common/error.hpp"
 #include "robot/figure_bounds.hpp"
 #include "robot/kinematics.hpp"
+#include "sim/episode/episode.hpp"
 
 namespace spotkick::sim {
 
@@ -20,6 +21,7 @@ double approach(double x, double target, double max_step) {
 constexpr double kResponseS = 0.15;
 constexpr double kDiveTiltRad = 1.2;  // how far a dive tips the body over
 constexpr double kDiveTiltRateRadps = 4.0;
+constexpr double kGetUpBlendS = 0.5;  // the get-up eases out of the dive's pose this long
 
 }  // namespace
 
@@ -38,17 +40,23 @@ robot::GaitParams keeper_gait_params(const robot::GaitParams& kicker) {
 
 KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
                          const robot::MotionLibrary& motions, Rng rng)
-    : def_(s.keeper), model_(model), goal_x_(s.goal_line_x()), spot_(s.ball.spot) {
+    : def_(s.keeper),
+      model_(model),
+      motions_(motions),
+      goal_x_(s.goal_line_x()),
+      spot_(s.ball.spot) {
   if (!present()) return;
+  camera_link_ = model.link_index("camera");
   // The factory exists: the scenario loader checked the name.
   policy_ = find_keeper_policy(def_.policy)(def_, rng);
-  const robot::GaitParams gait = keeper_gait_params(s.kicker.gait);
+  const robot::GaitParams gait = gait_params_ = keeper_gait_params(s.kicker.gait);
   {
     // The standing figure's size, in its own ground frame (x forward, y left).
     const robot::GaitPlayer standing(model, gait, {}, Rng(0), &motions);
-    const Eigen::AlignedBox3d box = robot::visual_bounds(
-        model,
-        robot::forward_kinematics(model, standing.joint_angles(), standing.world_from_root()));
+    const std::vector<Eigen::Isometry3d> links =
+        robot::forward_kinematics(model, standing.joint_angles(), standing.world_from_root());
+    const Eigen::AlignedBox3d box = robot::visual_bounds(model, links);
+    if (camera_link_ >= 0) camera_height_ = links[camera_link_].translation().z();
     if (box.isEmpty()) throw InputError(model.name() + ": the keeper model has no visual shapes");
     half_width_ = std::max(-box.min().y(), box.max().y());
     height_ = box.max().z();
@@ -62,6 +70,9 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
   left_foot_ = model.link_index("l_foot");
   right_foot_ = model.link_index("r_foot");
   half_goal_ = std::max(0.0, 0.5 * s.goal.width_m - half_width_);
+  goal_half_width_ = 0.5 * s.goal.width_m;
+  post_radius_ = 0.5 * s.goal.post_diameter_m;
+  ball_radius_ = s.ball.radius_m;
   const double y = policy_->start_y_m();
   speed_limit_ = gait.max_vy_mps;
   gait_.emplace(model, gait, robot::Pose2{line_x_, y, M_PI}, Rng(0), &motions);
@@ -69,21 +80,35 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
 }
 
 void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
-                       const Eigen::Vector3d& ball_v, const Eigen::Vector2d& kicker_xy) {
+                       const Eigen::Vector3d& ball_v, const Eigen::Vector2d& kicker_xy,
+                       const vision::Percepts* frame, bool play_decided) {
   if (!present()) return;
-  const robot::HeadRequest head;
   robot::MotionRequest request;
+  KeeperObservation obs;
+  obs.time_s = t + dt;
+  obs.ball_position = ball_p;
+  obs.ball_velocity = ball_v;
+  obs.kicker_xy = kicker_xy;
+  obs.keeper_y_m = dive_target_ ? dive_y_ : gait_->pose().y;
+  obs.reach_y_m = half_goal_;
+  obs.goal_line_x_m = goal_x_;
+  obs.spot = spot_;
+  obs.frame = frame;
+  obs.pose = odometry();
+  obs.down = diving();
+  obs.lying = lying_;
+  obs.play_decided = play_decided;
+  obs.half_width_m = half_width_;
+  obs.side_speed_mps = speed_limit_;
+  obs.camera_height_m = camera_height_;
+  obs.dive_cover_m = height_ * std::sin(kDiveTiltRad);
+  obs.dive_tip_s = kDiveTiltRad / kDiveTiltRateRadps;
+  obs.goal_half_width_m = goal_half_width_;
+  obs.post_radius_m = post_radius_;
+  obs.ball_radius_m = ball_radius_;
   if (!dive_target_) {
-    KeeperObservation obs;
-    obs.time_s = t + dt;
-    obs.ball_position = ball_p;
-    obs.ball_velocity = ball_v;
-    obs.kicker_xy = kicker_xy;
-    obs.keeper_y_m = gait_->pose().y;
-    obs.reach_y_m = half_goal_;
-    obs.goal_line_x_m = goal_x_;
-    obs.spot = spot_;
     const KeeperCommand cmd = policy_->decide(obs);
+    if (cmd.head) head_ = *cmd.head;
     if (cmd.dive_to_y_m) {
       start_dive(dt, std::clamp(*cmd.dive_to_y_m, -half_goal_, half_goal_));
     } else {
@@ -92,12 +117,23 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
       request.kind = robot::MotionRequest::Kind::walk;
       // The keeper's own left is the field's -y.
       request.walk.vy_mps = -std::clamp(error / kResponseS, -limit, limit);
-      gait_->step(dt, request, head);
+      gait_->step(dt, request, head_);
     }
-  } else if (gait_->motion_time() + dt <= dive_hold_end_s_) {
-    gait_->step(dt, request, head);
-  } else if (dive_y_ == *dive_target_ && std::abs(tilt_) == kDiveTiltRad) {
-    return;  // at rest on the ground: nothing moves any more
+  } else {
+    // Down, only a policy that sees asks anything (whether to get up); the scripts lie.
+    if (policy_->needs_camera() && policy_->decide(obs).get_up && lying_ && !getting_up_) {
+      getting_up_ = true;
+      get_up_time_ = 0.0;
+      get_up_tilt_ = tilt_;
+      get_up_q_ = get_up_from_q_ = gait_->joint_angles();
+    }
+    if (getting_up_) return advance_get_up(dt);
+    if (gait_->motion_time() + dt <= dive_hold_end_s_) {
+      gait_->step(dt, request, head_);
+    } else if (dive_y_ == *dive_target_ && std::abs(tilt_) == kDiveTiltRad) {
+      lying_ = true;
+      return;  // at rest on the ground: nothing moves any more
+    }
   }
   if (dive_target_) {
     dive_y_ = approach(dive_y_, *dive_target_, def_.dive_speed_mps * dt);
@@ -105,8 +141,11 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
     // A positive roll about the keeper's own x axis (facing -x) tips it toward field +y.
     tilt_ = approach(tilt_, side * kDiveTiltRad, kDiveTiltRateRadps * dt);
   } else {
-    // Standing still (no step, no speed) the joint angles and pose repeat: skip the FK.
-    const bool still = !gait_->stepping() && gait_->velocity().isZero(0.0);
+    // Standing still (no step, no speed, the same head) the joint angles and pose repeat:
+    // skip the FK.
+    const bool same_head =
+        head_.pan_rad == last_head_.pan_rad && head_.tilt_rad == last_head_.tilt_rad;
+    const bool still = !gait_->stepping() && gait_->velocity().isZero(0.0) && same_head;
     const bool unchanged = still && was_still_;
     was_still_ = still;
     if (unchanged) return;
@@ -114,15 +153,49 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
   update_links();
 }
 
+void KeeperAgent::advance_get_up(double dt) {
+  const robot::Motion& get_up = motions_.get("get_up");
+  get_up_time_ += dt;
+  const double s = std::min(1.0, get_up_time_ / get_up.duration_s());
+  // From the dive's held pose into the motion over its first kGetUpBlendS: a jump of the
+  // limbs would sweep them through the ball at once (Bullet then throws it).
+  get_up.sample(get_up_time_, 1.0, get_up_q_);
+  const double blend = std::min(1.0, get_up_time_ / kGetUpBlendS);
+  const double e = 0.5 - 0.5 * std::cos(M_PI * blend);
+  for (size_t j = 0; j < get_up_q_.size(); ++j)
+    get_up_q_[j] = get_up_from_q_[j] + e * (get_up_q_[j] - get_up_from_q_[j]);
+  tilt_ = get_up_tilt_ * (0.5 + 0.5 * std::cos(M_PI * s));  // eased back upright
+  if (s < 1.0) return update_links();
+  // Standing where it lay, on its line: a fresh gait from the standing pose.
+  gait_.emplace(model_, gait_params_, robot::Pose2{line_x_, dive_y_, M_PI}, Rng(0), &motions_);
+  dive_target_.reset();
+  getting_up_ = lying_ = false;
+  tilt_ = 0.0;
+  was_still_ = false;
+  update_links();
+}
+
+Eigen::Isometry3d KeeperAgent::camera_in_robot() const {
+  const std::vector<Eigen::Isometry3d> own =
+      robot::forward_kinematics(model_, gait_->joint_angles(), gait_->robot_from_root());
+  return optical_from_link_pose(own[camera_link_]);
+}
+
+robot::Pose2 KeeperAgent::odometry() const {
+  if (dive_target_) return robot::Pose2{line_x_, dive_y_, M_PI};
+  return gait_->pose();
+}
+
 void KeeperAgent::start_dive(double dt, double target_y) {
   dive_target_ = target_y;
+  ++dives_;
   dive_y_ = gait_->pose().y;
   dive_toward_plus_y_ = *dive_target_ >= dive_y_;
   // Facing -x, the keeper's own right is the field's +y.
   robot::MotionRequest request;
   request.kind = robot::MotionRequest::Kind::dive;
   request.dive.side = dive_toward_plus_y_ ? robot::Foot::right : robot::Foot::left;
-  gait_->step(dt, request, robot::HeadRequest{});
+  gait_->step(dt, request, head_);
   // The file's last key stands the robot up again; a fallen keeper stays in the held pose.
   const robot::Motion& dive = *gait_->motion();
   dive_hold_end_s_ = dive.duration_s() - dive.keys.back().duration_s;
@@ -140,8 +213,9 @@ void KeeperAgent::update_links() {
     // away from the dive) holds it; the body tips about the ground line under the feet, and
     // where the outstretched leg and arm would go through the carpet it rests on its lowest
     // point instead.
+    const robot::JointAngles& q = getting_up_ ? get_up_q_ : gait_->joint_angles();
     const std::vector<Eigen::Isometry3d> in_root =
-        robot::forward_kinematics(model_, gait_->joint_angles(), Eigen::Isometry3d::Identity());
+        robot::forward_kinematics(model_, q, Eigen::Isometry3d::Identity());
     const int support = dive_toward_plus_y_ ? left_foot_ : right_foot_;
     const double sole_z = (in_root[support] * Eigen::Vector3d(0, 0, -ankle_height_)).z();
     world_from_root = pose_ * Eigen::Translation3d(0, 0, -sole_z);
@@ -153,6 +227,7 @@ void KeeperAgent::update_links() {
     return;
   }
   links_ = robot::forward_kinematics(model_, gait_->joint_angles(), world_from_root);
+  last_head_ = head_;
 }
 
 }  // namespace spotkick::sim

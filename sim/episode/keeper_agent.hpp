@@ -15,6 +15,9 @@
 //                tips over sideways about its feet (the base motion of a fall is not in the
 //                motion file, so this agent supplies it), then lies in the file's held pose
 //                (the file's last key, standing up again, is not played).
+//   agent        sees through its own head camera (sim/episode/keeper_agent_policy.hpp);
+//                after a dive it may ask to get up: the body plays get_up while it tips
+//                back upright, then stands on its line where it lay and walks again.
 // The figure's width, height and depth come from the model's visuals (figure_bounds.hpp);
 // it stands with its heels on the goal line.
 #pragma once
@@ -44,9 +47,12 @@ class KeeperAgent {
 
   /// Advances to time T_S + DT given the ball's true state and the kicker's ground position
   /// (its policy applies its own delay and noise).
+  /// FRAME: what the keeper's own camera delivered this step (agent policies, on camera
+  /// ticks); PLAY_DECIDED: the referee has decided the play.
   void step(double t_s, double dt, const Eigen::Vector3d& ball_position,
             const Eigen::Vector3d& ball_velocity,
-            const Eigen::Vector2d& kicker_xy = Eigen::Vector2d::Zero());
+            const Eigen::Vector2d& kicker_xy = Eigen::Vector2d::Zero(),
+            const vision::Percepts* frame = nullptr, bool play_decided = false);
 
   bool present() const { return def_.script != KeeperScript::none; }
   const KeeperPolicy* policy() const { return policy_.get(); }
@@ -58,7 +64,17 @@ class KeeperAgent {
   /// Half the standing figure's lateral extent and its height, m.
   double half_width_m() const { return half_width_; }
   double height_m() const { return height_; }
+  /// Down: diving, lying or getting up (true from the dive's start until it stands again).
   bool diving() const { return dive_target_.has_value(); }
+  bool lying() const { return lying_; }
+  int dives() const { return dives_; }
+  bool dive_toward_plus_y() const { return dive_toward_plus_y_; }
+  /// The head camera's optical frame in the keeper's robot frame, as its own kinematics
+  /// give it (standing; meaningless while down).
+  Eigen::Isometry3d camera_in_robot() const;
+  /// Its own ground pose (odometry): exact, its gait has no slip.
+  robot::Pose2 odometry() const;
+  double side_speed_mps() const { return speed_limit_; }
   /// The keeper's joint angles now (for tests); empty without a keeper.
   const robot::JointAngles& joint_angles() const {
     static const robot::JointAngles none;
@@ -67,13 +83,26 @@ class KeeperAgent {
 
  private:
   void start_dive(double dt, double target_y);
+  void advance_get_up(double dt);
   void update_links();
 
   KeeperDef def_;
   const robot::RobotModel& model_;
+  const robot::MotionLibrary& motions_;
+  robot::GaitParams gait_params_;
+  robot::HeadRequest head_;       // the policy's last head request (default: the body's)
+  robot::HeadRequest last_head_;  // the head of the links last computed
+  int camera_link_ = -1;
+  bool lying_ = false;  // the dive is over and it lies still
+  bool getting_up_ = false;
+  double get_up_time_ = 0.0, get_up_tilt_ = 0.0;
+  robot::JointAngles get_up_q_, get_up_from_q_;
+  int dives_ = 0;
   int left_foot_ = -1, right_foot_ = -1;  // link indices
   double line_x_ = 0, goal_x_ = 0, half_goal_ = 0, half_width_ = 0, height_ = 0;
-  double ankle_height_ = 0;  // ankle axis above the sole
+  double ankle_height_ = 0;   // ankle axis above the sole
+  double camera_height_ = 0;  // the camera link above the ground, standing
+  double goal_half_width_ = 0, post_radius_ = 0, ball_radius_ = 0;
   Eigen::Vector2d spot_;
   std::unique_ptr<KeeperPolicy> policy_;
   std::optional<robot::GaitPlayer> gait_;

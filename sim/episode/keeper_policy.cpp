@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 
+#include "sim/episode/keeper_agent_policy.hpp"
 #include "sim/episode/named_registry.hpp"
 #include "sim/episode/referee.hpp"
 
@@ -107,7 +108,8 @@ NamedRegistry<KeeperPolicyFactory>& registry() {
        {"sway", [](const KeeperDef& d, Rng) { return std::make_unique<SwayPolicy>(d); }},
        {"random_walk", with_rng<RandomWalkPolicy>()},
        {"track_ball", with_rng<TrackBallPolicy>()},
-       {"dive", with_rng<DivePolicy>()}});
+       {"dive", with_rng<DivePolicy>()},
+       {"agent", make_agent_keeper}});
   return r;
 }
 

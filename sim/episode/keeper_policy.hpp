@@ -4,7 +4,10 @@
 // Shipped, by name, the scripted references: "static", "sway", "random_walk", "track_ball",
 // "dive" (see assets/scenarios/README.md for their keys). A scripted policy is given the
 // true ball and applies its own sensor model (delay, noise); it is a controlled reference,
-// not an agent. A scenario picks one with `keeper: {policy: NAME}` (or the older `script:`);
+// not an agent. The agent, "agent" (sim/episode/keeper_agent_policy.hpp), says it needs a
+// camera: the episode then renders the keeper's head camera at keeper.camera_rate_hz and
+// hands it the delivered percepts (KeeperObservation::frame); it reads nothing else of the
+// world. A scenario picks one with `keeper: {policy: NAME}` (or the older `script:`);
 // other policies are registered by name (register_keeper_policy) before the model is loaded.
 #pragma once
 
@@ -17,8 +20,12 @@
 
 #include <Eigen/Core>
 
+#include "behavior/behavior_types.hpp"
 #include "common/rng.hpp"
+#include "robot/motion_request.hpp"
+#include "robot/pose2.hpp"
 #include "sim/episode/scenario.hpp"
+#include "vision/percepts.hpp"
 
 namespace spotkick::sim {
 
@@ -32,6 +39,22 @@ struct KeeperObservation {
   double reach_y_m = 0.0;  ///< it may stand within +- this of the goal's centre
   double goal_line_x_m = 0.0;
   Eigen::Vector2d spot = Eigen::Vector2d::Zero();  ///< the penalty spot
+  // The agent's own senses and body (what a real keeper knows of itself).
+  /// Its camera's percepts delivered this step (robot frame), on its camera ticks; null
+  /// between them and for policies that need no camera.
+  const vision::Percepts* frame = nullptr;
+  robot::Pose2 pose;            ///< its own ground pose (odometry; on its line)
+  bool down = false;            ///< diving, lying or getting up
+  bool lying = false;           ///< the dive is over, lying still
+  bool play_decided = false;    ///< the referee has decided the play (goal or not)
+  double half_width_m = 0.0;    ///< half the standing figure's width
+  double side_speed_mps = 0.0;  ///< its gait's side-step limit
+  double camera_height_m = 0.0;
+  double dive_cover_m = 0.0;       ///< how far beyond its feet its tipped-over body reaches
+  double dive_tip_s = 0.0;         ///< how long a dive takes to tip it over
+  double goal_half_width_m = 0.0;  ///< the goal's inner half width
+  double post_radius_m = 0.0;
+  double ball_radius_m = 0.0;
 };
 
 struct KeeperCommand {
@@ -39,6 +62,8 @@ struct KeeperCommand {
   double max_speed_mps = std::numeric_limits<double>::infinity();  ///< capped by the gait's
   std::optional<double> dive_to_y_m =
       std::nullopt;  ///< dive now toward this y (the body dives once)
+  std::optional<robot::HeadRequest> head = std::nullopt;  ///< empty: the body's default head
+  bool get_up = false;  ///< lying after a dive: play get_up and stand on the line again
 };
 
 class KeeperPolicy {
@@ -47,6 +72,10 @@ class KeeperPolicy {
   /// Where the keeper stands when the episode starts.
   virtual double start_y_m() const = 0;
   virtual KeeperCommand decide(const KeeperObservation& obs) = 0;
+  /// Whether it needs its own head camera's percepts (KeeperObservation::frame).
+  virtual bool needs_camera() const { return false; }
+  /// Its behaviour's trace entry of the last camera tick; null when it keeps none.
+  virtual const behavior::TraceEntry* last_trace() const { return nullptr; }
 };
 
 /// Makes a policy from the scenario's keeper section and the episode's keeper stream.

@@ -34,6 +34,14 @@ nlohmann::ordered_json result_to_json(const EpisodeResult& r) {
                                       : nlohmann::ordered_json(nullptr);
   j["falls"] = r.falls;
   j["warnings"] = r.warnings;
+  nlohmann::ordered_json keeper;
+  keeper["policy"] = r.keeper.policy;
+  keeper["reaction_s"] =
+      r.keeper.reaction_s ? nlohmann::ordered_json(*r.keeper.reaction_s) : nlohmann::ordered_json();
+  keeper["dived"] = r.keeper.dived;
+  keeper["dive_side"] =
+      r.keeper.dived ? nlohmann::ordered_json(r.keeper.dive_side) : nlohmann::ordered_json();
+  j["keeper"] = keeper;
   if (r.outcome == Outcome::error) j["error"] = r.error;
   return j;
 }

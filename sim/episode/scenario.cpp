@@ -80,7 +80,7 @@ void read_ball(YamlMap& m, BallDef& b, bool& spot_given) {
   }
 }
 
-void read_keeper(YamlMap& m, KeeperDef& k) {
+void read_keeper(YamlMap& m, const std::string& base_dir, KeeperDef& k) {
   // `policy:` names any registered keeper policy; `script:` is its older name.
   std::optional<YamlValue> v = m.maybe("policy");
   const char* word = "policy";
@@ -96,7 +96,8 @@ void read_keeper(YamlMap& m, KeeperDef& k) {
         {"sway", KeeperScript::sway},
         {"random_walk", KeeperScript::random_walk},
         {"track_ball", KeeperScript::track_ball},
-        {"dive", KeeperScript::dive}};
+        {"dive", KeeperScript::dive},
+        {"agent", KeeperScript::agent}};
     k.policy = v->as_string();
     const auto it = shipped.find(k.policy);
     if (it != shipped.end()) {
@@ -118,6 +119,32 @@ void read_keeper(YamlMap& m, KeeperDef& k) {
   k.noise_m = m.get_double("noise_m", k.noise_m, 0.0, 5.0);
   k.dive_speed_mps = m.get_double("dive_speed_mps", k.dive_speed_mps, 0.0, 10.0);
   k.reaction_jitter_s = m.get_double("reaction_jitter_s", k.reaction_jitter_s, 0.0, 5.0);
+  // The agent's own camera rate and files: refused for a scripted keeper (it has neither).
+  for (const char* key : {"camera_rate_hz", "colors", "behavior", "params"})
+    if (k.script != KeeperScript::agent)
+      if (std::optional<YamlValue> v = m.maybe(key))
+        v->fail("only the agent keeper (policy: agent) has a camera and files of its own, not '" +
+                k.policy + "'");
+  k.behavior_file = asset_dir() + "/behavior/keeper.yaml";
+  k.params_file = asset_dir() + "/behavior/keeper_params.yaml";
+  if (k.script == KeeperScript::agent) {
+    k.camera_rate_hz = m.get_double("camera_rate_hz", k.camera_rate_hz, 1.0, 240.0);
+    // One file, or one per camera model ({realistic: FILE, ideal: FILE}), like `colors:`.
+    if (std::optional<YamlValue> v = m.maybe("colors")) {
+      if (v->node().IsMap()) {
+        YamlMap per_camera = v->as_map();
+        k.colors_realistic = per_camera.get_string("realistic", "");
+        k.colors_ideal = per_camera.get_string("ideal", "");
+        per_camera.finish();
+      } else {
+        k.colors_realistic = k.colors_ideal = v->as_string();
+      }
+      for (std::string* f : {&k.colors_realistic, &k.colors_ideal})
+        if (!f->empty()) *f = resolve(base_dir, *f);
+    }
+    k.behavior_file = resolve(base_dir, m.get_string("behavior", k.behavior_file));
+    k.params_file = resolve(base_dir, m.get_string("params", k.params_file));
+  }
   // The box figure's size keys went when the keeper became the humanoid model.
   for (const char* key : {"width_m", "height_m", "depth_m"})
     if (std::optional<YamlValue> v = m.maybe(key))
@@ -373,7 +400,7 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
     m.finish();
   }
   s.kicker.gait = s.kicker.profile.gait;
-  read_section(top, "keeper", [&](YamlMap& m) { read_keeper(m, s.keeper); });
+  read_section(top, "keeper", [&](YamlMap& m) { read_keeper(m, base_dir, s.keeper); });
   if (!overrides.camera_model.empty() && overrides.camera_model != "realistic" &&
       overrides.camera_model != "ideal")
     throw InputError("--camera: unknown camera model '" + overrides.camera_model +
@@ -413,6 +440,8 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
     }
   }
   s.colors_file = resolve(base_dir, s.colors_file);
+  s.keeper.colors_file = s.camera.realistic ? s.keeper.colors_realistic : s.keeper.colors_ideal;
+  if (s.keeper.colors_file.empty()) s.keeper.colors_file = s.colors_file;
   s.behavior_file =
       resolve(base_dir, top.get_string("behavior", asset_dir() + "/behavior/paper.yaml"));
   if (!overrides.behavior_table.empty()) s.behavior_file = overrides.behavior_table;

@@ -29,7 +29,7 @@ struct KickerDef {
 };
 
 /// The shipped keeper policies, and `custom` for one registered by a program.
-enum class KeeperScript { none, static_pose, sway, random_walk, track_ball, dive, custom };
+enum class KeeperScript { none, static_pose, sway, random_walk, track_ball, dive, agent, custom };
 
 struct KeeperDef {
   KeeperScript script = KeeperScript::static_pose;
@@ -45,6 +45,13 @@ struct KeeperDef {
   double noise_m = 0.05;           ///< track_ball: std-dev of the seen ball y
   double dive_speed_mps = 1.5;     ///< dive
   double reaction_jitter_s = 0.0;  ///< dive: std-dev of the seeded per-episode reaction delay
+  // The agent keeper (policy `agent`): its camera is the scenario's camera model at its own
+  // rate; its vision, automaton and thresholds are its own files (resolved paths).
+  double camera_rate_hz = 30.0;
+  std::string colors_file;  ///< keeper.colors for this camera; default: the scenario's
+  std::string colors_realistic, colors_ideal;  ///< keeper.colors per camera model, as given
+  std::string behavior_file;  ///< keeper.behavior; default assets/behavior/keeper.yaml
+  std::string params_file;    ///< keeper.params; default assets/behavior/keeper_params.yaml
 };
 
 /// The kicker's head camera. `model: realistic` (the default) is a lens with distortion,

@@ -306,7 +306,7 @@ DrawList build_draw_list(const Scenario& s, const std::vector<DrawItem>& static_
   if (d.model && d.kicker_links)
     append_robot(*d.model, *d.kicker_links, d.skip_link, c.kicker ? &*c.kicker : nullptr, list);
   if (d.model && d.keeper_links && !d.keeper_links->empty())
-    append_robot(*d.model, *d.keeper_links, -1, &c.keeper, list);
+    append_robot(*d.model, *d.keeper_links, d.keeper_skip_link, &c.keeper, list);
   if (list.look.enabled) {
     const Eigen::Vector3d& sun = list.light.to_sun;
     list.look.shadows.push_back(

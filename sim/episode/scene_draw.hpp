@@ -59,6 +59,7 @@ struct DynamicScene {
   const std::vector<Eigen::Isometry3d>* kicker_links = nullptr;
   int skip_link = -1;  ///< a kicker link not to draw (its own head, for the head camera)
   const std::vector<Eigen::Isometry3d>* keeper_links = nullptr;  ///< null or empty: no keeper
+  int keeper_skip_link = -1;  ///< a keeper link not to draw (its head, for its own camera)
 };
 
 /// The full draw list for one frame; under the field look with a soft shadow under the ball

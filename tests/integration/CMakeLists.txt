@@ -5,6 +5,7 @@ add_executable(integration_tests
   episode_test.cpp
   golden_test.cpp
   hostile_input_test.cpp
+  keeper_agent_test.cpp
   perception_test.cpp
   provenance_test.cpp
 )

@@ -25,16 +25,17 @@ namespace {
 // rolling resistance and the result lines' new fields (profile, aim, falls, ...). Changed
 // 2026-12-20: the realistic camera by default (its latency of one frame and 1 % dropped
 // frames reach the oracle's percepts too) and the recalibrated colour file in the
-// provenance. The
+// provenance. Changed again 2026-12-21: the result lines' `keeper` record (policy, reaction,
+// dive); with it erased the old value was reproduced, so no episode moved. The
 // same source gives other last bits under another compiler (clang's code for the ASan build
 // rounds differently from gcc's), so each compiler has its value; within one build the
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
 const char* kGolden =
-    "cbfc0c8ad98f5d3830a6974094adb84f3a1750030d366bfad57e4ed2332b4a00";  // clang 14, asan preset
+    "99181a5160d0cf315f1ee4ab71cf5e4b789902df05d44844bbf5e2ea673d7a5a";  // clang 14, asan preset
 #else
 const char* kGolden =
-    "52cbc92222c1349b06c84548497e327a57a3063038054680bbd9909844ea6bcd";  // gcc 12, release
+    "e95c70c0e14931478a546b86a2b8593cfd7ea38a614f4a310307287400e272fc";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {

@@ -56,8 +56,8 @@ TEST(Scenario, BadInputNamesFileLineAndKey) {
             "s.yaml:2: key 'ball.radius_m': value '-0.1' outside [0.01, 1]");
   // The list names every registered policy (other tests in this binary register more).
   EXPECT_EQ(error_of("keeper: {script: dance}\n")
-                .rfind("s.yaml:1: key 'keeper.script': unknown keeper script 'dance' (none, dive, "
-                       "random_walk, static, sway",
+                .rfind("s.yaml:1: key 'keeper.script': unknown keeper script 'dance' (none, agent, "
+                       "dive, random_walk, static, sway",
                        0),
             0u);
   EXPECT_NE(error_of("keeper: {y_m: 2.0}\n").find("keeper would leave the goal"),
@@ -98,7 +98,8 @@ void expect_scenario_matches(const Scenario& s, const YAML::Node& y,
       {"sway", KeeperScript::sway},
       {"random_walk", KeeperScript::random_walk},
       {"track_ball", KeeperScript::track_ball},
-      {"dive", KeeperScript::dive}};
+      {"dive", KeeperScript::dive},
+      {"agent", KeeperScript::agent}};
   const auto has = [&](const char* section, const char* key) {
     const bool h = y[section] && y[section][key];
     declared += h;
@@ -119,9 +120,12 @@ void expect_scenario_matches(const Scenario& s, const YAML::Node& y,
   EXPECT_DOUBLE_EQ(s.kicker.start.x, start.x());
   EXPECT_DOUBLE_EQ(s.kicker.start.y, start.y());
   EXPECT_DOUBLE_EQ(s.kicker.start.yaw, start.z());
-  EXPECT_EQ(
-      s.keeper.script,
-      scripts.at(has("keeper", "script") ? y["keeper"]["script"].as<std::string>() : "static"));
+  EXPECT_EQ(s.keeper.script,
+            scripts.at(has("keeper", "script")   ? y["keeper"]["script"].as<std::string>()
+                       : has("keeper", "policy") ? y["keeper"]["policy"].as<std::string>()
+                                                 : "static"));
+  if (has("keeper", "camera_rate_hz"))
+    EXPECT_DOUBLE_EQ(s.keeper.camera_rate_hz, y["keeper"]["camera_rate_hz"].as<double>());
   for (const KeeperKey& k : kKeeperKeys) {
     const double want =
         (has("keeper", k.key) ? y["keeper"][k.key].as<double>() : k.fallback) * k.scale;
@@ -147,6 +151,34 @@ void expect_scenario_matches(const Scenario& s, const YAML::Node& y,
 
 // The robot profile: kidsize unless the scenario names another; its keys overridable in
 // the scenario's profile: section; the gait the episode plays is the profile's.
+TEST(Scenario, TheAgentKeepersCameraAndFilesAreItsOwnAndRefusedForAScript) {
+  const Scenario a = parse_scenario(
+      "keeper: {policy: agent, camera_rate_hz: 15, colors: {realistic: k.yaml, ideal: i.yaml},"
+      " behavior: b.yaml, params: p.yaml}\n",
+      "dir/s.yaml", "dir");
+  EXPECT_EQ(a.keeper.script, KeeperScript::agent);
+  EXPECT_EQ(a.keeper.camera_rate_hz, 15.0);
+  EXPECT_EQ(a.keeper.colors_file, "dir/k.yaml");  // the realistic camera's
+  EXPECT_EQ(a.keeper.behavior_file, "dir/b.yaml");
+  EXPECT_EQ(a.keeper.params_file, "dir/p.yaml");
+  ScenarioOverrides ideal;
+  ideal.camera_model = "ideal";
+  EXPECT_EQ(parse_scenario("keeper: {policy: agent, colors: {realistic: k.yaml, ideal: i.yaml}}\n",
+                           "dir/s.yaml", "dir", ideal)
+                .keeper.colors_file,
+            "dir/i.yaml");
+  // Without keeper.colors it sees with the scenario's colour file.
+  const Scenario plain = parse_scenario("keeper: {policy: agent}\n", "dir/s.yaml", "dir");
+  EXPECT_EQ(plain.keeper.colors_file, plain.colors_file);
+  EXPECT_EQ(error_of("keeper: {policy: dive, camera_rate_hz: 15}\n"),
+            "s.yaml:1: key 'keeper.camera_rate_hz': only the agent keeper (policy: agent) has a "
+            "camera and files of its own, not 'dive'");
+  EXPECT_EQ(error_of("keeper: {policy: agent, camera_rate_hz: 0.5}\n"),
+            "s.yaml:1: key 'keeper.camera_rate_hz': value '0.5' outside [1, 240]");
+  EXPECT_EQ(error_of("keeper: {policy: agent, colors: {thermal: t.yaml}}\n"),
+            "s.yaml:1: key 'keeper.colors.thermal': unknown key");
+}
+
 TEST(Scenario, RobotProfileByNameWithOverrides) {
   const Scenario plain = parse_scenario("name: x\n", "x.yaml", ".");
   EXPECT_EQ(plain.kicker.profile.name, "kidsize");

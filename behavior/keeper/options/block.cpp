@@ -1,0 +1,12 @@
+#include "behavior/keeper/options/keeper_options.hpp"
+
+namespace spotkick::behavior {
+
+KeeperAction KeeperBlock::tick(const KeeperContext& ctx) {
+  KeeperAction a;
+  a.head = keeper_look(ctx);
+  a.target_y_m = crossing_target_y(ctx);
+  return a;  // at the gait's full side-step speed (no cap)
+}
+
+}  // namespace spotkick::behavior

@@ -1,0 +1,3 @@
+# bad input case: a keeper threshold misspelt
+symbolizer:
+  lost_frames: 10
