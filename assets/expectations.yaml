@@ -256,8 +256,9 @@ profiles:
         kick_direction_sd_deg: {max: 3}
         shot_speed_rel_sd: {max: 0.03}
         falls_per_episode: {max: 0.0}
+      # The agent keeper against the ideal kicker, which kicks to one place at one speed:
+      # a keeper that sees may stop all of it, so no goal-rate band (the baseline guards it).
       keeper_agent:
-        goal_rate: {min: 0.15}
         error_rate: {max: 0.0}
         median_time_to_shot_s: {max: 25}
         mean_shot_speed_mps: {min: 0.5, max: 5.4}
@@ -265,7 +266,6 @@ profiles:
         shot_speed_rel_sd: {max: 0.03}
         falls_per_episode: {max: 0.0}
       keeper_agent_15hz:
-        goal_rate: {min: 0.15}
         error_rate: {max: 0.0}
         median_time_to_shot_s: {max: 25}
         mean_shot_speed_mps: {min: 0.5, max: 5.4}
@@ -273,7 +273,6 @@ profiles:
         shot_speed_rel_sd: {max: 0.03}
         falls_per_episode: {max: 0.0}
       keeper_agent_dim:
-        goal_rate: {min: 0.15}
         error_rate: {max: 0.0}
         median_time_to_shot_s: {max: 25}
         mean_shot_speed_mps: {min: 0.5, max: 5.4}

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # The CI statistics gate (ctest label `stats`): seeded episodes of every shipped scenario in
-# two blocks, their outcome tables, then two checks per block:
+# three blocks, their outcome tables, then two checks per block:
 #   - kidsize: the shipped scenarios as they are (robot profile kidsize and the realistic
 #     camera, their defaults), EPISODES per scenario (60: each costs about 5x an ideal-camera
-#     episode on llvmpipe), baseline assets/gate_baseline.json;
-#   - ideal: the same scenarios with `--robot-profile ideal --camera ideal` (the bench's
+#     episode on llvmpipe), baseline assets/gate_baseline.json; the agent keeper's scenarios
+#     (keeper_agent*.yaml) apart:
+#   - agent: those as they are, EPISODES / 2 (30) per scenario (each renders two cameras per
+#     tick: twice a kidsize episode's cost), baseline assets/gate_baseline_agent.json;
+#   - ideal: every shipped scenario with `--robot-profile ideal --camera ideal` (the bench's
 #     original robot and camera: the first version's perfect world), 5/6 of EPISODES (50)
 #     per scenario, baseline assets/gate_baseline_ideal.json;
 #   - the sanity bands of assets/expectations.yaml (wide, physical: fail only when the whole
@@ -32,18 +35,29 @@ episodes="${2:-${SPOTKICK_STATS_EPISODES:-$baseline_episodes}}"
 out="${3:-build/stats-gate}"
 jobs="${SPOTKICK_JOBS:-$(nproc)}"
 scenarios=(assets/scenarios/*.yaml)
+agent_scenarios=(assets/scenarios/keeper_agent*.yaml)
+kidsize_scenarios=()
+for f in "${scenarios[@]}"; do
+  case "$f" in */keeper_agent*) ;; *) kidsize_scenarios+=("$f") ;; esac
+done
 status=0
 
-# run_block NAME BASELINE EPISODES BASELINE_EPISODES [batch options...]
+# run_block NAME BASELINE EPISODES BASELINE_EPISODES SCENARIO... -- [batch options...]
 run_block() {
   local name="$1" baseline="$2" n="$3" n_baseline="$4"
   shift 4
+  local files=()
+  while [ "$1" != -- ]; do
+    files+=("$1")
+    shift
+  done
+  shift
   local dir="$out/$name"
   # Only the files the gate writes go (OUT may be a folder of the caller's).
   [ "${SPOTKICK_GATE_RESUME:-0}" = 1 ] ||
     rm -f "$dir/episodes.jsonl" "$dir/shotmap.png" "$dir/summary.csv" "$dir/summary.json"
   echo "stats_gate: block $name, $n episodes per scenario" >&2
-  "$bin" batch "${scenarios[@]}" --episodes "$n" --jobs "$jobs" --seed "$gate_seed" --out "$dir" \
+  "$bin" batch "${files[@]}" --episodes "$n" --jobs "$jobs" --seed "$gate_seed" --out "$dir" \
     "$@" >/dev/null
   if [ "$rebaseline" = 1 ]; then
     "$bin" stats "$dir/episodes.jsonl" --write-baseline "$baseline"
@@ -60,9 +74,12 @@ run_block() {
     "${compare[@]}" || status=1
 }
 
-run_block kidsize assets/gate_baseline.json "$episodes" "$baseline_episodes"
+run_block kidsize assets/gate_baseline.json "$episodes" "$baseline_episodes" \
+  "${kidsize_scenarios[@]}" --
+run_block agent assets/gate_baseline_agent.json "$((episodes / 2))" "$((baseline_episodes / 2))" \
+  "${agent_scenarios[@]}" --
 run_block ideal assets/gate_baseline_ideal.json "$((episodes * 5 / 6))" "$((baseline_episodes * 5 / 6))" \
-  --robot-profile ideal --camera ideal
+  "${scenarios[@]}" -- --robot-profile ideal --camera ideal
 if [ "$rebaseline" = 1 ]; then
   echo "stats_gate: review 'git diff assets/gate_baseline*.json' and commit it with the reason" \
        "for the change" >&2
