@@ -39,6 +39,10 @@ EpisodeResult full_result() {
   r.kick_direction_error_deg = -1.0 / 7.0;
   r.falls = 2;
   r.warnings = 1;
+  r.keeper.policy = "agent";
+  r.keeper.reaction_s = 0.1 + 1.0 / 30.0;
+  r.keeper.dived = true;
+  r.keeper.dive_side = "left";
   r.error = "ignored unless the outcome is error";
   return r;
 }
@@ -65,7 +69,8 @@ TEST(ResultJson, KeysComeInTheDocumentedOrderWithTheirValues) {
                                          "aim",
                                          "kick_direction_error_deg",
                                          "falls",
-                                         "warnings"};
+                                         "warnings",
+                                         "keeper"};
   EXPECT_EQ(keys, want);
   EXPECT_EQ(j["scenario"], "keeper_sway");
   EXPECT_EQ(j["seed"].get<std::uint64_t>(), r.seed);
@@ -85,6 +90,23 @@ TEST(ResultJson, KeysComeInTheDocumentedOrderWithTheirValues) {
   EXPECT_EQ(j["kick_direction_error_deg"].get<double>(), -1.0 / 7.0);
   EXPECT_EQ(j["falls"], 2);
   EXPECT_EQ(j["warnings"], 1);
+  EXPECT_EQ(j["keeper"].dump(),
+            nlohmann::ordered_json({{"policy", "agent"},
+                                    {"reaction_s", 0.1 + 1.0 / 30.0},
+                                    {"dived", true},
+                                    {"dive_side", "left"}})
+                .dump());
+}
+
+// A keeper that never moved or never dived says so with null, not a made-up zero.
+TEST(ResultJson, AKeeperThatNeverMovedHasNullReactionAndDiveSide) {
+  EpisodeResult r = full_result();
+  r.keeper.reaction_s.reset();
+  r.keeper.dived = false;
+  const nlohmann::ordered_json j = result_to_json(r);
+  EXPECT_TRUE(j["keeper"]["reaction_s"].is_null());
+  EXPECT_EQ(j["keeper"]["dived"], false);
+  EXPECT_TRUE(j["keeper"]["dive_side"].is_null());
 }
 
 // Without a kick there is no aim and no direction error: null, not a made-up zero.

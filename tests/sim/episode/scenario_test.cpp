@@ -124,8 +124,9 @@ void expect_scenario_matches(const Scenario& s, const YAML::Node& y,
             scripts.at(has("keeper", "script")   ? y["keeper"]["script"].as<std::string>()
                        : has("keeper", "policy") ? y["keeper"]["policy"].as<std::string>()
                                                  : "static"));
-  if (has("keeper", "camera_rate_hz"))
+  if (has("keeper", "camera_rate_hz")) {
     EXPECT_DOUBLE_EQ(s.keeper.camera_rate_hz, y["keeper"]["camera_rate_hz"].as<double>());
+  }
   for (const KeeperKey& k : kKeeperKeys) {
     const double want =
         (has("keeper", k.key) ? y["keeper"][k.key].as<double>() : k.fallback) * k.scale;
