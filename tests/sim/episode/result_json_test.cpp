@@ -90,12 +90,11 @@ TEST(ResultJson, KeysComeInTheDocumentedOrderWithTheirValues) {
   EXPECT_EQ(j["kick_direction_error_deg"].get<double>(), -1.0 / 7.0);
   EXPECT_EQ(j["falls"], 2);
   EXPECT_EQ(j["warnings"], 1);
-  EXPECT_EQ(j["keeper"].dump(),
-            nlohmann::ordered_json({{"policy", "agent"},
-                                    {"reaction_s", 0.1 + 1.0 / 30.0},
-                                    {"dived", true},
-                                    {"dive_side", "left"}})
-                .dump());
+  EXPECT_EQ(j["keeper"].dump(), nlohmann::ordered_json({{"policy", "agent"},
+                                                        {"reaction_s", 0.1 + 1.0 / 30.0},
+                                                        {"dived", true},
+                                                        {"dive_side", "left"}})
+                                    .dump());
 }
 
 // A keeper that never moved or never dived says so with null, not a made-up zero.
