@@ -267,3 +267,55 @@ TEST(KeeperPolicy, ACustomDiveIsClampedToTheGoal) {
 
 }  // namespace
 }  // namespace spotkick::sim
+
+namespace spotkick::sim {
+namespace {
+
+// A seeing policy that dives toward +y at once, asks to get up when it lies, then wants
+// y = 0.2: the body lies, plays get_up while tipping back upright with its joints eased
+// (no link jumps), stands on its line where it lay and side-steps again.
+TEST(KeeperPolicy, AfterADiveASeeingKeeperGetsUpWhereItLayAndWalksAgain) {
+  struct DiveThenUp : KeeperPolicy {
+    double start_y_m() const override { return 0.0; }
+    bool needs_camera() const override { return true; }
+    KeeperCommand decide(const KeeperObservation& o) override {
+      KeeperCommand c;
+      c.target_y_m = 0.2;
+      if (!dived_) c.dive_to_y_m = 0.6, dived_ = true;
+      c.get_up = o.lying;
+      return c;
+    }
+    bool dived_ = false;
+  };
+  register_keeper_policy("test_dive_then_up",
+                         [](const KeeperDef&, Rng) { return std::make_unique<DiveThenUp>(); });
+  KeeperAgent k = make(with_keeper("{policy: test_dive_then_up}"));
+  const Eigen::Vector3d ball(3.0, 0.0, 0.07);
+  double t = 0;
+  bool lay = false;
+  double largest_link_step = 0;
+  std::vector<Eigen::Isometry3d> before = k.links();
+  for (int i = 0; i < 6000 && (!lay || k.diving()); ++i, t += 0.002) {
+    k.step(t, 0.002, ball, Eigen::Vector3d::Zero());
+    lay |= k.lying();
+    if (lay)  // while it gets up: how far any link moved in one 2 ms step
+      for (size_t j = 0; j < before.size(); ++j)
+        largest_link_step = std::max(largest_link_step,
+                                     (k.links()[j].translation() - before[j].translation()).norm());
+    before = k.links();
+  }
+  ASSERT_TRUE(lay);
+  EXPECT_FALSE(k.diving());  // standing again
+  EXPECT_EQ(k.dives(), 1);
+  const double lay_y = k.pose().translation().y();
+  EXPECT_NEAR(lay_y, 0.6, 0.01);       // where the dive took it, on its line
+  EXPECT_LT(largest_link_step, 0.01);  // under 5 m/s for every link: nothing jumps
+  // Upright: its head above its feet again.
+  const Eigen::Isometry3d standing = k.pose();
+  EXPECT_NEAR(standing.linear().col(2).z(), 1.0, 1e-9);
+  for (int i = 0; i < 1500; ++i, t += 0.002) k.step(t, 0.002, ball, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(k.pose().translation().y(), 0.2, 0.02);  // walking to where it is sent
+}
+
+}  // namespace
+}  // namespace spotkick::sim
