@@ -138,7 +138,7 @@ scenarios:
     falls_per_episode: {max: 0.3}
   keeper_agent:
     # The agent keeper (its own camera, vision, filter and automaton): a contest like the
-    # scripted dive, and it must save sometimes (the issue's bar: saves >= 10 %).
+    # scripted dive, and it must save sometimes (our bar: saves >= 10 %).
     goal_rate: {min: 0.15, max: 0.85}
     save_rate: {min: 0.10}
     error_rate: {max: 0.0}
