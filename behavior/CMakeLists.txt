@@ -10,7 +10,6 @@ add_library(spotkick_behavior
   keeper/keeper_option.cpp
   keeper/keeper_params.cpp
   keeper/keeper_symbolizer.cpp
-  keeper/options/block.cpp
   keeper/options/dive.cpp
   keeper/options/position.cpp
   keeper/options/recover.cpp

@@ -117,6 +117,15 @@ int Automaton::next(int state, int letter) const {
   return it == delta_.end() ? state : it->second;
 }
 
+int Automaton::choose_letter(int state, const std::vector<int>& priority,
+                             const std::vector<bool>& holds) const {
+  for (int w : priority)
+    if (holds[w] && has_transition(state, w)) return w;
+  for (int w : priority)
+    if (holds[w]) return w;
+  return -1;
+}
+
 bool Automaton::has_transition(int state, int letter) const {
   return delta_.count({state, letter}) != 0;
 }

@@ -39,6 +39,12 @@ class Automaton {
   int next(int state, int letter) const;
   /// Whether delta(state, letter) is defined.
   bool has_transition(int state, int letter) const;
+  /// The symbolisers' rule for which letter a tick emits when several hold: the first of
+  /// PRIORITY (letter indices, highest first) that HOLDS (indexed like letters()) and has a
+  /// transition from STATE, else the first that holds (it leaves the state unchanged); -1
+  /// when none holds.
+  int choose_letter(int state, const std::vector<int>& priority,
+                    const std::vector<bool>& holds) const;
   /// The path of states read along WORD (one more entry than the word).
   std::vector<int> run(const std::vector<int>& word) const;
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "behavior/behavior_types.hpp"
+#include "behavior/child_machine.hpp"
 #include "behavior/world_belief.hpp"
 
 namespace spotkick::behavior {
@@ -23,29 +24,15 @@ struct OptionOutput {
   bool looking_at_ball = true;  ///< a frame without the ball counts as "lost" only then
 };
 
-class Option {
+class Option : public ChildMachine {
  public:
-  explicit Option(std::string initial_child) : initial_(std::move(initial_child)) {}
+  using ChildMachine::ChildMachine;
   virtual ~Option() = default;
 
   /// Called when the top-level state becomes active.
-  virtual void enter(const OptionContext& ctx) { go(initial_, ctx.in.time_s); }
+  virtual void enter(const OptionContext& ctx) { restart(ctx.in.time_s); }
   /// One control tick.
   virtual OptionOutput tick(OptionContext& ctx) = 0;
-
-  const std::string& child() const { return child_; }
-  /// Seconds since the current child state was entered.
-  double child_time(double now) const { return now - child_since_; }
-  /// Switches the child state (public so tests can start an option in any child state).
-  void go(const std::string& child, double now) {
-    child_ = child;
-    child_since_ = now;
-  }
-
- private:
-  std::string initial_;
-  std::string child_;
-  double child_since_ = 0.0;
 };
 
 /// Head angles that look at a field point at height Z_M from a camera CAMERA_HEIGHT_M up

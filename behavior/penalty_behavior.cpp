@@ -86,13 +86,7 @@ BehaviorOutput PenaltyBehavior::tick(const BehaviorInput& in) {
     started_ = true;
   }
   const int letter = symbolizer_.letter(state_, belief_, in);
-  if (letter >= 0) {
-    const int next = automaton_.next(state_, letter);
-    if (next != state_) {
-      state_ = next;
-      options_[state_]->enter(ctx);
-    }
-  }
+  advance_state(automaton_, letter, state_, options_, ctx);
   const OptionOutput o = options_[state_]->tick(ctx);
   looked_at_ball_ = o.looking_at_ball;
 

@@ -57,12 +57,7 @@ std::vector<bool> Symbolizer::conditions(const WorldBelief& b, const BehaviorInp
 }
 
 int Symbolizer::letter(int state, const WorldBelief& belief, const BehaviorInput& in) {
-  const std::vector<bool> holds = conditions(belief, in);
-  for (int w : priority_)
-    if (holds[w] && automaton_.has_transition(state, w)) return w;
-  for (int w : priority_)
-    if (holds[w]) return w;
-  return -1;
+  return automaton_.choose_letter(state, priority_, conditions(belief, in));
 }
 
 }  // namespace spotkick::behavior

@@ -13,7 +13,6 @@ KeeperBehavior::KeeperBehavior(const Automaton& automaton, FieldInfo field, Keep
       symbolizer_(automaton, params, field),
       belief_(params),
       state_(automaton.initial()) {
-  belief_.lost_s = params.lost_s;
   const std::vector<AutomatonState>& states = automaton.states();
   for (size_t i = 0; i < states.size(); ++i) {
     options_.push_back(make_keeper_option(states[i].option));
@@ -43,13 +42,7 @@ KeeperOutput KeeperBehavior::tick(const KeeperInput& in) {
     started_ = true;
   }
   const int letter = symbolizer_.letter(state_, belief_, in);
-  if (letter >= 0) {
-    const int next = automaton_.next(state_, letter);
-    if (next != state_) {
-      state_ = next;
-      options_[state_]->enter(ctx);
-    }
-  }
+  advance_state(automaton_, letter, state_, options_, ctx);
   KeeperOutput out;
   out.action = options_[state_]->tick(ctx);
   out.trace.time_s = in.time_s;

@@ -11,11 +11,10 @@ void KeeperBelief::update(const KeeperInput& in, const FieldInfo& field) {
   const vision::BallPercept& b = in.percepts.ball;
   // Down (diving, lying, getting up) its camera's pose is unknown: sightings are dropped.
   if (in.frame && !in.down && b.status == vision::SeenStatus::seen) {
-    ++sightings;
     const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
     const Eigen::Vector2d z(pose.x + c * b.position_m.x() - s * b.position_m.y(),
                             pose.y + s * b.position_m.x() + c * b.position_m.y());
-    if (tracker.update(in.percepts.time_s, z, b.position_m.norm())) ++used;
+    tracker.update(in.percepts.time_s, z, b.position_m.norm());
   }
   tracker.predict_to(time_s);
   seen_recently = tracker.tracking() && time_s - tracker.last_update_s() <= lost_s;

@@ -12,7 +12,8 @@
 namespace spotkick::behavior {
 
 struct KeeperBelief {
-  explicit KeeperBelief(const KeeperParams& params) : tracker(params.tracker) {}
+  explicit KeeperBelief(const KeeperParams& params)
+      : tracker(params.tracker), lost_s(params.lost_s) {}
 
   /// One camera tick: a delivered ball sighting updates the filter, then it is moved to now.
   void update(const KeeperInput& in, const FieldInfo& field);
@@ -23,9 +24,7 @@ struct KeeperBelief {
   std::optional<Eigen::Vector2d> ball;         ///< the filter's ball now, field frame
   std::optional<CrossingPrediction> crossing;  ///< of the goal line, from the filter
   bool seen_recently = false;                  ///< the filter used a sighting within lost_s
-  int sightings = 0;                           ///< ball sightings delivered so far
-  int used = 0;                                ///< ... of which the filter used
-  double lost_s = 0.5;
+  double lost_s;
 };
 
 /// Where on its line the keeper halves the angle the goal subtends at BALL (the angle

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "behavior/child_machine.hpp"
 #include "behavior/keeper/keeper_belief.hpp"
 
 namespace spotkick::behavior {
@@ -16,22 +17,12 @@ struct KeeperContext {
   const FieldInfo& field;
 };
 
-class KeeperOption {
+class KeeperOption : public ChildMachine {
  public:
-  explicit KeeperOption(std::string initial_child) : initial_(std::move(initial_child)) {}
+  using ChildMachine::ChildMachine;
   virtual ~KeeperOption() = default;
-  virtual void enter(const KeeperContext& ctx) { go(initial_, ctx.in.time_s); }
+  virtual void enter(const KeeperContext& ctx) { restart(ctx.in.time_s); }
   virtual KeeperAction tick(const KeeperContext& ctx) = 0;
-  const std::string& child() const { return child_; }
-  double child_time(double now) const { return now - child_since_; }
-  void go(const std::string& child, double now) {
-    child_ = child;
-    child_since_ = now;
-  }
-
- private:
-  std::string initial_, child_;
-  double child_since_ = 0.0;
 };
 
 /// Head angles toward the believed ball, else toward the penalty mark.

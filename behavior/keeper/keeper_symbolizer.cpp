@@ -8,6 +8,8 @@ namespace spotkick::behavior {
 KeeperSymbolizer::KeeperSymbolizer(const Automaton& automaton, KeeperParams params, FieldInfo field)
     : automaton_(automaton), params_(params), field_(field), index_(kLetters + 1, -1) {
   for (int k = 1; k <= kLetters; ++k) index_[k] = automaton.letter_index("k" + std::to_string(k));
+  for (int k : {8, 6, 7, 5, 4, 3, 2, 1})
+    if (index_[k] >= 0) priority_.push_back(index_[k]);
 }
 
 std::vector<bool> KeeperSymbolizer::conditions(const KeeperBelief& b, const KeeperInput& in) const {
@@ -41,15 +43,11 @@ std::vector<bool> KeeperSymbolizer::conditions(const KeeperBelief& b, const Keep
 }
 
 int KeeperSymbolizer::letter(int state, const KeeperBelief& b, const KeeperInput& in) const {
-  static const int kPriority[] = {8, 6, 7, 5, 4, 3, 2, 1};
-  const std::vector<bool> holds = conditions(b, in);
-  int first = -1;
-  for (int k : kPriority) {
-    if (!holds[k] || index_[k] < 0) continue;
-    if (automaton_.has_transition(state, index_[k])) return index_[k];
-    if (first < 0) first = index_[k];
-  }
-  return first;
+  const std::vector<bool> by_k = conditions(b, in);
+  std::vector<bool> holds(automaton_.letters().size(), false);
+  for (int k = 1; k <= kLetters; ++k)
+    if (index_[k] >= 0) holds[index_[k]] = by_k[k];
+  return automaton_.choose_letter(state, priority_, holds);
 }
 
 }  // namespace spotkick::behavior

@@ -37,7 +37,8 @@ class KeeperSymbolizer {
   const Automaton& automaton_;
   KeeperParams params_;
   FieldInfo field_;
-  std::vector<int> index_;  // automaton letter index of k1..k8 (-1: not in the table)
+  std::vector<int> index_;     // automaton letter index of k1..k8 (-1: not in the table)
+  std::vector<int> priority_;  // letter indices in the order k8 k6 k7 k5 k4 k3 k2 k1
 };
 
 }  // namespace spotkick::behavior

@@ -34,17 +34,16 @@ HeadCamera::HeadCamera(const CameraDef& def, const LightingDef& lighting,
                        PhaseProfile& profile, DrawFn draw, PoseFn pose)
     : def_(def),
       lighting_(lighting),
-      lens_(std::move(lens)),
       noise_rng_(noise),
       profile_(profile),
       draw_(std::move(draw)),
       pose_(std::move(pose)) {
   render_view_.intrinsics = def.intrinsics();
   context.make_current();
-  if (lens_) {
-    render_view_.intrinsics = lens_->source();
+  if (lens) {
+    render_view_.intrinsics = lens->source();
     sensor_ = std::make_unique<Sensor>(def.sensor, def.width, def.height);
-    const std::shared_ptr<const LensRemap> l = lens_;
+    const std::shared_ptr<const LensRemap> l = std::move(lens);
     sensor_->set_optics(l->source().width, l->source().height, l->camera_row_of_source_row(),
                         [l](const cv::Mat& in, cv::Mat& out) { l->apply(in, out); });
     subframe_times_ = sensor_->begin_frame(0.0).times_s;

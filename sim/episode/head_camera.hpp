@@ -48,7 +48,6 @@ class HeadCamera {
   void capture(long long tick);
   const cv::Mat& image() const { return image_; }
   bool realistic() const { return sensor_ != nullptr; }
-  double rate_hz() const { return def_.rate_hz; }
   /// The pinhole the GL renderer draws (wider than the image when there is a lens).
   const CameraView& render_view() const { return render_view_; }
   Renderer& renderer() { return *renderer_; }
@@ -59,7 +58,6 @@ class HeadCamera {
   void render_subframe(int i);
   const CameraDef def_;
   const LightingDef& lighting_;
-  std::shared_ptr<const LensRemap> lens_;
   Rng noise_rng_;
   PhaseProfile& profile_;
   DrawFn draw_;

@@ -70,11 +70,21 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
   left_foot_ = model.link_index("l_foot");
   right_foot_ = model.link_index("r_foot");
   half_goal_ = std::max(0.0, 0.5 * s.goal.width_m - half_width_);
-  goal_half_width_ = 0.5 * s.goal.width_m;
-  post_radius_ = 0.5 * s.goal.post_diameter_m;
-  ball_radius_ = s.ball.radius_m;
   const double y = policy_->start_y_m();
   speed_limit_ = gait.max_vy_mps;
+  get_up_ = &motions.get("get_up");
+  // What the policy is told of the field and of its body, the same every step.
+  obs_.reach_y_m = half_goal_;
+  obs_.goal_line_x_m = goal_x_;
+  obs_.spot = spot_;
+  obs_.half_width_m = half_width_;
+  obs_.side_speed_mps = speed_limit_;
+  obs_.camera_height_m = camera_height_;
+  obs_.dive_cover_m = height_ * std::sin(kDiveTiltRad);
+  obs_.dive_tip_s = kDiveTiltRad / kDiveTiltRateRadps;
+  obs_.goal_half_width_m = 0.5 * s.goal.width_m;
+  obs_.post_radius_m = 0.5 * s.goal.post_diameter_m;
+  obs_.ball_radius_m = s.ball.radius_m;
   gait_.emplace(model, gait, robot::Pose2{line_x_, y, M_PI}, Rng(0), &motions);
   update_links();
 }
@@ -84,28 +94,18 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
                        const vision::Percepts* frame, bool play_decided) {
   if (!present()) return;
   robot::MotionRequest request;
-  KeeperObservation obs;
+  // The field's and the body's figures were filled in once (constructor); what changes:
+  KeeperObservation& obs = obs_;
   obs.time_s = t + dt;
   obs.ball_position = ball_p;
   obs.ball_velocity = ball_v;
   obs.kicker_xy = kicker_xy;
-  obs.keeper_y_m = dive_target_ ? dive_y_ : gait_->pose().y;
-  obs.reach_y_m = half_goal_;
-  obs.goal_line_x_m = goal_x_;
-  obs.spot = spot_;
   obs.frame = frame;
   obs.pose = odometry();
+  obs.keeper_y_m = obs.pose.y;
   obs.down = diving();
   obs.lying = lying_;
   obs.play_decided = play_decided;
-  obs.half_width_m = half_width_;
-  obs.side_speed_mps = speed_limit_;
-  obs.camera_height_m = camera_height_;
-  obs.dive_cover_m = height_ * std::sin(kDiveTiltRad);
-  obs.dive_tip_s = kDiveTiltRad / kDiveTiltRateRadps;
-  obs.goal_half_width_m = goal_half_width_;
-  obs.post_radius_m = post_radius_;
-  obs.ball_radius_m = ball_radius_;
   if (!dive_target_) {
     const KeeperCommand cmd = policy_->decide(obs);
     if (cmd.head) head_ = *cmd.head;
@@ -154,7 +154,7 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
 }
 
 void KeeperAgent::advance_get_up(double dt) {
-  const robot::Motion& get_up = motions_.get("get_up");
+  const robot::Motion& get_up = *get_up_;
   get_up_time_ += dt;
   const double s = std::min(1.0, get_up_time_ / get_up.duration_s());
   // From the dive's held pose into the motion over its first kGetUpBlendS: a jump of the

@@ -74,7 +74,6 @@ class KeeperAgent {
   Eigen::Isometry3d camera_in_robot() const;
   /// Its own ground pose (odometry): exact, its gait has no slip.
   robot::Pose2 odometry() const;
-  double side_speed_mps() const { return speed_limit_; }
   /// The keeper's joint angles now (for tests); empty without a keeper.
   const robot::JointAngles& joint_angles() const {
     static const robot::JointAngles none;
@@ -100,9 +99,10 @@ class KeeperAgent {
   int dives_ = 0;
   int left_foot_ = -1, right_foot_ = -1;  // link indices
   double line_x_ = 0, goal_x_ = 0, half_goal_ = 0, half_width_ = 0, height_ = 0;
-  double ankle_height_ = 0;   // ankle axis above the sole
-  double camera_height_ = 0;  // the camera link above the ground, standing
-  double goal_half_width_ = 0, post_radius_ = 0, ball_radius_ = 0;
+  double ankle_height_ = 0;                // ankle axis above the sole
+  double camera_height_ = 0;               // the camera link above the ground, standing
+  KeeperObservation obs_;                  // the constant part filled in once; step() sets the rest
+  const robot::Motion* get_up_ = nullptr;  // the motion library's get_up
   Eigen::Vector2d spot_;
   std::unique_ptr<KeeperPolicy> policy_;
   std::optional<robot::GaitPlayer> gait_;

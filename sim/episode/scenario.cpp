@@ -24,6 +24,24 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
   return base_dir + "/" + path;
 }
 
+// A colour file given as one path or one per camera model ({realistic: PATH, ideal: PATH}),
+// resolved against BASE_DIR; a model the map leaves out gets an empty path.
+PerCameraFiles read_per_camera_files(const YamlValue& v, const std::string& base_dir) {
+  PerCameraFiles f;
+  if (v.node().IsMap()) {
+    YamlMap per_camera = v.as_map();
+    f.realistic = per_camera.get_string("realistic", "");
+    f.ideal = per_camera.get_string("ideal", "");
+    per_camera.finish();
+  } else {
+    f.realistic = f.ideal = v.as_string();
+    if (f.realistic.empty()) v.fail("an empty path");
+  }
+  f.realistic = resolve(base_dir, f.realistic);
+  f.ideal = resolve(base_dir, f.ideal);
+  return f;
+}
+
 std::string dir_of(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? "." : path.substr(0, slash);
@@ -129,19 +147,9 @@ void read_keeper(YamlMap& m, const std::string& base_dir, KeeperDef& k) {
   k.params_file = asset_dir() + "/behavior/keeper_params.yaml";
   if (k.script == KeeperScript::agent) {
     k.camera_rate_hz = m.get_double("camera_rate_hz", k.camera_rate_hz, 1.0, 240.0);
-    // One file, or one per camera model ({realistic: FILE, ideal: FILE}), like `colors:`.
-    if (std::optional<YamlValue> v = m.maybe("colors")) {
-      if (v->node().IsMap()) {
-        YamlMap per_camera = v->as_map();
-        k.colors_realistic = per_camera.get_string("realistic", "");
-        k.colors_ideal = per_camera.get_string("ideal", "");
-        per_camera.finish();
-      } else {
-        k.colors_realistic = k.colors_ideal = v->as_string();
-      }
-      for (std::string* f : {&k.colors_realistic, &k.colors_ideal})
-        if (!f->empty()) *f = resolve(base_dir, *f);
-    }
+    // One file, or one per camera model, like `colors:`.
+    if (std::optional<YamlValue> v = m.maybe("colors"))
+      k.colors_by_camera = read_per_camera_files(*v, base_dir);
     k.behavior_file = resolve(base_dir, m.get_string("behavior", k.behavior_file));
     k.params_file = resolve(base_dir, m.get_string("params", k.params_file));
   }
@@ -429,18 +437,10 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
   s.colors_file =
       asset_dir() + "/colors/" + default_colors_file(s.camera.realistic, s.scene.white_goals);
   if (std::optional<YamlValue> v = top.maybe("colors")) {
-    if (v->node().IsMap()) {
-      YamlMap per_camera = v->as_map();
-      s.colors_file =
-          per_camera.get_string(s.camera.realistic ? "realistic" : "ideal", s.colors_file);
-      per_camera.get_string(s.camera.realistic ? "ideal" : "realistic", "");  // may name both
-      per_camera.finish();
-    } else {
-      s.colors_file = v->as_string();
-    }
+    const PerCameraFiles given = read_per_camera_files(*v, base_dir);
+    if (!given.of(s.camera.realistic).empty()) s.colors_file = given.of(s.camera.realistic);
   }
-  s.colors_file = resolve(base_dir, s.colors_file);
-  s.keeper.colors_file = s.camera.realistic ? s.keeper.colors_realistic : s.keeper.colors_ideal;
+  s.keeper.colors_file = s.keeper.colors_by_camera.of(s.camera.realistic);
   if (s.keeper.colors_file.empty()) s.keeper.colors_file = s.colors_file;
   s.behavior_file =
       resolve(base_dir, top.get_string("behavior", asset_dir() + "/behavior/paper.yaml"));

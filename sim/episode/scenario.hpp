@@ -28,6 +28,14 @@ struct KickerDef {
   std::string policy = "automaton";  ///< a registered KickerPolicy (sim/episode/kicker_policy.hpp)
 };
 
+/// A file named per camera model (`colors:`, `keeper.colors`); empty where none is named.
+struct PerCameraFiles {
+  std::string realistic, ideal;
+  const std::string& of(bool realistic_camera) const {
+    return realistic_camera ? realistic : ideal;
+  }
+};
+
 /// The shipped keeper policies, and `custom` for one registered by a program.
 enum class KeeperScript { none, static_pose, sway, random_walk, track_ball, dive, agent, custom };
 
@@ -48,10 +56,10 @@ struct KeeperDef {
   // The agent keeper (policy `agent`): its camera is the scenario's camera model at its own
   // rate; its vision, automaton and thresholds are its own files (resolved paths).
   double camera_rate_hz = 30.0;
-  std::string colors_file;  ///< keeper.colors for this camera; default: the scenario's
-  std::string colors_realistic, colors_ideal;  ///< keeper.colors per camera model, as given
-  std::string behavior_file;  ///< keeper.behavior; default assets/behavior/keeper.yaml
-  std::string params_file;    ///< keeper.params; default assets/behavior/keeper_params.yaml
+  std::string colors_file;          ///< keeper.colors for this camera; default: the scenario's
+  PerCameraFiles colors_by_camera;  ///< keeper.colors per camera model, as given
+  std::string behavior_file;        ///< keeper.behavior; default assets/behavior/keeper.yaml
+  std::string params_file;          ///< keeper.params; default assets/behavior/keeper_params.yaml
 };
 
 /// The kicker's head camera. `model: realistic` (the default) is a lens with distortion,

@@ -13,18 +13,20 @@ class KeeperPosition : public KeeperOption {
   KeeperAction tick(const KeeperContext& ctx) override;
 };
 
-/// s1: the ball comes toward the goal: side-step toward the predicted crossing.
+/// s1: the ball comes toward the goal: side-step toward the predicted crossing at the
+/// gait's full speed.
 class KeeperTrack : public KeeperOption {
  public:
-  KeeperTrack() : KeeperOption("follow") {}
+  explicit KeeperTrack(std::string child = "follow") : KeeperOption(std::move(child)) {}
   KeeperAction tick(const KeeperContext& ctx) override;
 };
 
-/// s2: the crossing is within standing reach: get the body in line with it at full speed.
-class KeeperBlock : public KeeperOption {
+/// s2: the crossing is within standing reach: get the body in line with it, as s1 does; the
+/// states differ in the table (s2 stays when the ball is lost near the body, s1 goes back to
+/// positioning).
+class KeeperBlock : public KeeperTrack {
  public:
-  KeeperBlock() : KeeperOption("step") {}
-  KeeperAction tick(const KeeperContext& ctx) override;
+  KeeperBlock() : KeeperTrack("step") {}
 };
 
 /// s3: dive toward the predicted crossing (child `dive` the first tick, then `down`); the
