@@ -1,0 +1,2 @@
+# bad input case (tests/bad_inputs/cases.txt)
+colors: ""
