@@ -84,7 +84,7 @@ target_include_directories(spotkick_all INTERFACE $<BUILD_INTERFACE:${PROJECT_SO
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(spotkick_all PROPERTIES EXPORT_NAME spotkick)
 add_library(spotkick::spotkick ALIAS spotkick_all)
-set(spotkick_libraries common vision robot behavior render camera world analysis episode batch sim)
+set(spotkick_libraries common vision robot behavior render camera world analysis episode batch match sim)
 foreach(module ${spotkick_libraries})
   set_target_properties(spotkick_${module} PROPERTIES EXPORT_NAME ${module})
   list(APPEND spotkick_library_targets spotkick_${module})

@@ -4,9 +4,11 @@ add_executable(spotkick
   cmd_batch.cpp
   cmd_fsm.cpp
   cmd_gaitgen.cpp
+  cmd_match.cpp
   cmd_render.cpp
   cmd_run.cpp
   cmd_stats.cpp
+  cmd_tournament.cpp
   cmd_vision.cpp
   cmd_calibrate.cpp
   image_files.cpp

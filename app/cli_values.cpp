@@ -1,6 +1,7 @@
 #include "app/cli_values.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 
 #include "common/error.hpp"
@@ -19,6 +20,14 @@ std::uint64_t parse_seed(const std::string& flag, const std::string& text) {
   const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
   if (errno == ERANGE) bad();
   return v;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  int k = -1, n = -1;
+  char slash = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/')
+    throw InputError("--shard: expected K/N (e.g. 0/4), got '" + text + "'");
+  return {k, n};
 }
 
 }  // namespace spotkick::app

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_values.hpp"
 #include "app/commands.hpp"
 #include "common/error.hpp"
 #include "sim/analysis/stats.hpp"
@@ -12,15 +13,6 @@
 namespace spotkick::app {
 
 namespace {
-
-// Parses "K/N".
-std::pair<int, int> parse_shard(const std::string& text) {
-  int k = -1, n = -1;
-  char slash = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/')
-    throw InputError("--shard: expected K/N (e.g. 0/4), got '" + text + "'");
-  return {k, n};
-}
 
 // This program again, as a batch-worker with the batch's scenarios, table and seed.
 std::vector<std::string> worker_command(const BatchArgs& args) {

@@ -89,6 +89,40 @@ struct StatsArgs {
 };
 int cmd_stats(const StatsArgs& args);
 
+struct MatchArgs {
+  std::vector<std::string> teams;  ///< two team files
+  std::string scenario;            ///< the venue (default: the shipped default scenario)
+  std::string camera;              ///< the venue's camera model override
+  std::uint64_t seed = 1;
+  bool json = false;
+  std::string record_dir;
+};
+int cmd_match(const MatchArgs& args);
+
+struct TournamentArgs {
+  std::vector<std::string> teams;
+  std::string scenario;
+  std::string camera;
+  long long matches = 10;
+  int jobs = 1;
+  std::uint64_t seed = 1;
+  std::string out_dir = "tournament";
+  std::string shard;  ///< "K/N"; empty: from the environment
+  int shards = -1;    ///< N for Kubernetes' JOB_COMPLETION_INDEX
+  bool json = false;
+  int worker_id = -1;  ///< tournament-worker only
+};
+int cmd_tournament(const TournamentArgs& args);
+/// The hidden `tournament-worker` subcommand (started by `tournament --jobs J`).
+int cmd_tournament_worker(const TournamentArgs& args);
+
+struct StandingsArgs {
+  std::vector<std::string> files;  ///< matches.jsonl of a tournament or its shards
+  std::string out_dir;             ///< write standings.json, .csv, pairings.csv, win_matrix.png
+  bool json = false;
+};
+int cmd_standings(const StandingsArgs& args);
+
 int cmd_fsm_check(const std::string& table);
 int cmd_fsm_run(const std::string& table, const std::string& word, bool json);
 

@@ -25,12 +25,18 @@ struct Cli {
   VisionArgs vision;
   GaitgenArgs gaitgen;
   CalibrateArgs calibrate;
-  std::string run_seed = "1", render_seed = "1", batch_seed = "1";
+  MatchArgs match;
+  TournamentArgs tournament;
+  StandingsArgs standings;
+  std::string run_seed = "1", render_seed = "1", batch_seed = "1", match_seed = "1",
+              tournament_seed = "1";
   std::string table, word;
   bool fsm_json = false;
   CLI::App *run_cmd = nullptr, *render_cmd = nullptr, *batch_cmd = nullptr, *stats_cmd = nullptr,
            *vision_cmd = nullptr, *gaitgen_cmd = nullptr, *check_cmd = nullptr,
-           *fsm_run_cmd = nullptr, *batch_worker_cmd = nullptr, *calibrate_cmd = nullptr;
+           *fsm_run_cmd = nullptr, *batch_worker_cmd = nullptr, *calibrate_cmd = nullptr,
+           *match_cmd = nullptr, *tournament_cmd = nullptr, *tournament_worker_cmd = nullptr,
+           *standings_cmd = nullptr;
 };
 
 // Options that replace part of every scenario a command runs (to compare variants).
@@ -114,6 +120,55 @@ void add_stats(Cli& c) {
   cmd->add_flag("--json", c.stats.json, "Print JSON");
 }
 
+// The venue of matches: a scenario (its field, ball, light and camera) and its camera model.
+void add_venue(CLI::App* cmd, std::string& scenario, std::string& camera) {
+  cmd->add_option("--scenario", scenario,
+                  "The venue: a scenario whose field, ball, light and camera the trials use "
+                  "(default: the shipped default scenario)");
+  cmd->add_option("--camera", camera, "Camera model replacing the venue's: realistic or ideal");
+}
+
+void add_matches(Cli& c) {
+  CLI::App* match = c.match_cmd = c.app.add_subcommand(
+      "match", "Play a penalty shoot-out between two teams (five kicks each, sudden death)");
+  match->add_option("teams", c.match.teams, "Two team files (assets/teams/*.yaml)")
+      ->required()
+      ->expected(2);
+  add_venue(match, c.match.scenario, c.match.camera);
+  match->add_option("--seed", c.match_seed, "Match seed (0 .. 2^64-1)");
+  match->add_flag("--json", c.match.json, "Print the match as one JSON object");
+  match->add_option("--record", c.match.record_dir,
+                    "Write each trial's videos and trace (trial_NN_TEAM/) and match.png here");
+
+  CLI::App* t = c.tournament_cmd = c.app.add_subcommand(
+      "tournament", "Every pairing of the teams plays M shoot-outs; standings and ratings");
+  t->add_option("teams", c.tournament.teams, "Team files (at least two)")->required();
+  add_venue(t, c.tournament.scenario, c.tournament.camera);
+  t->add_option("--matches", c.tournament.matches, "Matches per pairing");
+  c.tournament.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  t->add_option("--jobs", c.tournament.jobs, "Parallel workers (default: one per core)");
+  t->add_option("--seed", c.tournament_seed, "Tournament seed (0 .. 2^64-1)");
+  t->add_option("--out", c.tournament.out_dir, "Output directory (resumable)");
+  t->add_option("--shard", c.tournament.shard,
+                "K/N: play only matches g with g % N == K (default: from SLURM_ARRAY_* or "
+                "JOB_COMPLETION_INDEX)");
+  t->add_option("--shards", c.tournament.shards, "N for a Kubernetes indexed Job");
+  t->add_flag("--json", c.tournament.json, "Print the standings as JSON");
+  CLI::App* worker = c.tournament_worker_cmd = c.app.add_subcommand("tournament-worker", "");
+  worker->group("");
+  worker->add_option("teams", c.tournament.teams)->required();
+  add_venue(worker, c.tournament.scenario, c.tournament.camera);
+  worker->add_option("--seed", c.tournament_seed);
+  worker->add_option("--worker-id", c.tournament.worker_id)->required();
+
+  CLI::App* s = c.standings_cmd = c.app.add_subcommand(
+      "standings", "Standings and ratings of matches.jsonl files (shards are merged)");
+  s->add_option("matches", c.standings.files, "matches.jsonl files")->required();
+  s->add_option("--out", c.standings.out_dir,
+                "Write standings.json, standings.csv, pairings.csv and win_matrix.png here");
+  s->add_flag("--json", c.standings.json, "Print JSON");
+}
+
 void add_vision_and_tools(Cli& c) {
   CLI::App* vision = c.vision_cmd =
       c.app.add_subcommand("vision", "Run the vision core on an image");
@@ -169,11 +224,17 @@ int dispatch(Cli& c) {
   c.run.seed = parse_seed("--seed", c.run_seed);
   c.render.seed = parse_seed("--seed", c.render_seed);
   c.batch.seed = parse_seed("--seed", c.batch_seed);
+  c.match.seed = parse_seed("--seed", c.match_seed);
+  c.tournament.seed = parse_seed("--seed", c.tournament_seed);
   if (*c.run_cmd) return cmd_run(c.run);
   if (*c.render_cmd) return cmd_render(c.render);
   if (*c.batch_cmd) return cmd_batch(c.batch);
   if (*c.batch_worker_cmd) return cmd_batch_worker(c.batch);
   if (*c.stats_cmd) return cmd_stats(c.stats);
+  if (*c.match_cmd) return cmd_match(c.match);
+  if (*c.tournament_cmd) return cmd_tournament(c.tournament);
+  if (*c.tournament_worker_cmd) return cmd_tournament_worker(c.tournament);
+  if (*c.standings_cmd) return cmd_standings(c.standings);
   if (*c.vision_cmd) return cmd_vision(c.vision);
   if (*c.gaitgen_cmd) return cmd_gaitgen(c.gaitgen);
   if (*c.calibrate_cmd) return cmd_calibrate(c.calibrate);
@@ -192,6 +253,7 @@ int main(int argc, char** argv) {
   add_render(cli);
   add_batch(cli);
   add_stats(cli);
+  add_matches(cli);
   add_vision_and_tools(cli);
   try {
     cli.app.parse(argc, argv);

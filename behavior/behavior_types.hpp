@@ -13,7 +13,9 @@
 
 namespace spotkick::behavior {
 
-/// What the referee tells the kicker: nothing yet, or the shot's result.
+/// What the referee tells the kicker: nothing yet, or the shot's result. `no_goal` also
+/// while the ball lies still outside the goal area, still in play: the shot failed, and
+/// the kicker may play the ball again (the paper's letter w7, "failed for shooting").
 enum class RefereeSignal { none, goal, no_goal };
 
 /// The field as the robot knows it (field frame, docs/design.md).
@@ -112,6 +114,9 @@ struct BehaviorOutput {
   /// The shot planner's aim along the goal line from its mid point (+ toward the left post),
   /// once chosen; a policy without a planner leaves it empty.
   std::optional<double> aim_y_m;
+  /// The policy has ended its play (the automaton is in a final state): it will not touch
+  /// the ball again, so a trial whose ball lies still can end (sim/episode/referee.hpp).
+  bool finished = false;
 };
 
 }  // namespace spotkick::behavior

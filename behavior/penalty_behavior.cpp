@@ -96,6 +96,7 @@ BehaviorOutput PenaltyBehavior::tick(const BehaviorInput& in) {
   out.trace.time_s = in.time_s;
   out.trace.state_path = automaton_.states()[state_].id + "/" + options_[state_]->child();
   out.trace.letter = letter >= 0 ? automaton_.letters()[letter].id : "";
+  out.finished = automaton_.is_final(state_);
   out.trace.target = belief_.target;
   if (belief_.target_chosen) out.aim_y_m = belief_.aim_offset_m;
   out.trace.motion = o.motion;

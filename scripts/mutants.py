@@ -22,10 +22,11 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 UNIT = ["common_tests", "vision_tests", "robot_tests", "behavior_tests", "sim_tests",
-        "analysis_tests"]
+        "analysis_tests", "match_tests"]
 # Where each binary is built, relative to the build folder (tests/ mirrors the sources).
 BINARY_DIR = {b: "tests/" + b[: -len("_tests")] for b in UNIT}
 BINARY_DIR["analysis_tests"] = "tests/sim"
+BINARY_DIR["match_tests"] = "tests/sim"
 KEYS = ("file", "find", "replace", "tests", "why", "survives")
 
 

@@ -12,6 +12,8 @@
 #     per scenario, baseline assets/gate_baseline_ideal.json;
 #   - the sanity bands of assets/expectations.yaml (wide, physical: fail only when the whole
 #     Wilson interval is on the wrong side; the ideal block has its own bands there);
+#   - tournament: ideal v paper (README, The statistics gate): ranked in the expected order
+#     with intervals apart;
 #   - the regression baseline: each scenario's goal rate (Fisher's exact test), mean shot
 #     speed and mean time to shot (Welch) against the same episodes of the baseline run; it
 #     prints the smallest goal-rate drop it detects with 95% power.
@@ -80,6 +82,32 @@ run_block agent assets/gate_baseline_agent.json "$((episodes / 2))" "$((baseline
   "${agent_scenarios[@]}" --
 run_block ideal assets/gate_baseline_ideal.json "$((episodes * 5 / 6))" "$((baseline_episodes * 5 / 6))" \
   "${scenarios[@]}" -- --robot-profile ideal --camera ideal
+# The ranking check: a tournament of two shipped teams that differ only in the kicker's body
+# (ideal vs kidsize robot profile, the same scripted keeper), on the ideal camera (cheap
+# frames), 20 matches. The ideal team must be rated above paper with their bootstrap 95%
+# intervals apart (README, The statistics gate, says what it measured).
+if [ "$rebaseline" = 0 ]; then
+  matches=$((episodes / 3))
+  tdir="$out/tournament"
+  [ "${SPOTKICK_GATE_RESUME:-0}" = 1 ] || rm -rf "$tdir"
+  echo "stats_gate: tournament ideal v paper, $matches matches" >&2
+  "$bin" tournament assets/teams/ideal.yaml assets/teams/paper.yaml --camera ideal \
+    --matches "$matches" --jobs "$jobs" --seed "$gate_seed" --out "$tdir" >/dev/null
+  cat "$tdir/standings.csv"
+  python3 - "$tdir/standings.json" <<'PY' || status=1
+import json, sys
+teams = {t["name"]: t for t in json.load(open(sys.argv[1]))["teams"]}
+ideal, paper = teams["ideal"], teams["paper"]
+if ideal["rating_95"][0] > paper["rating_95"][1]:
+    print("stats_gate: ranking ok: ideal %.0f [%.0f, %.0f] above paper %.0f [%.0f, %.0f]" % (
+        ideal["rating"], *ideal["rating_95"], paper["rating"], *paper["rating_95"]))
+else:
+    print("FAILED: ideal %.0f [%.0f, %.0f] is not rated above paper %.0f [%.0f, %.0f] with "
+          "intervals apart" % (ideal["rating"], *ideal["rating_95"], paper["rating"],
+                               *paper["rating_95"]))
+    sys.exit(1)
+PY
+fi
 if [ "$rebaseline" = 1 ]; then
   echo "stats_gate: review 'git diff assets/gate_baseline*.json' and commit it with the reason" \
        "for the change" >&2

@@ -1,4 +1,4 @@
-# sim: five targets, one folder each, with one-way dependencies (enforced here):
+# sim: seven targets, one folder each, with one-way dependencies (enforced here):
 #
 #   render    EGL context, GL renderer, draw list          -> vision (camera model)
 #   camera    lens remap, image sensor, JPEG               -> vision (camera model)
@@ -6,6 +6,7 @@
 #   analysis  statistics, shot map, regression gate         -> common (no Bullet, no EGL)
 #   episode   scenario, keeper, referee, oracle, Episode    -> world, render, camera, behavior
 #   batch     seeded parallel batches, provenance           -> episode, analysis
+#   match     teams, shoot-outs, tournaments                -> batch
 #
 # spotkick::sim is all of them (what the program, the benches and spotkick::spotkick use).
 
@@ -23,7 +24,8 @@ target_link_libraries(spotkick_camera
 add_library(spotkick_world world/world.cpp)
 target_link_libraries(spotkick_world PUBLIC spotkick::robot Eigen3::Eigen PRIVATE PkgConfig::BULLET)
 
-add_library(spotkick_analysis analysis/stats.cpp analysis/shot_map.cpp analysis/baseline_gate.cpp)
+add_library(spotkick_analysis analysis/stats.cpp analysis/shot_map.cpp analysis/baseline_gate.cpp
+  analysis/standings.cpp)
 target_link_libraries(spotkick_analysis
   PUBLIC spotkick::common nlohmann_json::nlohmann_json
   PRIVATE opencv_core opencv_imgproc)
@@ -53,12 +55,15 @@ target_link_libraries(spotkick_episode
          spotkick::common Eigen3::Eigen opencv_core nlohmann_json::nlohmann_json)
 
 add_library(spotkick_batch batch/batch.cpp batch/provenance.cpp batch/worker_process.cpp
-  batch/perception_probe.cpp)
+  batch/perception_probe.cpp batch/result_files.cpp)
 target_link_libraries(spotkick_batch PUBLIC spotkick::episode spotkick::analysis Threads::Threads)
 
-add_library(spotkick_sim INTERFACE)
-target_link_libraries(spotkick_sim INTERFACE spotkick_batch)
+add_library(spotkick_match match/shootout.cpp match/team.cpp match/match.cpp match/tournament.cpp)
+target_link_libraries(spotkick_match PUBLIC spotkick::batch)
 
-foreach(t render camera world analysis episode batch sim)
+add_library(spotkick_sim INTERFACE)
+target_link_libraries(spotkick_sim INTERFACE spotkick_batch spotkick_match)
+
+foreach(t render camera world analysis episode batch match sim)
   add_library(spotkick::${t} ALIAS spotkick_${t})
 endforeach()

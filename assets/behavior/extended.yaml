@@ -2,6 +2,9 @@
 #   q2 --w2--> q0  the ball is lost while adjusting the shoot direction
 #   q2 --w1--> q1  the ball is far again (it rolled away) while adjusting the direction
 #   q3 --w1--> q1  the ball is far again while adjusting the foot
+#   q4 --w7--> q0  the shot failed and the ball lies still outside the goal area, in play
+#                  (the referee's signal): find it and play it again; the paper's table
+#                  ends there (q4 --w7--> q5), its robot takes one touch
 states:
   - {id: q0, name: find ball, option: find_ball}
   - {id: q1, name: approach ball, option: approach_ball}
@@ -29,7 +32,7 @@ transitions:
   - [q3, w2, q0]
   - [q3, w5, q4]
   - [q4, w6, q5]
-  - [q4, w7, q5]
+  - [q4, w7, q0]
   - [q2, w2, q0]
   - [q2, w1, q1]
   - [q3, w1, q1]

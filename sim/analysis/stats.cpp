@@ -140,7 +140,7 @@ SampleMoments sample_moments(const std::vector<double>& v) {
   return m;
 }
 
-Interval wilson_interval(long long k, long long n) {
+Interval wilson_interval(double k, long long n) {
   if (n <= 0) return {0.0, 1.0};
   const double z = 1.959963984540054, z2 = z * z;
   const double p = static_cast<double>(k) / n;

@@ -52,8 +52,9 @@ struct Interval {
   double lo = 0.0, hi = 1.0;
 };
 
-/// Wilson score interval for K successes in N trials at 95% (z = 1.959964).
-Interval wilson_interval(long long k, long long n);
+/// Wilson score interval for K successes in N trials at 95% (z = 1.959964); K may be
+/// fractional (a draw counted as half a win).
+Interval wilson_interval(double k, long long n);
 
 struct ScenarioStats {
   std::string scenario;

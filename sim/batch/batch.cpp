@@ -25,6 +25,7 @@
 #include "sim/analysis/shot_map.hpp"
 #include "sim/analysis/stats.hpp"
 #include "sim/batch/provenance.hpp"
+#include "sim/batch/result_files.hpp"
 #include "sim/batch/worker_process.hpp"
 #include "sim/episode/episode.hpp"
 #include "sim/episode/result_json.hpp"
@@ -41,18 +42,7 @@ struct Task {
 // Reads the lines already in PATH, cutting a torn last line (a run killed mid-write).
 std::vector<EpisodeRecord> read_existing(const std::string& path) {
   std::vector<EpisodeRecord> out;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return out;
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
-  const size_t last_newline = text.find_last_of('\n');
-  const size_t keep = last_newline == std::string::npos ? 0 : last_newline + 1;
-  if (keep != text.size()) {
-    if (::truncate(path.c_str(), static_cast<off_t>(keep)) != 0)
-      throw InputError(path + ": cannot cut the torn last line");
-    text.resize(keep);
-  }
+  const std::string text = read_whole_lines(path);
   std::istringstream lines(text);
   std::string line;
   int n = 0;
@@ -160,16 +150,6 @@ std::pair<int, int> shard_from_environment(int shards_for_kubernetes) {
 
 namespace {
 
-// Writes TEXT to PATH whole; a failure names the path and the reason.
-void write_file(const std::string& path, const std::string& text) {
-  errno = 0;
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (out) out << text;
-  out.flush();
-  if (!out)
-    throw InputError(path + ": cannot write: " + (errno ? std::strerror(errno) : "stream error"));
-}
-
 // The scenarios of a batch, each with the provenance its lines carry.
 struct BatchModel {
   std::unique_ptr<EpisodeModel> model;
@@ -189,15 +169,6 @@ std::vector<BatchModel> load_models(const BatchOptions& opt) {
     models.push_back(std::move(m));
   }
   return models;
-}
-
-void make_output_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir + ": cannot create the output directory: " + ec.message());
-  if (!std::filesystem::is_directory(dir))
-    throw InputError(dir +
-                     ": cannot create the output directory: a file of that name is in the way");
 }
 
 // What a resume keeps of JSONL: the (scenario, index) pairs already done. Lines whose
@@ -232,12 +203,7 @@ std::set<std::pair<std::string, long long>> resume(const std::string& jsonl,
     kept += r.line.dump() + "\n";
   }
   if (dropped) {
-    // Rewritten whole and renamed over the old file, so a kill leaves one or the other.
-    const std::string tmp = jsonl + ".tmp";
-    write_file(tmp, kept);
-    if (std::rename(tmp.c_str(), jsonl.c_str()) != 0)
-      throw InputError(jsonl +
-                       ": cannot rewrite without its error episodes: " + std::strerror(errno));
+    replace_file(jsonl, kept);  // renamed over the old file: a kill leaves one or the other
   }
   return done;
 }

@@ -84,7 +84,11 @@ std::string WorkerProcess::handshake() {
 }
 
 std::optional<std::string> WorkerProcess::run(size_t scenario, long long index) {
-  const std::string task = std::to_string(scenario) + " " + std::to_string(index) + "\n";
+  return run_task(std::to_string(scenario) + " " + std::to_string(index));
+}
+
+std::optional<std::string> WorkerProcess::run_task(const std::string& line) {
+  const std::string task = line + "\n";
   if (::write(to_worker_, task.data(), task.size()) != static_cast<ssize_t>(task.size()))
     return std::nullopt;
   return read_line();

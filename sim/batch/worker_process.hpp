@@ -38,6 +38,8 @@ class WorkerProcess {
   /// The result line of task (SCENARIO, INDEX), without the newline; nullopt when the
   /// worker ended instead of answering (it said why on its stderr).
   std::optional<std::string> run(size_t scenario, long long index);
+  /// Same for any one-line task (a tournament's "MODEL SEED").
+  std::optional<std::string> run_task(const std::string& line);
 
  private:
   std::optional<std::string> read_line();

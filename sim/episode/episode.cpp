@@ -116,7 +116,10 @@ double standing_camera_height(const robot::RobotModel& kicker, double hip_height
 
 EpisodeModel EpisodeModel::load(const std::string& scenario_path,
                                 const ScenarioOverrides& overrides) {
-  Scenario scenario = load_scenario(scenario_path, overrides);
+  return from_scenario(load_scenario(scenario_path, overrides), scenario_path);
+}
+
+EpisodeModel EpisodeModel::from_scenario(Scenario scenario, const std::string& scenario_path) {
   robot::RobotModel kicker = robot::RobotModel::load(scenario.kicker.urdf);
   for (const char* link : {"camera", "head"})
     if (kicker.link_index(link) < 0)
@@ -348,7 +351,10 @@ void Episode::behavior_phase(double t) {
   if (referee_.outcome())
     in.signal = *referee_.outcome() == Outcome::goal ? behavior::RefereeSignal::goal
                                                      : behavior::RefereeSignal::no_goal;
+  else if (referee_.ball_dead())
+    in.signal = behavior::RefereeSignal::no_goal;  // the shot failed; the ball is in play
   const behavior::BehaviorOutput out = policy_->tick(in);
+  kicker_finished_ = out.finished;
   request_ = out.motion;
   head_ = out.head;
   if (out.aim_y_m) aim_y_ = out.aim_y_m;
@@ -482,6 +488,8 @@ bool Episode::physics_step(double t) {
   obs.position = ball.position;
   obs.velocity = ball.velocity;
   obs.keeper_contact = world_->ball_touched_keeper();
+  obs.kicker_contact = world_->ball_touched_kicker();
+  obs.kicker_finished = kicker_finished_;
   if (keeper_->present()) obs.keeper_xy = keeper_->pose().translation().head<2>();
   referee_.observe(obs);
   result_.profile.referee_s += seconds_since(t0);

@@ -56,6 +56,9 @@ struct EpisodeModel {
   /// Loads the scenario (with OVERRIDES) and everything it names; throws InputError.
   static EpisodeModel load(const std::string& scenario_path,
                            const ScenarioOverrides& overrides = {});
+  /// Loads everything SCENARIO (read from SCENARIO_PATH, or composed from it, as a match's
+  /// trial is) names; throws InputError.
+  static EpisodeModel from_scenario(Scenario scenario, const std::string& scenario_path);
 };
 
 /// Wall time spent per phase, s (not deterministic; never part of a golden result).
@@ -266,6 +269,7 @@ class Episode {
   long long n_ = 0, max_steps_ = 0, last_tick_ = -1;
   bool done_ = false;
   std::optional<double> aim_y_;                 // the policy's latest aim
+  bool kicker_finished_ = false;                // the policy has ended its play
   std::optional<Eigen::Vector2d> kicked_from_;  // ball (x, y) when the kick began
 };
 

@@ -11,6 +11,9 @@ Referee::Referee(const Scenario& s, RefereeParams params)
       touch_y_(0.5 * s.field.width_m),
       ball_r_(s.ball.radius_m),
       time_limit_(s.time_limit_s),
+      area_depth_(s.field.goal_area_depth_m),
+      area_half_width_(0.5 * s.field.goal_area_width_m),
+      one_touch_(s.referee.one_touch),
       spot_(s.ball.spot),
       params_(params) {}
 
@@ -19,11 +22,25 @@ void Referee::decide(Outcome o, double t) {
   decided_at_ = t;
 }
 
+bool Referee::in_goal_area(const Eigen::Vector3d& p) const {
+  // The goal line bounds the area too: a ball on it (not wholly over: that is decided) is in.
+  return p.x() - ball_r_ >= goal_x_ - area_depth_ && std::abs(p.y()) + ball_r_ <= area_half_width_;
+}
+
 void Referee::observe(const BallObservation& obs) {
   if (outcome_) return;
   const double t = obs.time_s;
   const Eigen::Vector3d& p = obs.position;
   const bool in_play = record_.time_to_shot_s.has_value();
+
+  if (obs.kicker_contact) {
+    if (t - last_kicker_contact_ > kTouchGapS) ++record_.touches;
+    last_kicker_contact_ = t;
+  }
+  if (!in_play && obs.keeper_xy) {
+    if (!keeper_line_x_) keeper_line_x_ = obs.keeper_xy->x();
+    if (*keeper_line_x_ - obs.keeper_xy->x() > kKeeperOffLineM) record_.keeper_penalty = true;
+  }
 
   if (!in_play && (p.head<2>() - spot_).norm() > params_.in_play_m) {
     record_.time_to_shot_s = t;
@@ -53,11 +70,13 @@ void Referee::observe(const BallObservation& obs) {
   if (in_play) {
     if (obs.velocity.norm() < params_.stop_speed_mps) {
       if (stopped_since_ < 0) stopped_since_ = t;
-      if (t - stopped_since_ >= params_.stop_time_s)
-        return decide(record_.keeper_touched ? Outcome::save : Outcome::miss, t);
     } else {
       stopped_since_ = -1.0;
     }
+    dead_ = stopped_since_ >= 0 && t - stopped_since_ >= params_.stop_time_s;
+    // At rest: over in the goal area, under the one-touch rule, or once the kicker is done.
+    if (dead_ && (one_touch_ || in_goal_area(p) || obs.kicker_finished))
+      return decide(record_.keeper_touched ? Outcome::save : Outcome::miss, t);
   }
   if (t >= time_limit_) decide(Outcome::timeout, t);
 }

@@ -20,6 +20,8 @@ nlohmann::ordered_json result_to_json(const EpisodeResult& r) {
           ? nlohmann::ordered_json::array({r.shot.keeper_at_shot->x(), r.shot.keeper_at_shot->y()})
           : nlohmann::ordered_json(nullptr);
   j["keeper_touched"] = r.shot.keeper_touched;
+  j["touches"] = r.shot.touches;
+  j["keeper_penalty"] = r.shot.keeper_penalty;
   // Non-finite after numerical trouble: null then (JSON has no NaN).
   j["ball_end"] =
       r.ball_end.allFinite()

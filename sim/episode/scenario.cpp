@@ -428,6 +428,8 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
   read_section(top, "fault", [&](YamlMap& m) {
     s.fault_corrupt_ball_at_s = m.get_double("corrupt_ball_at_s", -1.0, -1.0, 3600.0);
   });
+  read_section(top, "referee",
+               [&](YamlMap& m) { s.referee.one_touch = m.get_bool("one_touch", false); });
   read_section(top, "physics", [&](YamlMap& m) {
     s.physics_rate_hz = m.get_double("rate_hz", 500.0, 60.0, 5000.0);
   });
@@ -437,8 +439,9 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
   s.colors_file =
       asset_dir() + "/colors/" + default_colors_file(s.camera.realistic, s.scene.white_goals);
   if (std::optional<YamlValue> v = top.maybe("colors")) {
-    const PerCameraFiles given = read_per_camera_files(*v, base_dir);
-    if (!given.of(s.camera.realistic).empty()) s.colors_file = given.of(s.camera.realistic);
+    s.colors_by_camera = read_per_camera_files(*v, base_dir);
+    const std::string& given = s.colors_by_camera.of(s.camera.realistic);
+    if (!given.empty()) s.colors_file = given;
   }
   s.keeper.colors_file = s.keeper.colors_by_camera.of(s.camera.realistic);
   if (s.keeper.colors_file.empty()) s.keeper.colors_file = s.colors_file;

@@ -131,6 +131,13 @@ struct SceneDef {
   bool venue = true;              ///< boards, walls, spectators and the cone around the field
 };
 
+/// The referee's rules (the scenario's `referee:` section; sim/episode/referee.hpp).
+struct RefereeDef {
+  /// The first version's rule: the trial ends as soon as the ball is at rest anywhere
+  /// (no second touch).
+  bool one_touch = false;
+};
+
 struct Scenario {
   std::string name;  ///< file stem unless the file says otherwise
   std::string file;  ///< where it was read from
@@ -143,6 +150,7 @@ struct Scenario {
   LightingDef lighting;
   SceneDef scene;
   PerceptionDef perception;
+  RefereeDef referee;
   double physics_rate_hz = 500.0;
   double time_limit_s = 60.0;
   /// Fault injection for testing error handling: the ball's state becomes NaN at this time
@@ -154,8 +162,9 @@ struct Scenario {
     const auto it = section_lines.find(section);
     return it == section_lines.end() ? 0 : it->second;
   }
-  std::string colors_file;    ///< resolved path: `colors:` (one file, or one per camera model)
-  std::string behavior_file;  ///< resolved path
+  std::string colors_file;  ///< resolved path: `colors:` (one file, or one per camera model)
+  PerCameraFiles colors_by_camera;  ///< `colors:` as given (resolved; empty where not named)
+  std::string behavior_file;        ///< resolved path
 
   double goal_line_x() const { return sim::goal_line_x(field); }
 };

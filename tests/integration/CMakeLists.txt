@@ -6,6 +6,7 @@ add_executable(integration_tests
   golden_test.cpp
   hostile_input_test.cpp
   keeper_agent_test.cpp
+  match_test.cpp
   perception_test.cpp
   provenance_test.cpp
 )

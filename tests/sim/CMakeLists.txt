@@ -25,8 +25,17 @@ gtest_discover_tests(sim_tests PROPERTIES LABELS unit)
 add_executable(analysis_tests
   analysis/baseline_gate_test.cpp
   analysis/shot_map_test.cpp
+  analysis/standings_test.cpp
   analysis/stats_test.cpp
 )
 target_link_libraries(analysis_tests PRIVATE spotkick::analysis GTest::gtest_main opencv_core
                       opencv_imgcodecs)
 gtest_discover_tests(analysis_tests PROPERTIES LABELS unit)
+
+add_executable(match_tests
+  match/match_test.cpp
+  match/shootout_test.cpp
+  match/team_test.cpp
+)
+target_link_libraries(match_tests PRIVATE spotkick::match GTest::gtest_main)
+gtest_discover_tests(match_tests PROPERTIES LABELS unit)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -234,9 +235,10 @@ TEST(Referee, BallStoppingShortIsAMissAndAfterKeeperTouchASave) {
   EXPECT_TRUE(save.ref.record().keeper_touched);
 }
 
-// Slow spells shorter than stop_time, broken by rolling, do not add up to a stop.
+// Slow spells shorter than stop_time, broken by rolling, do not add up to a stop (under the
+// one-touch rule, where a stop anywhere ends the trial: this ball rolls back from the spot).
 TEST(Referee, ShortSlowSpellsDoNotAddUpToAStop) {
-  const Scenario s = defaults();
+  const Scenario s = parse_scenario("referee: {one_touch: true}\n", "t.yaml", ".");
   const RefereeParams params;
   const double t0 = 0.5, period = 0.9, fast = 0.2;  // 0.7 s slow spells < stop_time
   ASSERT_LT(period - fast, params.stop_time_s);
@@ -320,6 +322,129 @@ TEST(Referee, ShotSpeedIsThePeakInTheWindowAfterTheShot) {
   const Trial r = play(s, v, s.ball.radius_m, 0.002, 1.5);
   EXPECT_FALSE(r.ref.outcome().has_value());
   EXPECT_DOUBLE_EQ(r.ref.record().shot_speed_mps, 2.5);
+}
+
+// One observation of a ball at rest at P (no keeper), with the kicker's state.
+BallObservation at_rest(double t, const Eigen::Vector3d& p, bool kicker_finished = false) {
+  BallObservation o;
+  o.time_s = t;
+  o.position = p;
+  o.kicker_finished = kicker_finished;
+  return o;
+}
+
+// Rolls the ball from the spot straight at the goal over DISTANCE (at 1 m/s, then at rest
+// there), observing every 2 ms until T_END; returns the referee.
+Referee roll_and_rest(const Scenario& s, double distance, double t_end) {
+  Referee ref(s);
+  const Eigen::Vector3d start(s.ball.spot.x(), s.ball.spot.y(), s.ball.radius_m);
+  for (long i = 0; i * 0.002 <= t_end && !ref.outcome(); ++i) {
+    const double t = i * 0.002, travelled = std::clamp(t - 0.5, 0.0, distance);
+    BallObservation o = at_rest(t, start + Eigen::Vector3d(travelled, 0, 0));
+    if (t > 0.5 && travelled < distance) o.velocity = Eigen::Vector3d(1.0, 0, 0);
+    ref.observe(o);
+  }
+  return ref;
+}
+
+// The HL referee's rule: a ball at rest ends the trial only when it is entirely inside the
+// goal area (x - r past the area's front line, |y| + r inside its width).
+TEST(Referee, ABallAtRestEndsTheTrialOnlyEntirelyInsideTheGoalArea) {
+  const Scenario s = defaults();
+  const double r = s.ball.radius_m;
+  const double to_area = (s.goal_line_x() - s.field.goal_area_depth_m) - s.ball.spot.x();
+  const Referee inside = roll_and_rest(s, to_area + r + kEps, 5.0);
+  EXPECT_EQ(inside.outcome(), Outcome::miss);
+  const Referee outside = roll_and_rest(s, to_area + r - kEps, 5.0);
+  EXPECT_FALSE(outside.outcome().has_value());
+  EXPECT_TRUE(outside.ball_dead());  // the kicker is told the shot failed
+  // Under the one-touch rule the same ball ends the trial.
+  const Scenario one = parse_scenario("referee: {one_touch: true}\n", "t.yaml", ".");
+  EXPECT_EQ(roll_and_rest(one, to_area + r - kEps, 5.0).outcome(), Outcome::miss);
+}
+
+// Outside the goal area the ball stays in play: a second touch may score; the trial ends
+// as a miss there only once the kicker has ended its play.
+TEST(Referee, TheKickerMayPlayABallAtRestAgainAndTheTrialEndsWhenItIsDone) {
+  const Scenario s = defaults();
+  const Eigen::Vector3d rest(s.ball.spot.x() + 0.2, 0.0, s.ball.radius_m);
+  Referee again(s);
+  double t = 0.0;
+  // First touch: 0.2 m forward, then at rest for 3 s (dead, undecided).
+  BallObservation kick = at_rest(t, Eigen::Vector3d(s.ball.spot.x(), 0, s.ball.radius_m));
+  kick.kicker_contact = true;
+  again.observe(kick);
+  for (; t < 3.0; t += 0.002) again.observe(at_rest(t + 0.002, rest));
+  ASSERT_FALSE(again.outcome().has_value());
+  ASSERT_TRUE(again.ball_dead());
+  // Second touch: straight into the goal at 3 m/s.
+  Eigen::Vector3d p = rest;
+  for (int i = 0; !again.outcome() && i < 2000; ++i) {
+    t += 0.002;
+    BallObservation o = at_rest(t, p);
+    o.velocity = Eigen::Vector3d(3.0, 0, 0);
+    o.kicker_contact = i < 3;  // one contact spanning three steps
+    again.observe(o);
+    EXPECT_FALSE(again.ball_dead());
+    p.x() += 3.0 * 0.002;
+  }
+  EXPECT_EQ(again.outcome(), Outcome::goal);
+  EXPECT_EQ(again.record().touches, 2);
+
+  // The same rest, and the kicker ends its play: a miss at that observation.
+  Referee done(s);
+  done.observe(kick);
+  for (t = 0.002; t < 3.0; t += 0.002) done.observe(at_rest(t, rest));
+  ASSERT_FALSE(done.outcome().has_value());
+  done.observe(at_rest(3.1, rest, true));
+  EXPECT_EQ(done.outcome(), Outcome::miss);
+  EXPECT_DOUBLE_EQ(*done.decided_at(), 3.1);
+  EXPECT_EQ(done.record().touches, 1);
+}
+
+// Contacts closer than kTouchGapS are one touch; further apart, two.
+TEST(Referee, TouchesAreContactSpellsApart) {
+  const Scenario s = defaults();
+  Referee ref(s);
+  const Eigen::Vector3d p(s.ball.spot.x(), 0, s.ball.radius_m);
+  const auto contact = [&](double t) {
+    BallObservation o = at_rest(t, p);
+    o.kicker_contact = true;
+    ref.observe(o);
+  };
+  contact(0.10);
+  contact(0.10 + 0.5 * kTouchGapS);  // the same touch
+  contact(0.10 + 0.5 * kTouchGapS + 1.5 * kTouchGapS);
+  EXPECT_EQ(ref.record().touches, 2);
+}
+
+// The keeper leaving its line (forward, by more than kKeeperOffLineM) before the ball is in
+// play is a penalty, recorded; along the line, or after the kick, it is not.
+TEST(Referee, AKeeperOffItsLineBeforeTheKickIsRecorded) {
+  const Scenario s = defaults();
+  const double line = s.goal_line_x() - 0.1;
+  const auto run = [&](double forward_before, double forward_after) {
+    Referee ref(s);
+    Eigen::Vector3d p(s.ball.spot.x(), 0, s.ball.radius_m);
+    for (int i = 0; i <= 1000; ++i) {
+      const double t = i * 0.002;
+      BallObservation o = at_rest(t, p);
+      const bool kicked = t > 1.0;
+      if (kicked) {
+        o.velocity = Eigen::Vector3d(3, 0, 0);
+        p.x() += 3 * 0.002;
+      }
+      // Walks out before the kick; comes out once the ball has moved 10 cm.
+      const bool moved = p.x() - s.ball.spot.x() > 0.10;
+      const double forward = moved ? forward_after : forward_before * std::min(t, 1.0);
+      o.keeper_xy = Eigen::Vector2d(line - forward, 0.3 * t);
+      ref.observe(o);
+    }
+    return ref.record().keeper_penalty;
+  };
+  EXPECT_TRUE(run(kKeeperOffLineM + 0.02, 0.0));
+  EXPECT_FALSE(run(kKeeperOffLineM - 0.02, 0.0));
+  EXPECT_FALSE(run(0.0, 1.0));  // after the ball is in play it may come out
 }
 
 }  // namespace

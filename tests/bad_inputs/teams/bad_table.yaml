@@ -1,0 +1,2 @@
+keeper: {script: sway}
+behavior: ../fsm/unknown_state.yaml

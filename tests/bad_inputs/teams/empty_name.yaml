@@ -1,0 +1,2 @@
+name: ""
+keeper: {script: sway}

@@ -1,0 +1,1 @@
+keeper: {script: dive, reaction_delay_s: -1}

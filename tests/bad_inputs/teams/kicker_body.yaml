@@ -1,0 +1,2 @@
+keeper: {script: sway}
+kicker: {urdf: ../../../assets/robot/kicker.urdf}

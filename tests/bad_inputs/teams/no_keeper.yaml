@@ -1,0 +1,2 @@
+name: a
+behavior: ../../../assets/behavior/paper.yaml

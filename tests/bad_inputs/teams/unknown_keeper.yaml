@@ -1,0 +1,1 @@
+keeper: {script: goalie}

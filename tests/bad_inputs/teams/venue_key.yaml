@@ -1,0 +1,3 @@
+name: a
+keeper: {script: sway}
+lighting: {profile: dim}
