@@ -4,7 +4,7 @@
 # finding fails the run), then under it runs the unit tests, the bad-input corpus (every
 # malformed file must exit 2 without a sanitizer report), the integration tests (the CLI
 # end to end, every spotkick process under the sanitizers) and four short episodes (sway,
-# dive, track and no keeper), each checked for a decided outcome. Logs go to
+# dive, track and no keeper), each checked for a decided outcome, and a one-match tournament. Logs go to
 # SPOTKICK_LOG_DIR (default build/asan) as asan_<binary>.log.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -20,16 +20,22 @@ logs="${SPOTKICK_LOG_DIR:-build/asan}"
 mkdir -p "$logs"
 # The integration tests are the long pole (each starts sanitized spotkick processes): they
 # run as two gtest shards, first, beside the unit binaries.
-unit=(integration.0 integration.1 vision sim robot behavior common analysis)
+unit=(integration.0 integration.1 vision sim robot behavior common analysis match)
 binary() {
   local t=${1%.*}
-  [ "$t" = analysis ] && echo tests/sim/analysis_tests || echo "tests/$t/${t}_tests"
+  case "$t" in
+    analysis | match) echo "tests/sim/${t}_tests" ;;
+    *) echo "tests/$t/${t}_tests" ;;
+  esac
 }
 pids=()
 for t in "${unit[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 0.2; done
   if [ "$t" != "${t%.*}" ]; then
-    GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=${t##*.} "build/asan/$(binary "$t")" >"$logs/asan_$t.log" 2>&1 &
+    # The match and tournament determinism tests play dozens of trials (9 minutes under
+    # ASan here); one short tournament below covers that code under the sanitizers.
+    GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=${t##*.} "build/asan/$(binary "$t")" \
+      --gtest_filter='-MatchCli.IsByteIdentical*:TournamentCli.JobCounts*' >"$logs/asan_$t.log" 2>&1 &
   else
     "build/asan/$(binary "$t")" >"$logs/asan_$t.log" 2>&1 &
   fi
@@ -47,6 +53,16 @@ for i in "${!unit[@]}"; do
 done
 [ "$failed" = 0 ] || exit 1
 ctest --preset asan -j "$jobs" -L bad_inputs --no-tests=error 2>&1 | tee "$logs/asan_ctest_bad_inputs.log"
+# A short tournament under the sanitizers: two worker processes, the scheduler, the match
+# lines and the standings (two matches of two teams on the ideal camera, one per worker).
+rm -rf build/asan/tournament
+build/asan/app/spotkick tournament assets/teams/paper.yaml assets/teams/ideal.yaml --camera ideal \
+  --matches 2 --jobs 2 --out build/asan/tournament >/dev/null 2>"$logs/asan_tournament.log" || {
+  tail -40 "$logs/asan_tournament.log" >&2
+  echo "sanitize.sh: the tournament FAILED under asan ($logs/asan_tournament.log)" >&2
+  exit 1
+}
+echo "asan tournament: $(grep -c . build/asan/tournament/matches.jsonl) matches, standings written"
 for scenario in default keeper_dive keeper_track no_keeper; do
   out=$(build/asan/app/spotkick run "assets/scenarios/$scenario.yaml" --seed 1 --json)
   grep -Eq '"outcome": ?"(goal|save|miss|out|timeout)"' <<<"$out" || {

@@ -1,5 +1,6 @@
 # As paper, with the agent keeper: it sees through its own head camera, tracks the ball
 # with its own filter and decides with its own automaton (assets/behavior/keeper.yaml).
+# Against paper only the keeper differs: the pair the statistics gate ranks.
 # Its colour files are calibrated for the uniform light; on a dim or spot-lit venue give
 # it that light's files.
 name: agent

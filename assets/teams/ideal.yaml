@@ -1,6 +1,6 @@
 # As paper, with the ideal robot profile: a kick without execution error, no falls, exact
 # foot placement (assets/profiles/ideal.yaml). Its keeper is paper's, so against paper
-# only the kicker differs: the pair the CI gate ranks.
+# only the kicker's body differs (measured: no better against the scripted dive; README).
 name: ideal
 behavior: ../behavior/paper.yaml
 kicker: {params: ../behavior/params.yaml, profile: ideal}

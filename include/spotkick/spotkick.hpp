@@ -19,6 +19,9 @@
 #include "sim/episode/kicker_policy.hpp"
 #include "sim/episode/percept_source.hpp"
 #include "sim/episode/result_json.hpp"
+#include "sim/match/match.hpp"
+#include "sim/match/team.hpp"
+#include "sim/match/tournament.hpp"
 
 namespace spotkick {
 
@@ -33,12 +36,18 @@ using sim::KeeperCommand;
 using sim::KeeperObservation;
 using sim::KeeperPolicy;
 using sim::KickerPolicy;
+using sim::load_team;
 using sim::PerceptSource;
+using sim::play_match;
 using sim::register_keeper_policy;
 using sim::register_kicker_policy;
 using sim::register_percept_source;
 using sim::result_to_json;
 using sim::run_batch;
+using sim::run_tournament;
+using sim::Team;
 using sim::to_string;
+using sim::TournamentOptions;
+using sim::TournamentSetup;
 
 }  // namespace spotkick

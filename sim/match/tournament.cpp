@@ -75,12 +75,13 @@ Provenance TournamentSetup::provenance(size_t i, size_t j) const {
 }
 
 Provenance TournamentSetup::compute_provenance(size_t i, size_t j) const {
-  Provenance p = provenance_of(model(i, j), seed_);
+  const Provenance trial = provenance_of(model(i, j), seed_);
+  Provenance p = trial;
   // The kicker's files are the teams' (in their digests); the venue's and the body's stay.
   p.inputs = {{"scenario", sha256_file(venue_file_)},
               {"team " + teams_[i].name, team_digest(teams_[i])},
               {"team " + teams_[j].name, team_digest(teams_[j])}};
-  for (const auto& [role, sha] : provenance_of(model(i, j), seed_).inputs)
+  for (const auto& [role, sha] : trial.inputs)
     if (role == "urdf" || role == "motions") p.inputs.push_back({role, sha});
   return p;
 }

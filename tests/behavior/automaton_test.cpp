@@ -127,13 +127,14 @@ TEST_P(ShippedTable, EngineMatchesTheFileReadIndependently) {
 
 INSTANTIATE_TEST_SUITE_P(Assets, ShippedTable, ::testing::Values(kPaper, kExtended));
 
-TEST(Automaton, ExtendedTableIsThePaperPlusItsThreeRecoveries) {
-  // Written out from the comment at the top of extended.yaml.
+TEST(Automaton, ExtendedTableIsThePaperPlusItsThreeRecoveriesAndTheReplay) {
+  // Written out from the comment at the top of extended.yaml: three transitions added, and
+  // a failed shot goes back to finding the ball (q4 --w7--> q0) instead of ending (q5).
   const Automaton paper = Automaton::load(kPaper);
   const Automaton ext = Automaton::load(kExtended);
   EXPECT_EQ(ext.transition_count(), paper.transition_count() + 3);
   const std::vector<std::array<const char*, 3>> added = {
-      {"q2", "w2", "q0"}, {"q2", "w1", "q1"}, {"q3", "w1", "q1"}};
+      {"q2", "w2", "q0"}, {"q2", "w1", "q1"}, {"q3", "w1", "q1"}, {"q4", "w7", "q0"}};
   for (int s = 0; s < 6; ++s)
     for (int l = 0; l < 7; ++l) {
       std::string want = paper.states()[paper.next(s, l)].id;

@@ -32,10 +32,10 @@ namespace {
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
 const char* kGolden =
-    "99181a5160d0cf315f1ee4ab71cf5e4b789902df05d44844bbf5e2ea673d7a5a";  // clang 14, asan preset
+    "ce2917dc7db0d52f8e110632ee95b9eb7b305684062dcf64498ad3cd682d42c1";  // clang 14, asan preset
 #else
 const char* kGolden =
-    "e95c70c0e14931478a546b86a2b8593cfd7ea38a614f4a310307287400e272fc";  // gcc 12, release
+    "83cd3b2d2e14a5143d5045186ba95c264e9ef0d22c1d3b3884b9066f1557ffda";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {

@@ -59,7 +59,11 @@ TEST(MatchCli, IsByteIdenticalAcrossRunsAndFollowsTheRulesTrialByTrial) {
   EXPECT_TRUE(rules.decided());
   EXPECT_EQ(m["score"], nlohmann::json::array({rules.score()[0], rules.score()[1]}));
   EXPECT_EQ(m["sudden_death_rounds"], rules.sudden_death_rounds());
-  if (rules.winner()) EXPECT_EQ(m["winner"], m["teams"][*rules.winner()]);
+  if (rules.winner()) {
+    EXPECT_EQ(m["winner"], m["teams"][*rules.winner()]);
+  } else {
+    EXPECT_TRUE(m["winner"].is_null());
+  }
 }
 
 // The shipped teams' short tournament (one match per pairing of three of them, so that it

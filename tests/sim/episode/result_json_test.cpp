@@ -39,6 +39,8 @@ EpisodeResult full_result() {
   r.kick_direction_error_deg = -1.0 / 7.0;
   r.falls = 2;
   r.warnings = 1;
+  r.shot.touches = 3;
+  r.shot.keeper_penalty = true;
   r.keeper.policy = "agent";
   r.keeper.reaction_s = 0.1 + 1.0 / 30.0;
   r.keeper.dived = true;
@@ -63,6 +65,8 @@ TEST(ResultJson, KeysComeInTheDocumentedOrderWithTheirValues) {
                                          "trace_len",
                                          "keeper_at_shot",
                                          "keeper_touched",
+                                         "touches",
+                                         "keeper_penalty",
                                          "ball_end",
                                          "final_state",
                                          "profile",
@@ -72,6 +76,8 @@ TEST(ResultJson, KeysComeInTheDocumentedOrderWithTheirValues) {
                                          "warnings",
                                          "keeper"};
   EXPECT_EQ(keys, want);
+  EXPECT_EQ(j["touches"], 3);
+  EXPECT_EQ(j["keeper_penalty"], true);
   EXPECT_EQ(j["scenario"], "keeper_sway");
   EXPECT_EQ(j["seed"].get<std::uint64_t>(), r.seed);
   EXPECT_EQ(j["outcome"], "save");
