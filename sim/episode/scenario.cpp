@@ -309,12 +309,7 @@ void validate(Scenario& s, YamlMap& top) {
   const robot::Pose2& k = s.kicker.start;
   if (std::abs(k.x) > hx + s.field.border_m || std::abs(k.y) > hy + s.field.border_m)
     fail("kicker.start", "kicker starts off the carpet");
-  const double reach =
-      std::abs(s.keeper.y_m) +
-      (s.keeper.script == KeeperScript::sway || s.keeper.script == KeeperScript::random_walk
-           ? s.keeper.amplitude_m
-           : 0.0);
-  if (s.keeper.script != KeeperScript::none && reach > 0.5 * s.goal.width_m)
+  if (!keeper_fits_goal(s.keeper, s.goal.width_m))
     fail("keeper.y_m", "keeper would leave the goal (|y_m| + amplitude_m > goal width / 2)");
   if (s.physics_rate_hz < s.camera.rate_hz)
     fail("physics.rate_hz", "physics rate below the camera rate");
@@ -455,6 +450,12 @@ Scenario from_document(const YamlDocument& doc, const std::string& base_dir,
 }
 
 }  // namespace
+
+bool keeper_fits_goal(const KeeperDef& k, double goal_width_m) {
+  const bool swings = k.script == KeeperScript::sway || k.script == KeeperScript::random_walk;
+  const double reach = std::abs(k.y_m) + (swings ? k.amplitude_m : 0.0);
+  return k.script == KeeperScript::none || reach <= 0.5 * goal_width_m;
+}
 
 double LightingDef::level_at(double t_s) const {
   if (cloud.at_s < 0 || t_s < cloud.at_s || t_s > cloud.at_s + cloud.duration_s) return 1.0;

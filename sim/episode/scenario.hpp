@@ -180,6 +180,10 @@ struct ScenarioOverrides {
                                ///< other camera keys must suit it
 };
 
+/// Whether KEEPER stays inside a goal GOAL_WIDTH_M wide: |y_m|, plus the amplitude of a
+/// sway or a random walk, within half the width (no keeper always fits).
+bool keeper_fits_goal(const KeeperDef& keeper, double goal_width_m);
+
 /// Reads and validates PATH; throws InputError naming file, line and key.
 Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides = {});
 /// Same from text; relative asset paths resolve against BASE_DIR.

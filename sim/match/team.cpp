@@ -1,6 +1,5 @@
 #include "sim/match/team.hpp"
 
-#include <cmath>
 #include <set>
 
 #include "common/error.hpp"
@@ -62,12 +61,7 @@ Scenario trial_scenario(const Scenario& venue, const Team& kicking, const Team& 
   s.keeper = keeping.as_scenario.keeper;
   s.keeper.colors_file = s.keeper.colors_by_camera.of(realistic);
   if (s.keeper.colors_file.empty()) s.keeper.colors_file = s.colors_file;
-  const double reach =
-      std::abs(s.keeper.y_m) +
-      (s.keeper.script == KeeperScript::sway || s.keeper.script == KeeperScript::random_walk
-           ? s.keeper.amplitude_m
-           : 0.0);
-  if (s.keeper.script != KeeperScript::none && reach > 0.5 * s.goal.width_m)
+  if (!keeper_fits_goal(s.keeper, s.goal.width_m))
     throw_input_error(keeping.file, keeping.as_scenario.section_line("keeper"), "keeper.y_m",
                       "the keeper would leave the goal of " + venue.file +
                           " (|y_m| + amplitude_m > goal width / 2)");
