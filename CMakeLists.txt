@@ -8,6 +8,7 @@ option(SPOTKICK_SANITIZE "Build with AddressSanitizer + UBSan" OFF)
 option(SPOTKICK_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(SPOTKICK_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(SPOTKICK_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see scripts/fuzz.sh)" OFF)
+option(SPOTKICK_PYTHON "Build the Python module (python/; pybind11 and numpy)" ${PROJECT_IS_TOP_LEVEL})
 
 # A compiler cache when one is installed (scripts/setup.sh installs ccache). Paths under the
 # tree are rewritten relative to it and the working directory is not hashed, so a fresh
@@ -24,6 +25,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere: the Python module is a shared object that links the
+# same static libraries. gcc then assumes exported functions may be interposed and stops
+# inlining them; -fno-semantic-interposition gives that back (clang does so by default).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-semantic-interposition)
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -118,4 +126,7 @@ if(SPOTKICK_BUILD_BENCH)
 endif()
 if(SPOTKICK_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(SPOTKICK_PYTHON)
+  add_subdirectory(python)
 endif()

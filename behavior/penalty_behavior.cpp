@@ -77,6 +77,14 @@ PenaltyBehavior::PenaltyBehavior(const Automaton& automaton, FieldInfo field, Be
   belief_.configure(params_.belief);
 }
 
+void PenaltyBehavior::set_aim(std::optional<double> aim_y_m) {
+  belief_.aim_override_m = aim_y_m;
+  if (aim_y_m && belief_.target_chosen) {
+    belief_.aim_offset_m = *aim_y_m;
+    belief_.target = belief_.goal_line_mid() + *aim_y_m * belief_.goal_axis();
+  }
+}
+
 BehaviorOutput PenaltyBehavior::tick(const BehaviorInput& in) {
   belief_.update(in, looked_at_ball_);
 

@@ -21,6 +21,10 @@ class PenaltyBehavior {
 
   /// One control tick.
   BehaviorOutput tick(const BehaviorInput& in);
+  /// Aims at AIM_Y_M along the goal line from its mid point (+ toward the left post) instead
+  /// of the shot planner's choice, from now on (a target already chosen moves there);
+  /// empty: the planner chooses again at the next look at the goal.
+  void set_aim(std::optional<double> aim_y_m);
 
   int state() const { return state_; }
   const WorldBelief& belief() const { return belief_; }

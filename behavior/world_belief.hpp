@@ -45,6 +45,9 @@ struct WorldBelief {
   Eigen::Vector2d target = Eigen::Vector2d(4.5, 0.0);  ///< chosen aim point
   bool target_chosen = false;  ///< q2 has looked at the goal and chosen the target
   double aim_offset_m = 0.0;   ///< the target along the goal line from its mid point (+ left)
+  /// The caller's aim along the goal line (PenaltyBehavior::set_aim), used instead of the
+  /// shot planner's when set.
+  std::optional<double> aim_override_m;
   robot::Foot foot = robot::Foot::right;  ///< chosen kicking foot
 
   /// Folds one tick's input into the belief. A frame without the ball counts toward

@@ -36,6 +36,8 @@ class YamlDocument {
   const std::string& file() const { return file_; }
   /// The top-level mapping; throws when the document is empty or not a mapping.
   YamlMap root_map() const;
+  /// The parsed document as it is (a program that composes documents, e.g. overrides).
+  const YAML::Node& node() const { return root_; }
 
  private:
   std::string file_;

@@ -20,4 +20,14 @@ n=$(grep -cE '^episode .*: (goal|save|miss|out|timeout) ' <<<"$out" || true)
 # The batch run by the example's own runner: its lines name the example's keeper policy.
 lines=$(wc -l <"$work/custom_policies_batch/episodes.jsonl")
 [ "$lines" = 20 ] || { echo "check_install: the example's batch wrote $lines lines, not 20" >&2; exit 1; }
-echo "check_install: installed tree, find_package(spotkick) and the example work"
+# The installed Python module, with the installed assets it finds by itself.
+if [ -d "$prefix"/lib/python3*/dist-packages/spotkick ]; then
+  site=$(echo "$prefix"/lib/python3*/dist-packages)
+  outcome=$(cd "$work" && env -u SPOTKICK_ASSETS PYTHONPATH="$PWD/${site#"$work"/}" /usr/bin/python3 -c '
+import spotkick
+assert spotkick.asset_dir().endswith("prefix/share/spotkick/assets"), spotkick.asset_dir()
+s = spotkick.load_scenario(spotkick.asset_dir() + "/scenarios/no_keeper.yaml", perception={"source": "oracle"})
+print(spotkick.Episode(s, 3).run()["outcome"])')
+  [ "$outcome" = goal ] || { echo "check_install: the installed Python module's episode: '$outcome'" >&2; exit 1; }
+fi
+echo "check_install: installed tree, find_package(spotkick), the example and the Python module work"

@@ -17,6 +17,7 @@ SPOTKICK_PACKAGES=(
   clang libclang-rt-14-dev  # the asan preset and the libFuzzer targets
   clang-format-14  # scripts/check_format.sh (the committed .clang-format)
   ccache  # a compiler cache: a fresh clone of a built commit compiles in a minute
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
 )
 
 missing=()

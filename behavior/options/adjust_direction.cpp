@@ -48,7 +48,9 @@ OptionOutput AdjustDirection::tick(OptionContext& ctx) {
         origin.distance_m = std::max(0.05, rel.dot(Eigen::Vector2d(-a.y(), a.x())));
         origin.lateral_m = rel.dot(a);
       }
-      b.aim_offset_m = choose_target(ctx.field, keeper_s, keeper_half, ctx.params.shot, origin);
+      b.aim_offset_m = b.aim_override_m ? *b.aim_override_m
+                                        : choose_target(ctx.field, keeper_s, keeper_half,
+                                                        ctx.params.shot, origin);
       b.target = b.goal_line_mid() + b.aim_offset_m * b.goal_axis();
       b.target_chosen = true;
       go("circle", now);

@@ -18,6 +18,7 @@
 #include "sim/episode/keeper_policy.hpp"
 #include "sim/episode/kicker_policy.hpp"
 #include "sim/episode/percept_source.hpp"
+#include "sim/episode/policy_error.hpp"
 #include "sim/episode/result_json.hpp"
 #include "sim/match/match.hpp"
 #include "sim/match/team.hpp"
@@ -39,6 +40,7 @@ using sim::KickerPolicy;
 using sim::load_team;
 using sim::PerceptSource;
 using sim::play_match;
+using sim::PolicyError;
 using sim::register_keeper_policy;
 using sim::register_kicker_policy;
 using sim::register_percept_source;

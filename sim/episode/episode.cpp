@@ -19,6 +19,7 @@
 #include "sim/episode/oracle_percepts.hpp"
 #include "sim/episode/penalty_layout.hpp"
 #include "sim/episode/percept_source.hpp"
+#include "sim/episode/policy_error.hpp"
 #include "sim/episode/scene_draw.hpp"
 #include "sim/render/render_gl.hpp"
 #include "sim/world/world.hpp"
@@ -192,7 +193,11 @@ Episode::Episode(const EpisodeModel& model, std::uint64_t seed, EglContext* cont
                                               Rng::split(seed, "gait_slip"), &model.motions);
   gait_->set_kick_rng(Rng::split(seed, "kick_error"));
   gait_->set_fall_rng(Rng::split(seed, "falls"));
-  keeper_ = std::make_unique<KeeperAgent>(s, kicker, model.motions, Rng::split(seed, "keeper"));
+  if (options_.keeper_policy && s.keeper.script == KeeperScript::none)
+    throw InputError(s.file + ": key 'keeper': the scenario has no keeper (policy: none), so " +
+                     "a keeper policy has no body to drive");
+  keeper_ = std::make_unique<KeeperAgent>(s, kicker, model.motions, Rng::split(seed, "keeper"),
+                                          options_.keeper_policy);
   result_.keeper.policy = keeper_->present() ? s.keeper.policy : "none";
   keeper_last_y_ = keeper_->pose().translation().y();
   links_ = robot::forward_kinematics(kicker, gait_->joint_angles(), gait_->world_from_root());
@@ -574,6 +579,23 @@ void Episode::watch_kick() {
 
 void Episode::step() {
   if (done_) return;
+  try {
+    advance();
+  } catch (const PolicyError& e) {
+    fail(n_ * dt_, std::string("policy error: ") + e.what());
+  }
+}
+
+void Episode::fail(double t, const std::string& why) {
+  result_.error = why + " at t=" + std::to_string(t) + " s";
+  result_.outcome = Outcome::error;
+  result_.ball_end = world_->ball().position;
+  result_.sim_time_s = t;
+  result_.shot = referee_.record();
+  done_ = true;
+}
+
+void Episode::advance() {
   if (n_ >= max_steps_) return finish();
   // A control tick at step n_.
   const double t = n_ * dt_;

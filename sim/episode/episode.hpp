@@ -95,6 +95,7 @@ struct FrameInfo {
 };
 
 class KickerPolicy;
+class KeeperPolicy;
 
 struct EpisodeOptions {
   bool keep_trace = false;                         ///< fill EpisodeResult::trace
@@ -105,6 +106,9 @@ struct EpisodeOptions {
   /// When set, drives the kicker instead of the scenario's kicker.policy (a program's own
   /// policy object, e.g. a measurement harness); one episode at a time.
   std::shared_ptr<KickerPolicy> policy;
+  /// The same for the keeper instead of the scenario's keeper.policy; the scenario must
+  /// have a keeper (InputError otherwise).
+  std::shared_ptr<KeeperPolicy> keeper_policy;
   bool labels = false;  ///< also render each frame's label image (FrameInfo::labels)
   /// A test's probe: the keeper policy is handed NaN for the true ball and kicker (an agent
   /// keeper must decide the same; a scripted one cannot).
@@ -186,7 +190,8 @@ class Episode {
   Episode& operator=(const Episode&) = delete;
 
   /// Advances one control tick: render, vision, behaviour, then the physics steps up to the
-  /// next tick (gait, keeper, physics, referee each). Does nothing once done().
+  /// next tick (gait, keeper, physics, referee each). Does nothing once done(). A policy's
+  /// PolicyError (sim/episode/policy_error.hpp) ends the episode with outcome `error`.
   void step();
   bool done() const { return done_; }
   /// The result so far; final once done().
@@ -221,6 +226,8 @@ class Episode {
   void notify_frame(double t);
   bool physics_step(double t);  // gait, keeper, physics, referee; false: numerical trouble
   void finish();
+  void advance();                               // step()'s body
+  void fail(double t, const std::string& why);  // ends the episode in `error`
   void watch_kick();  // records the kick's start, aim and realised direction
   long long tick_of(long long n) const;
 

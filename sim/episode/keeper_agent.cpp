@@ -39,7 +39,8 @@ robot::GaitParams keeper_gait_params(const robot::GaitParams& kicker) {
 }
 
 KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
-                         const robot::MotionLibrary& motions, Rng rng)
+                         const robot::MotionLibrary& motions, Rng rng,
+                         std::shared_ptr<KeeperPolicy> policy)
     : def_(s.keeper),
       model_(model),
       motions_(motions),
@@ -48,7 +49,7 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
   if (!present()) return;
   camera_link_ = model.link_index("camera");
   // The factory exists: the scenario loader checked the name.
-  policy_ = find_keeper_policy(def_.policy)(def_, rng);
+  policy_ = policy ? std::move(policy) : find_keeper_policy(def_.policy)(def_, rng);
   const robot::GaitParams gait = gait_params_ = keeper_gait_params(s.kicker.gait);
   {
     // The standing figure's size, in its own ground frame (x forward, y left).

@@ -42,8 +42,11 @@ robot::GaitParams keeper_gait_params(const robot::GaitParams& kicker);
 class KeeperAgent {
  public:
   /// MODEL and MOTIONS must outlive the agent (the episode model keeps them).
+  /// POLICY, when given, decides instead of the scenario's keeper.policy (a program's own
+  /// policy object, e.g. a Python one); the scenario must have a keeper.
   KeeperAgent(const Scenario& scenario, const robot::RobotModel& model,
-              const robot::MotionLibrary& motions, Rng rng);
+              const robot::MotionLibrary& motions, Rng rng,
+              std::shared_ptr<KeeperPolicy> policy = nullptr);
 
   /// Advances to time T_S + DT given the ball's true state and the kicker's ground position
   /// (its policy applies its own delay and noise).
@@ -104,7 +107,7 @@ class KeeperAgent {
   KeeperObservation obs_;                  // the constant part filled in once; step() sets the rest
   const robot::Motion* get_up_ = nullptr;  // the motion library's get_up
   Eigen::Vector2d spot_;
-  std::unique_ptr<KeeperPolicy> policy_;
+  std::shared_ptr<KeeperPolicy> policy_;
   std::optional<robot::GaitPlayer> gait_;
   double speed_limit_ = 0.0;           // the gait's lateral speed limit, m/s
   std::optional<double> dive_target_;  // world y the dive aims at

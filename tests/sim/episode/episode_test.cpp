@@ -6,9 +6,12 @@
 #include <fstream>
 #include <opencv2/core.hpp>
 
+#include "behavior/penalty_behavior.hpp"
 #include "common/error.hpp"
+#include "sim/episode/keeper_policy.hpp"
 #include "sim/episode/kicker_policy.hpp"
 #include "sim/episode/percept_source.hpp"
+#include "sim/episode/policy_error.hpp"
 #include "tests/support/source_paths.hpp"
 
 namespace spotkick::sim {
@@ -331,6 +334,105 @@ TEST(Episode, ATableWithItsOwnStateNamesPlaysTheSameEpisode) {
   EXPECT_EQ(*a.result().shot.crossing, *b.result().shot.crossing);
   EXPECT_EQ(a.result().final_state, "q5/wait");
   EXPECT_EQ(b.result().final_state, "end/wait");
+}
+
+}  // namespace
+}  // namespace spotkick::sim
+
+namespace spotkick::sim {
+namespace {
+
+// A kicker that runs the shipped behaviour with its own aim, and throws at a set time.
+class AimedKicker : public KickerPolicy {
+ public:
+  AimedKicker(const EpisodeModel& m, std::optional<double> aim, double throw_at_s)
+      : behavior_(m.automaton, field_info_of(m.scenario), m.behavior_params),
+        throw_at_s_(throw_at_s) {
+    behavior_.set_aim(aim);
+  }
+  behavior::BehaviorOutput tick(const behavior::BehaviorInput& in) override {
+    if (in.time_s >= throw_at_s_) throw PolicyError("cannot decide");
+    return behavior_.tick(in);
+  }
+
+ private:
+  behavior::PenaltyBehavior behavior_;
+  double throw_at_s_;
+};
+
+// A keeper that side-steps to a fixed place and throws at a set time.
+class ParkedKeeper : public KeeperPolicy {
+ public:
+  ParkedKeeper(double y, double throw_at_s) : y_(y), throw_at_s_(throw_at_s) {}
+  double start_y_m() const override { return 0.0; }
+  KeeperCommand decide(const KeeperObservation& obs) override {
+    if (obs.time_s >= throw_at_s_) throw PolicyError("keeper lost");
+    KeeperCommand c;
+    c.target_y_m = y_;
+    return c;
+  }
+
+ private:
+  double y_, throw_at_s_;
+};
+
+const char* kOracleEmptyGoal = "keeper: {script: none}\nperception: {source: oracle}\n";
+
+TEST(Episode, TheCallersAimReplacesThePlannersOnBothSides) {
+  const EpisodeModel model = EpisodeModel::load(scenario_file("aimed", kOracleEmptyGoal));
+  for (const double aim : {0.7, -0.7}) {
+    EpisodeOptions options;
+    options.policy = std::make_shared<AimedKicker>(model, aim, 1e9);
+    Episode ep(model, 3, nullptr, options);
+    while (!ep.done()) ep.step();
+    const EpisodeResult& r = ep.result();
+    ASSERT_TRUE(r.aim.has_value());
+    EXPECT_DOUBLE_EQ(r.aim->x(), aim);
+    ASSERT_TRUE(r.shot.crossing.has_value()) << to_string(r.outcome);
+    // The kick's few degrees of error move it by a few tens of cm at 1.5 m, not across.
+    EXPECT_GT(r.shot.crossing->x() * aim, 0.0) << r.shot.crossing->x();
+    EXPECT_NEAR(r.shot.crossing->x(), aim, 0.4);
+  }
+}
+
+TEST(Episode, APolicyErrorEndsTheEpisodeInErrorAtItsTime) {
+  const EpisodeModel model = EpisodeModel::load(scenario_file("thrower", kOracleEmptyGoal));
+  EpisodeOptions options;
+  options.policy = std::make_shared<AimedKicker>(model, std::nullopt, 0.5);
+  Episode ep(model, 1, nullptr, options);
+  while (!ep.done()) ep.step();
+  EXPECT_EQ(ep.result().outcome, Outcome::error);
+  EXPECT_NE(ep.result().error.find("policy error: cannot decide at t=0.5"), std::string::npos)
+      << ep.result().error;
+  EXPECT_NEAR(ep.result().sim_time_s, 0.5, 1.0 / 30.0 + 1e-9);
+}
+
+TEST(Episode, AKeeperPolicyObjectDrivesTheKeeperAndItsErrorsEndTheEpisode) {
+  const EpisodeModel model = EpisodeModel::load(
+      scenario_file("parked", "keeper: {policy: static}\nperception: {source: oracle}\n"));
+  EpisodeOptions options;
+  options.keeper_policy = std::make_shared<ParkedKeeper>(0.5, 1e9);
+  options.max_ticks = 90;  // 3 s: time to side-step 0.5 m at the keeper's 0.3 m/s and stop
+  Episode ep(model, 1, nullptr, options);
+  while (!ep.done()) ep.step();
+  EXPECT_NEAR(ep.truth().keeper_pose.translation().y(), 0.5, 0.03);
+  options.max_ticks = -1;
+  options.keeper_policy = std::make_shared<ParkedKeeper>(0.5, 2.0);
+  Episode thrown(model, 1, nullptr, options);
+  while (!thrown.done()) thrown.step();
+  EXPECT_EQ(thrown.result().outcome, Outcome::error);
+  EXPECT_NE(thrown.result().error.find("policy error: keeper lost"), std::string::npos)
+      << thrown.result().error;
+  // Without a keeper there is no body to drive: refused, naming the key.
+  const EpisodeModel empty = EpisodeModel::load(scenario_file("nobody", kOracleEmptyGoal));
+  try {
+    Episode no_keeper(empty, 1, nullptr, options);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'keeper': the scenario has no keeper"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
