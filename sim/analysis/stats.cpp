@@ -156,7 +156,12 @@ std::vector<ScenarioStats> summarize(const std::vector<EpisodeRecord>& records) 
   std::map<std::string, std::vector<const EpisodeRecord*>> by_scenario;
   for (const EpisodeRecord& r : records) by_scenario[r.scenario].push_back(&r);
   std::vector<ScenarioStats> out;
-  for (const auto& [name, list] : by_scenario) {
+  for (auto& [name, list] : by_scenario) {
+    // In index order, not file order: sums of floating-point numbers depend on their order,
+    // and a batch with several jobs writes its lines in the order the episodes end.
+    std::stable_sort(list.begin(), list.end(), [](const EpisodeRecord* a, const EpisodeRecord* b) {
+      return a->index < b->index;
+    });
     ScenarioStats s;
     s.scenario = name;
     s.episodes = static_cast<long long>(list.size());

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -247,6 +248,37 @@ TEST(Stats, MedianOfAnEvenCountIsTheMeanOfTheMiddleTwo) {
       {rec("a", 0, "goal", 2.0, 4.0), rec("a", 1, "timeout"), rec("a", 2, "goal", 3.0, 2.0)});
   EXPECT_DOUBLE_EQ(*some[0].median_time_to_shot_s, 2.5);
   EXPECT_DOUBLE_EQ(*some[0].mean_shot_speed_mps, 3.0);
+}
+
+}  // namespace
+}  // namespace spotkick::sim
+
+namespace spotkick::sim {
+namespace {
+
+// A batch with several jobs writes its lines in the order episodes end; the summary must not
+// depend on it to the last bit (floating-point sums do depend on their order).
+TEST(Stats, TheSummaryIsTheSameBitForBitWhateverTheLineOrder) {
+  // Speeds and directions whose sums round differently in different orders.
+  const std::vector<double> v = {0.1, 3.7, 1e-9, 2.9999999, 0.3, 4.1, 0.7000001, 1.3};
+  std::vector<EpisodeRecord> in_order;
+  for (int i = 0; i < static_cast<int>(v.size()); ++i)
+    in_order.push_back(robot_rec("kidsize", i, v[i], v[(i * 3) % v.size()] * 1.7 - 3.0, 0));
+  const nlohmann::ordered_json reference = stats_to_json(summarize(in_order));
+  std::vector<EpisodeRecord> shuffled = in_order;
+  bool some_order_differs = false;
+  for (int round = 0; round < 20; ++round) {
+    std::rotate(shuffled.begin(), shuffled.begin() + 3, shuffled.end());
+    std::swap(shuffled[round % shuffled.size()], shuffled[(round * 5 + 1) % shuffled.size()]);
+    EXPECT_EQ(stats_to_json(summarize(shuffled)).dump(), reference.dump()) << round;
+    // The same sums taken in file order: that the test data can tell orders apart.
+    std::vector<double> speeds;
+    for (const EpisodeRecord& r : shuffled) speeds.push_back(r.shot_speed_mps);
+    std::vector<double> sorted_speeds(v.begin(), v.end());
+    some_order_differs |= sample_moments(speeds).sd != sample_moments(sorted_speeds).sd ||
+                          sample_moments(speeds).mean != sample_moments(sorted_speeds).mean;
+  }
+  EXPECT_TRUE(some_order_differs);
 }
 
 }  // namespace
