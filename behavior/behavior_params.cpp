@@ -70,6 +70,7 @@ void read_belief(YamlMap& m, BeliefParams& b) {
   b.keeper_lead_s = m.get_double("keeper_lead_s", b.keeper_lead_s, 0.0, 10.0);
   b.ball_jump_m = m.get_double("ball_jump_m", b.ball_jump_m, 0.01, 10.0);
   b.post_match_m = m.get_double("post_match_m", b.post_match_m, 0.01, 10.0);
+  b.lost_ball_jump_m = m.get_double("lost_ball_jump_m", b.lost_ball_jump_m, 0.01, 20.0);
 }
 
 BehaviorParams from_document(const YamlDocument& doc) {
@@ -80,6 +81,8 @@ BehaviorParams from_document(const YamlDocument& doc) {
   read_section(top, "approach", [&](YamlMap& m) {
     p.approach_standoff_m = m.get_double("standoff_m", p.approach_standoff_m, 0.05, 2.0);
     p.ball_clearance_m = m.get_double("ball_clearance_m", p.ball_clearance_m, 0.05, 2.0);
+    p.search_after_frames =
+        static_cast<int>(m.get_int("search_after_frames", p.search_after_frames, 1, 100000));
   });
   read_section(top, "timing", [&](YamlMap& m) {
     p.look_goal_s = m.get_double("look_goal_s", p.look_goal_s, 0.1, 30.0);

@@ -54,6 +54,9 @@ struct BeliefParams {
   double ball_jump_m =
       0.5;  ///< a ball seen this far from the believed one while looking away is false
   double post_match_m = 0.6;  ///< a post sighting this far from the believed post is false
+  /// Once the ball is lost (symbolizer.lost_frames), a sighting this far from the believed
+  /// (stale) ball is taken even while looking away: the ball was bumped (a fall, a touch).
+  double lost_ball_jump_m = 2.0;
 };
 
 /// Thresholds of the symboliser and the options, with their units. Read from
@@ -72,6 +75,9 @@ struct BehaviorParams {
   robot::KickZone kick_zone;
   double approach_standoff_m = 0.30;  ///< q1/q2 stop this far behind the ball
   double ball_clearance_m = 0.25;     ///< keep the body this far from the ball while circling
+  /// q1/q2 stand and sweep the head for the ball after this many frames of looking where it
+  /// was without seeing it (the paper's q2 has no way out on w2)
+  int search_after_frames = 30;
   double look_goal_s = 1.8;        ///< q2 looks at the left post, right post and keeper this long
   double scan_turn_after_s = 4.0;  ///< q0 turns after scanning this long
   double kick_strength = 1.0;      ///< 0.3..1: the strongest kick the behaviour plays

@@ -20,6 +20,13 @@ robot::HeadRequest look_at_ball(const WorldBelief& belief, const FieldInfo& fiel
   return look_at(belief, *belief.ball, field.ball_radius_m, camera_height_m);
 }
 
+robot::HeadRequest scan_head(double t_s) {
+  robot::HeadRequest h;
+  h.pan_rad = 1.5 * std::sin(2.0 * M_PI * t_s / 4.0);
+  h.tilt_rad = std::fmod(t_s, 4.0) < 2.0 ? 0.35 : 0.85;
+  return h;
+}
+
 robot::MotionRequest stand() { return robot::MotionRequest{}; }
 
 robot::MotionRequest walk(const robot::WalkRequest& w) {

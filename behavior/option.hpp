@@ -42,6 +42,9 @@ robot::HeadRequest look_at(const WorldBelief& belief, const Eigen::Vector2d& fie
 /// Head angles that look at the believed ball.
 robot::HeadRequest look_at_ball(const WorldBelief& belief, const FieldInfo& field,
                                 double camera_height_m);
+/// The search sweep at T_S into the search: pan +-1.5 rad every 4 s, tilt alternating
+/// between a far and a near row every 2 s.
+robot::HeadRequest scan_head(double t_s);
 robot::MotionRequest stand();
 robot::MotionRequest walk(const robot::WalkRequest& w);
 

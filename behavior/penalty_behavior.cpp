@@ -75,6 +75,7 @@ PenaltyBehavior::PenaltyBehavior(const Automaton& automaton, FieldInfo field, Be
   belief_.right_post = {post_x, -post_y};
   belief_.post_radius_m = field.post_radius_m;
   belief_.configure(params_.belief);
+  belief_.lost_frames = params_.lost_frames;
 }
 
 void PenaltyBehavior::set_aim(std::optional<double> aim_y_m) {

@@ -10,15 +10,19 @@ void WorldBelief::configure(const BeliefParams& p) {
   keeper_velocity_window_s = p.keeper_velocity_window_s;
   keeper_lead_s = p.keeper_lead_s;
   ball_jump_m = p.ball_jump_m;
+  lost_ball_jump_m = p.lost_ball_jump_m;
   post_match_m = p.post_match_m;
 }
 
 void WorldBelief::update(const BehaviorInput& in, bool head_on_ball) {
   robot = in.odometry;
   // While the head looks elsewhere (at the goal), a "ball" far from the believed one is a
-  // false detection (camera noise on the far field), not the ball having jumped.
+  // false detection (camera noise on the far field), not the ball having jumped; once the
+  // ball is lost the believed one is stale (bumped by a fall), and the search takes a
+  // sighting from farther away.
+  const double jump_m = frames_since_ball >= lost_frames ? lost_ball_jump_m : ball_jump_m;
   const bool plausible =
-      head_on_ball || !ball || (to_field(in.percepts.ball.position_m) - *ball).norm() < ball_jump_m;
+      head_on_ball || !ball || (to_field(in.percepts.ball.position_m) - *ball).norm() < jump_m;
   if (in.percepts.ball.status == vision::SeenStatus::seen && plausible) {
     ball = to_field(in.percepts.ball.position_m);
     frames_since_ball = 0;

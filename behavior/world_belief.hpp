@@ -26,7 +26,9 @@ struct WorldBelief {
   /// the last keeper_velocity_window_s of sightings) takes it in keeper_lead_s: lead it.
   double keeper_velocity_window_s = 1.0;
   double keeper_lead_s = 1.5;
-  double ball_jump_m = 0.5;  ///< see BeliefParams
+  double ball_jump_m = 0.5;       ///< see BeliefParams
+  double lost_ball_jump_m = 2.0;  ///< see BeliefParams
+  int lost_frames = 10;           ///< BehaviorParams::lost_frames: the ball counts as lost
   double post_match_m = 0.6;
   /// Takes the tracking and filtering numbers of P.
   void configure(const BeliefParams& p);

@@ -23,7 +23,7 @@
 # CONTAINERS_CONF points at (build/container/containers.conf), and say so.
 #
 # Variables: SPOTKICK_IMAGE (test: the image, default spotkick:latest), SPOTKICK_JOBS (build:
-# compile jobs, default nproc; test: the batches' --jobs, default 1), SPOTKICK_IMAGE_EPISODES
+# compile jobs, default nproc; test: the batches' --jobs, default 2), SPOTKICK_IMAGE_EPISODES
 # (test: the batch size, default 8), SPOTKICK_HOST_BIN (test: the host build, default
 # build/release/app/spotkick), SPOTKICK_DEBIAN_MIRROR (base: the mirror, default the one in
 # /etc/apt/sources.list or sources.list.d).
@@ -223,7 +223,7 @@ cmd_test() {
   # One worker by default: with several, episodes.jsonl's lines come in the order the workers
   # finish, and spotkick stats' floating-point sums (kick_direction_sd_deg) follow the line order
   # to the last digit, so the merged statistics of two identical runs can differ.
-  local n=${SPOTKICK_IMAGE_EPISODES:-8} jobs=${SPOTKICK_JOBS:-1}
+  local n=${SPOTKICK_IMAGE_EPISODES:-8} jobs=${SPOTKICK_JOBS:-2}
   [ -x "$host" ] || die "no host build at $host: run ./scripts/setup.sh"
   ensure_runtime
   podman image exists "$image" || die "no image $image: run scripts/image.sh build"

@@ -20,6 +20,7 @@ kick:                      # (w5's tolerances, the kick zone, are the robot prof
 approach:
   standoff_m: 0.30         # q1/q2 stop this far behind the ball
   ball_clearance_m: 0.25   # keep the body this far from the ball while circling it
+  search_after_frames: 30  # no ball where it was for this many frames (1 s): stand, sweep the head
 
 timing:
   look_goal_s: 1.8         # q2 looks at the left post, the right post and the keeper: a third each
@@ -42,3 +43,4 @@ belief:
   keeper_lead_s: 1.5             # the keeper's swept interval is led this far ahead
   ball_jump_m: 0.5               # looking away, a ball this far from the believed one is false
   post_match_m: 0.6              # a post sighting this far from the believed post is false
+  lost_ball_jump_m: 2.0          # the ball lost, a sighting this far from the stale one is taken

@@ -353,12 +353,24 @@ void Episode::behavior_phase(double t) {
   in.kicks_done = gait_->kicks_done();
   in.velocity = gait_->velocity();
   in.fallen = gait_->fallen();
+  // w7 ("failed for shooting") is the referee's word on the robot's last shot: the ball lies
+  // still after a kick of its own. A ball bumped into play by a fall is played, not a
+  // failed shot, and a kick asked for but not yet begun is a new shot.
+  if (gait_->kicks_done() > kicks_seen_) {
+    kicks_seen_ = gait_->kicks_done();
+    shot_in_flight_ = true;
+  }
+  if (shot_in_flight_ && !gait_->kicking() && referee_.ball_dead()) {
+    shot_in_flight_ = false;
+    shot_failed_ = true;
+  }
   if (referee_.outcome())
     in.signal = *referee_.outcome() == Outcome::goal ? behavior::RefereeSignal::goal
                                                      : behavior::RefereeSignal::no_goal;
-  else if (referee_.ball_dead())
+  else if (referee_.ball_dead() && shot_failed_)
     in.signal = behavior::RefereeSignal::no_goal;  // the shot failed; the ball is in play
   const behavior::BehaviorOutput out = policy_->tick(in);
+  if (out.motion.kind == robot::MotionRequest::Kind::kick) shot_failed_ = false;
   kicker_finished_ = out.finished;
   request_ = out.motion;
   head_ = out.head;

@@ -275,8 +275,11 @@ class Episode {
   double dt_ = 0.002;
   long long n_ = 0, max_steps_ = 0, last_tick_ = -1;
   bool done_ = false;
-  std::optional<double> aim_y_;                 // the policy's latest aim
-  bool kicker_finished_ = false;                // the policy has ended its play
+  std::optional<double> aim_y_;   // the policy's latest aim
+  bool kicker_finished_ = false;  // the policy has ended its play
+  int kicks_seen_ = 0;            // the gait's kicks so far
+  bool shot_in_flight_ = false;   // a kick began; the ball has not lain still since
+  bool shot_failed_ = false;      // the ball lay still after the last kick (w7), until the next
   std::optional<Eigen::Vector2d> kicked_from_;  // ball (x, y) when the kick began
 };
 

@@ -21,6 +21,8 @@ const std::string kShipped = std::string(SPOTKICK_SOURCE_DIR) + "/assets/behavio
 std::map<std::string, std::function<double(const BehaviorParams&)>> fields() {
   return {
       {"symbolizer.lost_frames", [](const BehaviorParams& p) { return p.lost_frames; }},
+      {"approach.search_after_frames",
+       [](const BehaviorParams& p) { return p.search_after_frames; }},
       {"symbolizer.near_m", [](const BehaviorParams& p) { return p.near_m; }},
       {"symbolizer.near_exit_m", [](const BehaviorParams& p) { return p.near_exit_m; }},
       {"symbolizer.aligned_rad", [](const BehaviorParams& p) { return p.aligned_rad; }},
@@ -48,6 +50,8 @@ std::map<std::string, std::function<double(const BehaviorParams&)>> fields() {
        [](const BehaviorParams& p) { return p.belief.keeper_velocity_window_s; }},
       {"belief.keeper_lead_s", [](const BehaviorParams& p) { return p.belief.keeper_lead_s; }},
       {"belief.ball_jump_m", [](const BehaviorParams& p) { return p.belief.ball_jump_m; }},
+      {"belief.lost_ball_jump_m",
+       [](const BehaviorParams& p) { return p.belief.lost_ball_jump_m; }},
       {"belief.post_match_m", [](const BehaviorParams& p) { return p.belief.post_match_m; }},
   };
 }

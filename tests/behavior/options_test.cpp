@@ -93,6 +93,7 @@ TEST(ApproachBall, WalksToTheStandoffBehindTheBallOnTheTargetLine) {
   // vx = 1.2 * 1.7 and nothing else.
   s.belief.robot = {1.0, 0.0, 0.0};
   s.belief.ball = Eigen::Vector2d(3.0, 0.0);
+  s.belief.frames_since_ball = 0;  // just seen
   s.belief.target = {4.5, 0.0};
   out = s.tick(o, 0.1);
   EXPECT_TRUE(out.looking_at_ball);
@@ -114,6 +115,7 @@ void look_at_goal(Bench& s, AdjustDirection& o) {
   s.params.look_goal_s = 1.5;
   s.belief.robot = {3.2, 0.3, 0.2};
   s.belief.ball = Eigen::Vector2d(3.5, 0.2);
+  s.belief.frames_since_ball = 0;  // just seen
   s.enter(o, 1.0);
   EXPECT_FALSE(s.belief.target_chosen);
   EXPECT_TRUE(s.belief.collect_posts);
@@ -141,6 +143,34 @@ TEST(AdjustDirection, WithoutAKeeperAimsAtTheGoalLineMid) {
   EXPECT_LT((s.belief.target - Eigen::Vector2d(4.5, 0.0)).norm(), 1e-12);
   // Then it circles like q1 toward the chosen target, head back on the ball.
   const OptionOutput out = s.tick(o, 3.0);
+  EXPECT_TRUE(out.looking_at_ball);
+  const robot::Pose2 goal = standoff_pose(*s.belief.ball, s.belief.target, 0.30);
+  expect_walk(out.motion,
+              walk_command(s.belief.robot, goal, *s.belief.ball, s.belief.target, s.params));
+}
+
+// The paper's table leaves q2 on w4 only: a ball lost while circling (a fall bumped it away)
+// must be searched for inside the option, or the robot stares at where it was until the
+// time limit (seen in the gate: 6 timeouts in 750 kidsize episodes).
+TEST(AdjustDirection, ABallLostWhileCirclingIsSearchedForStandingThenApproachedAgain) {
+  Bench s;
+  AdjustDirection o;
+  look_at_goal(s, o);
+  s.belief.frames_since_ball = s.params.search_after_frames;  // a second of looking in vain
+  for (const double t : {5.0, 6.0, 7.0, 8.5}) {
+    const OptionOutput out = s.tick(o, t);
+    EXPECT_EQ(o.child(), "circle");
+    EXPECT_EQ(out.motion.kind, Kind::stand) << t;
+    EXPECT_FALSE(out.looking_at_ball);  // a frame without the ball is not "more lost"
+    const robot::HeadRequest sweep = scan_head(t);
+    EXPECT_EQ(out.head.pan_rad, sweep.pan_rad);
+    EXPECT_EQ(out.head.tilt_rad, sweep.tilt_rad);
+  }
+  EXPECT_NEAR(s.tick(o, 6.0).head.pan_rad, 1.5 * std::sin(2.0 * M_PI * 6.0 / 4.0), 1e-12);
+  // One frame short of searching (still looking where it was), or seen again: it walks to
+  // the standoff, head on the ball.
+  s.belief.frames_since_ball = s.params.search_after_frames - 1;
+  const OptionOutput out = s.tick(o, 9.0);
   EXPECT_TRUE(out.looking_at_ball);
   const robot::Pose2 goal = standoff_pose(*s.belief.ball, s.belief.target, 0.30);
   expect_walk(out.motion,

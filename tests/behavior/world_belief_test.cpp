@@ -95,6 +95,33 @@ TEST(WorldBelief, AFarBallWhileLookingAwayIsIgnoredButNotWhileLookingAtIt) {
   EXPECT_EQ(*b.ball, Eigen::Vector2d(3.5, -0.2));
 }
 
+// A lost ball's belief is stale: the search (looking away) takes a sighting up to
+// lost_ball_jump_m from it, not only ball_jump_m.
+TEST(WorldBelief, OnceTheBallIsLostAFartherSightingIsTakenWhileLookingAway) {
+  WorldBelief b;
+  b.ball = Eigen::Vector2d(3.0, 0.0);
+  b.frames_since_ball = b.lost_frames - 1;  // not yet lost
+  BehaviorInput in = at(0, {});
+  see_ball(in, {3.5, 0.5});  // 0.71 m away: beyond ball_jump_m
+  b.update(in, false);
+  EXPECT_EQ(*b.ball, Eigen::Vector2d(3.0, 0.0));
+  b.frames_since_ball = b.lost_frames;  // lost now
+  see_ball(in, {5.2, 0.0});             // 2.2 m: beyond lost_ball_jump_m (2.0), still false
+  b.update(in, false);
+  EXPECT_EQ(*b.ball, Eigen::Vector2d(3.0, 0.0));
+  see_ball(in, {3.5, 0.5});  // the bumped ball
+  b.update(in, false);
+  EXPECT_EQ(*b.ball, Eigen::Vector2d(3.5, 0.5));
+  EXPECT_EQ(b.frames_since_ball, 0);
+  BeliefParams p;
+  p.lost_ball_jump_m = 0.5;  // configure() takes the threshold
+  b.configure(p);
+  b.frames_since_ball = b.lost_frames;
+  see_ball(in, {4.2, 0.5});  // 0.7 m from the believed one
+  b.update(in, false);
+  EXPECT_EQ(*b.ball, Eigen::Vector2d(3.5, 0.5));
+}
+
 TEST(WorldBelief, KeeperTrackKeepsTheLastKeeperWindowSeconds) {
   WorldBelief b;
   const robot::Pose2 pose{1.0, 0.5, 0.3};

@@ -32,10 +32,10 @@ namespace {
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
 const char* kGolden =
-    "ce2917dc7db0d52f8e110632ee95b9eb7b305684062dcf64498ad3cd682d42c1";  // clang 14, asan preset
+    "c9fe19e2137ce7407a645d996af26491a99d31f60c92917d19c45d5b6b8ab7fa";  // clang 14, asan preset
 #else
 const char* kGolden =
-    "83cd3b2d2e14a5143d5045186ba95c264e9ef0d22c1d3b3884b9066f1557ffda";  // gcc 12, release
+    "2dcbdaab197e70dd4cccf40ee6875a2b39394f991a97307f3cfc978bf09b9c05";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {

@@ -437,3 +437,50 @@ TEST(Episode, AKeeperPolicyObjectDrivesTheKeeperAndItsErrorsEndTheEpisode) {
 
 }  // namespace
 }  // namespace spotkick::sim
+
+namespace spotkick::sim {
+namespace {
+
+// Walks straight at the ball (its body pushes it into play, no kick), then stands; counts the
+// referee's "failed for shooting" signals.
+class Pusher : public KickerPolicy {
+ public:
+  behavior::BehaviorOutput tick(const behavior::BehaviorInput& in) override {
+    behavior::BehaviorOutput out;
+    if (in.time_s < 4.8) {
+      out.motion.kind = robot::MotionRequest::Kind::walk;
+      out.motion.walk.vx_mps = 0.25;
+    }
+    // Before the time limit (whose timeout the referee signals as no_goal, a decision).
+    if (in.signal == behavior::RefereeSignal::no_goal && in.time_s < 14.9) ++no_goal_signals;
+    out.trace.state_path = "push";
+    return out;
+  }
+  int no_goal_signals = 0;
+};
+
+// w7 means "the shot failed": a ball the robot's body bumped into play (a fall, a walk) and
+// that lies still is played on, not a failed shot (it left the paper kicker circling for
+// 50 s in q2 with w7, the ball lost).
+TEST(Episode, ABallPushedIntoPlayWithoutAKickIsNotAFailedShot) {
+  const EpisodeModel model = EpisodeModel::load(
+      scenario_file("push", "time_limit_s: 15\n" + std::string(kOracleEmptyGoal)));
+  auto pusher = std::make_shared<Pusher>();
+  EpisodeOptions options;
+  options.policy = pusher;
+  Episode ep(model, 1, nullptr, options);
+  bool dead_seen = false;
+  while (!ep.done()) {
+    ep.step();
+    dead_seen |= ep.referee().ball_dead();
+  }
+  EXPECT_TRUE(dead_seen) << "the ball was never pushed into play and left lying: "
+                         << to_string(ep.result().outcome) << " at " << ep.result().sim_time_s
+                         << " s, ball " << ep.result().ball_end.transpose();
+  EXPECT_GE(ep.result().shot.touches, 1);
+  EXPECT_EQ(pusher->no_goal_signals, 0);
+  EXPECT_EQ(ep.result().outcome, Outcome::timeout);  // in play, never kicked: the time runs out
+}
+
+}  // namespace
+}  // namespace spotkick::sim
