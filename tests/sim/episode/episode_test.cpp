@@ -435,12 +435,6 @@ TEST(Episode, AKeeperPolicyObjectDrivesTheKeeperAndItsErrorsEndTheEpisode) {
   }
 }
 
-}  // namespace
-}  // namespace spotkick::sim
-
-namespace spotkick::sim {
-namespace {
-
 // Walks straight at the ball (its body pushes it into play, no kick), then stands; counts the
 // referee's "failed for shooting" signals.
 class Pusher : public KickerPolicy {
