@@ -220,9 +220,9 @@ cmd_test() {
   command -v podman >/dev/null || die "no podman: run scripts/image.sh base first"
   local image=${SPOTKICK_IMAGE:-spotkick:latest}
   local host=${SPOTKICK_HOST_BIN:-$root/build/release/app/spotkick}
-  # One worker by default: with several, episodes.jsonl's lines come in the order the workers
-  # finish, and spotkick stats' floating-point sums (kick_direction_sd_deg) follow the line order
-  # to the last digit, so the merged statistics of two identical runs can differ.
+  # Two workers per shard: episodes.jsonl's lines then come in the order the workers finish,
+  # which the comparison sorts away and spotkick stats no longer depends on (it sums in
+  # episode order).
   local n=${SPOTKICK_IMAGE_EPISODES:-8} jobs=${SPOTKICK_JOBS:-2}
   [ -x "$host" ] || die "no host build at $host: run ./scripts/setup.sh"
   ensure_runtime

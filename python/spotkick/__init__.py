@@ -25,8 +25,10 @@ def _installed_assets():
     return _os.path.normpath(assets) if _os.path.isdir(assets) else None
 
 
-if "SPOTKICK_ASSETS" not in _os.environ and _installed_assets():
-    _os.environ["SPOTKICK_ASSETS"] = _installed_assets()
+if "SPOTKICK_ASSETS" not in _os.environ:
+    _assets = _installed_assets()
+    if _assets:
+        _os.environ["SPOTKICK_ASSETS"] = _assets
 
 from ._spotkick import (  # noqa: E402  # noqa: F401  (the public names)
     Episode,

@@ -54,7 +54,9 @@ def batch(scenarios, episodes=100, jobs=1, seed=1, out_dir=None, behavior="", pa
 
 def stats(records):
     """The rates with Wilson 95% intervals, median time to shot, ... per scenario: what
-    ``spotkick stats --json`` prints for the same lines (a list of dicts, or Records)."""
+    ``spotkick stats --json`` prints for the same lines (a list of dicts, or Records),
+    except that gaps in the indices are allowed (one shard's records have them, as a
+    sharded batch's own summary allows); duplicates are refused."""
     return _spotkick._stats([json.dumps(r) for r in records])
 
 

@@ -62,7 +62,8 @@ Model load_model(const std::string& path, const std::string& overrides_json) {
   return std::make_shared<sim::EpisodeModel>(sim::EpisodeModel::from_scenario(s, path));
 }
 
-// A read-only HxWx3 view of FRAME's pixels (no copy); they live as long as the array.
+// A read-only HxWx3 view of FRAME's pixels (no copy): the memory lives as long as the array,
+// its content is the camera's buffer, which the next frame overwrites.
 py::object image_of(const cv::Mat& frame) {
   if (frame.empty()) return py::none();
   if (frame.type() != CV_8UC3) throw std::logic_error("camera frames are 8-bit RGB");

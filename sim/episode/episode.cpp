@@ -356,8 +356,8 @@ void Episode::behavior_phase(double t) {
   // w7 ("failed for shooting") is the referee's word on the robot's last shot: the ball lies
   // still after a kick of its own. A ball bumped into play by a fall is played, not a
   // failed shot, and a kick asked for but not yet begun is a new shot.
-  if (gait_->kicks_done() > kicks_seen_) {
-    kicks_seen_ = gait_->kicks_done();
+  if (in.kicks_done > kicks_seen_) {
+    kicks_seen_ = in.kicks_done;
     shot_in_flight_ = true;
   }
   if (shot_in_flight_ && !gait_->kicking() && referee_.ball_dead()) {
@@ -493,11 +493,7 @@ bool Episode::physics_step(double t) {
   const std::string trouble = numerical_trouble(ball, gait_->world_from_root());
   if (!trouble.empty()) {
     ++result_.warnings;
-    result_.error = trouble + " at t=" + std::to_string(t + dt_) + " s";
-    result_.outcome = Outcome::error;
-    result_.ball_end = ball.position;
-    result_.sim_time_s = t + dt_;
-    result_.shot = referee_.record();
+    fail(t + dt_, trouble);
     return false;
   }
   BallObservation obs;

@@ -37,14 +37,12 @@ def test_the_kicker_env_ends_with_the_episodes_result_and_the_goal_reward(scenar
 def test_the_keeper_env_rewards_the_keeper_when_the_kicker_misses_it(scenario_file):
     path = scenario_file("mirror", "keeper: {policy: static}\nperception: {source: oracle}\n")
     env = spotkick.PenaltyEnv(path, role="keeper")
-    outcomes = {}
     for seed in range(3):
         def mirror(obs):
             return {"target_y": obs["ball_position_m"][1]}
 
         _, total, terminated, truncated, info, _ = play(env, mirror, seed)
         assert terminated or truncated
-        outcomes[seed] = (info["outcome"], total)
         expected = {"goal": -1.0, "save": 1.0, "miss": 1.0, "out": 1.0, "timeout": 1.0}
         assert total == expected[info["outcome"]]
     assert env.observation_space["type"] == "dict"
