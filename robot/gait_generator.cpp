@@ -165,14 +165,14 @@ Motion dive(const RobotModel& model, const Legs& l, const GaitGenParams& p, int 
           {g.hip_in_root.x(), g.hip_in_root.y() + dy, -(p.dive_pelvis_m - g.ankle_height_m)}, 0.0,
           m.name);
   }
-  const int l_roll = model.require_joint("l_shoulder_roll", "gaitgen");
-  const int r_roll = model.require_joint("r_shoulder_roll", "gaitgen");
-  q[l_roll] = side_sign > 0 ? p.dive_arm_rad : 0.5 * p.dive_arm_rad;
-  q[r_roll] = side_sign > 0 ? -0.5 * p.dive_arm_rad : -p.dive_arm_rad;
+  // Both arms over the head: lying, they continue the body's line instead of propping it up.
+  const int l_pitch = model.require_joint("l_shoulder_pitch", "gaitgen");
+  const int r_pitch = model.require_joint("r_shoulder_pitch", "gaitgen");
+  q[l_pitch] = q[r_pitch] = p.dive_arm_pitch_rad;
   add_key(m, model, q, p.dive_out_s);
   add_key(m, model, q, p.dive_hold_s);
   stand_legs(q, l, p.gait.hip_height_m);
-  q[l_roll] = q[r_roll] = 0.0;
+  q[l_pitch] = q[r_pitch] = 0.0;
   add_key(m, model, q, p.dive_back_s);
   return m;
 }
@@ -270,9 +270,9 @@ std::string motion_file_text(const Motion& m, const GaitGenParams& p) {
   }
   if (m.kind == MotionKind::dive) {
     std::snprintf(buf, sizeof buf,
-                  "Dive: ankle out %.3f m, pelvis down to %.3f m; the base pose is not part "
-                  "of the file.\n",
-                  p.dive_reach_m, p.dive_pelvis_m);
+                  "Dive: ankle out %.3f m, pelvis down to %.3f m, arms at %.0f deg shoulder "
+                  "pitch;\nthe base pose is not part of the file.\n",
+                  p.dive_reach_m, p.dive_pelvis_m, p.dive_arm_pitch_rad * 180.0 / M_PI);
     h += buf;
   }
   if (m.kind == MotionKind::get_up)

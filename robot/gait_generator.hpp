@@ -7,12 +7,14 @@
 //    sin(pi s). Keys every key_ms, linear interpolation; step odometry = velocity * period.
 //  - kicks: KickMotion's ankle path (kick_motion.hpp) at strength 1; the support leg stands.
 //  - stand: both legs at the pelvis height, arms down.
-//  - dives (the keeper's): a side lunge, pelvis lowered, arms raised; smooth interpolation.
+//  - dives (the keeper's): a side lunge, pelvis lowered, arms over the head; smooth
+//    interpolation.
 //  - get_up (after a fall): from lying stretched out, arms forward, through a tuck with the
 //    arms pushing and a deep crouch to standing; smooth interpolation. The body's tilt back
 //    upright is the player's (as a dive's base motion is the keeper's), not in the file.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -28,10 +30,13 @@ struct GaitGenParams {
   double walk_key_s = 0.01;     ///< s between walk keys (divides step_period_s)
   double dive_reach_m = 0.09;   ///< diving ankle moved out sideways
   double dive_pelvis_m = 0.17;  ///< pelvis height in the dive
-  double dive_arm_rad = 1.5;    ///< shoulder roll of the arm on the dive side
-  double dive_out_s = 0.15;     ///< into the dive
-  double dive_hold_s = 0.60;    ///< held
-  double dive_back_s = 0.45;    ///< back to standing
+  /// Shoulder pitch of both arms in the dive: raised over the head, a little forward (a
+  /// keeper's reach). The arm held out sideways (the first version's roll of 86 deg)
+  /// propped the lying body 14 cm off the ground on its hand, and balls rolled under it.
+  double dive_arm_pitch_rad = -170.0 * M_PI / 180.0;
+  double dive_out_s = 0.15;   ///< into the dive
+  double dive_hold_s = 0.60;  ///< held
+  double dive_back_s = 0.45;  ///< back to standing
   /// get_up: a few seconds, as real KidSize robots take (see assets/profiles/README.md).
   double get_up_tuck_s = 0.7;    ///< lying to the tuck, arms pushing
   double get_up_crouch_s = 1.0;  ///< tuck to a deep crouch

@@ -134,6 +134,8 @@ void read_body(const urdf::Link& ulink, const std::string& path, Link& link) {
       throw_input_error(
           path, 0, ulink.name,
           "mass must be finite and not negative, got " + std::to_string(link.mass_kg));
+    const urdf::Vector3& c = ulink.inertial->origin.position;
+    link.com_in_link = Eigen::Vector3d(c.x, c.y, c.z);
   }
   for (const urdf::VisualSharedPtr& v : ulink.visual_array) {
     Shape s = to_shape(v->geometry, v->origin, path, ulink.name);

@@ -27,6 +27,7 @@ struct Link {
   Eigen::Isometry3d parent_from_joint = Eigen::Isometry3d::Identity();  ///< joint origin
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< joint axis in the joint frame
   double mass_kg = 0.0;
+  Eigen::Vector3d com_in_link = Eigen::Vector3d::Zero();  ///< the inertial origin, m
   std::vector<Shape> visuals;
   std::vector<Shape> collisions;
 };

@@ -12,7 +12,7 @@
 #     per scenario, baseline assets/gate_baseline_ideal.json;
 #   - the sanity bands of assets/expectations.yaml (wide, physical: fail only when the whole
 #     Wilson interval is on the wrong side; the ideal block has its own bands there);
-#   - tournament: agent v paper (README, The statistics gate): ranked in the expected order
+#   - tournament: paper v agent (README, The statistics gate): ranked in the expected order
 #     with intervals apart;
 #   - the regression baseline: each scenario's goal rate (Fisher's exact test), mean shot
 #     speed and mean time to shot (Welch) against the same episodes of the baseline run; it
@@ -83,28 +83,29 @@ run_block agent assets/gate_baseline_agent.json "$((episodes / 2))" "$((baseline
 run_block ideal assets/gate_baseline_ideal.json "$((episodes * 5 / 6))" "$((baseline_episodes * 5 / 6))" \
   "${scenarios[@]}" -- --robot-profile ideal --camera ideal
 # The ranking check: a tournament of two shipped teams that differ in one thing, the keeper
-# (agent: the agent keeper that sees the ball; paper: the scripted dive, 0.2 s reaction; the
-# same kicker), on the ideal camera (cheap frames), EPISODES / 3 (20) matches. agent must be
-# rated above paper with their bootstrap 95% intervals apart. (ideal v paper, which differ
-# in the kicker's body, cannot be ranked: README, The statistics gate, says why.)
+# (paper: the scripted dive, which slides its feet to the crossing at 1.2 m/s; agent: the
+# agent keeper, whose body falls where it stands; the same kicker), on the ideal camera
+# (cheap frames), EPISODES / 3 (20) matches. paper must be rated above agent with their
+# bootstrap 95% intervals apart. (ideal v paper, which differ in the kicker's body, cannot
+# be ranked: README, The statistics gate, says why.)
 if [ "$rebaseline" = 0 ]; then
   matches=$((episodes / 3))
   tdir="$out/tournament"
   [ "${SPOTKICK_GATE_RESUME:-0}" = 1 ] || rm -rf "$tdir"
-  echo "stats_gate: tournament agent v paper, $matches matches" >&2
+  echo "stats_gate: tournament paper v agent, $matches matches" >&2
   "$bin" tournament assets/teams/agent.yaml assets/teams/paper.yaml --camera ideal \
     --matches "$matches" --jobs "$jobs" --seed "$gate_seed" --out "$tdir" >/dev/null
   cat "$tdir/standings.csv"
   python3 - "$tdir/standings.json" <<'PY' || status=1
 import json, sys
 teams = {t["name"]: t for t in json.load(open(sys.argv[1]))["teams"]}
-better, worse = teams["agent"], teams["paper"]
-line = "agent %.0f [%.0f, %.0f], paper %.0f [%.0f, %.0f]" % (
+better, worse = teams["paper"], teams["agent"]
+line = "paper %.0f [%.0f, %.0f], agent %.0f [%.0f, %.0f]" % (
     better["rating"], *better["rating_95"], worse["rating"], *worse["rating_95"])
 if better["rating_95"][0] > worse["rating_95"][1]:
     print("stats_gate: ranking ok: " + line)
 else:
-    print("FAILED: agent is not rated above paper with intervals apart: " + line)
+    print("FAILED: paper is not rated above agent with intervals apart: " + line)
     sys.exit(1)
 PY
 fi

@@ -25,9 +25,13 @@ std::vector<bool> KeeperSymbolizer::conditions(const KeeperBelief& b, const Keep
       const double standing =
           params_.body_reach_m + params_.step_share * params_.side_speed_mps * left_s;
       holds[4] = dy <= standing;
-      // The feet slide to put the middle of the falling body on the crossing while it tips.
+      // Where the feet can slide (dive_speed_mps > 0) they go to put the middle of the
+      // falling body on the crossing while it tips; a body that falls where it stands takes
+      // the tip-over, and reaches what it reaches.
       const double slide = std::max(0.0, dy - 0.5 * params_.dive_cover_m);
-      const double dive_s = std::max(slide / params_.dive_speed_mps, params_.dive_tip_s);
+      const double dive_s = params_.dive_speed_mps > 0.0
+                                ? std::max(slide / params_.dive_speed_mps, params_.dive_tip_s)
+                                : params_.dive_tip_s;
       // A dive cannot be steered once begun: early only on a confident prediction, else at
       // the last moment it still gets there.
       const bool confident = b.crossing->sd_y_m <= params_.dive_sd_max_m;

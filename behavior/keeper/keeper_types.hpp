@@ -30,7 +30,7 @@ struct KeeperParams {
   /// Not from the file: the body, which sim sets from the robot model and the scenario.
   double body_reach_m = 0.15;    ///< half the standing figure's width + the ball's radius
   double side_speed_mps = 0.30;  ///< the gait's side-step limit
-  double dive_speed_mps = 1.5;   ///< how fast a dive carries the body sideways
+  double dive_speed_mps = 0.0;   ///< how fast a dive carries the feet sideways (0: not at all)
   /// How far beyond its feet the tipped-over body reaches sideways, and how long it takes
   /// to tip: a dive covers [feet, feet + cover] on its side.
   double dive_cover_m = 0.47;

@@ -6,6 +6,7 @@
 #include "common/error.hpp"
 #include "robot/figure_bounds.hpp"
 #include "robot/kinematics.hpp"
+#include "robot/side_rest.hpp"
 #include "sim/episode/episode.hpp"
 
 namespace spotkick::sim {
@@ -19,7 +20,8 @@ double approach(double x, double target, double max_step) {
 // Seconds in which the side-step speed command would close the distance to the target
 // (a proportional command, capped by the speed limit; the gait adds its acceleration limit).
 constexpr double kResponseS = 0.15;
-constexpr double kDiveTiltRad = 1.2;  // how far a dive tips the body over
+// How fast a dive tips the body over: an estimate (a 0.5 m figure tipping over its edge
+// under gravity alone takes about 0.4 s to land; the dive's push starts it at once).
 constexpr double kDiveTiltRateRadps = 4.0;
 constexpr double kGetUpBlendS = 0.5;  // the get-up eases out of the dive's pose this long
 
@@ -81,8 +83,24 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
   obs_.half_width_m = half_width_;
   obs_.side_speed_mps = speed_limit_;
   obs_.camera_height_m = camera_height_;
-  obs_.dive_cover_m = height_ * std::sin(kDiveTiltRad);
-  obs_.dive_tip_s = kDiveTiltRad / kDiveTiltRateRadps;
+  // A dive ends where the body, tipped over in the file's held pose, rests on the ground
+  // (robot/side_rest.hpp); it covers from its feet to the farthest point of that pose.
+  obs_.dive_cover_m = 1e9;
+  for (const bool plus_y : {false, true}) {
+    const robot::Motion& dive = motions.get(plus_y ? "dive_right" : "dive_left");
+    robot::JointAngles q = robot::GaitPlayer(model, gait, {}, Rng(0), &motions).joint_angles();
+    dive.sample(dive.duration_s() - dive.keys.back().duration_s, 1.0, q);
+    // Facing -x, the keeper's own right is the field's +y.
+    const double tilt = robot::side_rest_tilt(
+        model, robot::forward_kinematics(model, q, Eigen::Isometry3d::Identity()), !plus_y);
+    rest_tilt_[plus_y] = tilt;
+    Eigen::Isometry3d lying_pose;
+    const Eigen::AlignedBox3d box =
+        robot::visual_bounds(model, down_links(q, plus_y ? tilt : -tilt, plus_y, 0.0, lying_pose));
+    obs_.dive_cover_m = std::min(obs_.dive_cover_m, plus_y ? box.max().y() : -box.min().y());
+    obs_.dive_tip_s = std::max(obs_.dive_tip_s, tilt / kDiveTiltRateRadps);
+  }
+  obs_.dive_slide_mps = slide_mps_ = def_.script == KeeperScript::dive ? def_.dive_speed_mps : 0.0;
   obs_.goal_half_width_m = 0.5 * s.goal.width_m;
   obs_.post_radius_m = 0.5 * s.goal.post_diameter_m;
   obs_.ball_radius_m = s.ball.radius_m;
@@ -131,16 +149,16 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
     if (getting_up_) return advance_get_up(dt);
     if (gait_->motion_time() + dt <= dive_hold_end_s_) {
       gait_->step(dt, request, head_);
-    } else if (dive_y_ == *dive_target_ && std::abs(tilt_) == kDiveTiltRad) {
+    } else if (dive_y_ == *dive_target_ && std::abs(tilt_) == rest_tilt_[dive_toward_plus_y_]) {
       lying_ = true;
       return;  // at rest on the ground: nothing moves any more
     }
   }
   if (dive_target_) {
-    dive_y_ = approach(dive_y_, *dive_target_, def_.dive_speed_mps * dt);
+    dive_y_ = approach(dive_y_, *dive_target_, slide_mps_ * dt);
     const double side = dive_toward_plus_y_ ? 1.0 : -1.0;
     // A positive roll about the keeper's own x axis (facing -x) tips it toward field +y.
-    tilt_ = approach(tilt_, side * kDiveTiltRad, kDiveTiltRateRadps * dt);
+    tilt_ = approach(tilt_, side * rest_tilt_[dive_toward_plus_y_], kDiveTiltRateRadps * dt);
   } else {
     // Standing still (no step, no speed, the same head) the joint angles and pose repeat:
     // skip the FK.
@@ -192,6 +210,7 @@ void KeeperAgent::start_dive(double dt, double target_y) {
   ++dives_;
   dive_y_ = gait_->pose().y;
   dive_toward_plus_y_ = *dive_target_ >= dive_y_;
+  if (slide_mps_ <= 0.0) dive_target_ = dive_y_;  // it falls where it stands
   // Facing -x, the keeper's own right is the field's +y.
   robot::MotionRequest request;
   request.kind = robot::MotionRequest::Kind::dive;
@@ -202,32 +221,35 @@ void KeeperAgent::start_dive(double dt, double target_y) {
   dive_hold_end_s_ = dive.duration_s() - dive.keys.back().duration_s;
 }
 
+std::vector<Eigen::Isometry3d> KeeperAgent::down_links(const robot::JointAngles& q, double tilt,
+                                                       bool toward_plus_y, double y,
+                                                       Eigen::Isometry3d& pose) const {
+  pose = robot::Pose2{line_x_, y, M_PI}.to_isometry() *
+         Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX());
+  // The pelvis stands as high above the ground as the file's bent support leg (the one away
+  // from the dive) holds it; the body tips about the ground line under the feet, and where
+  // a limb would go through the carpet it rests on its lowest point instead.
+  const std::vector<Eigen::Isometry3d> in_root =
+      robot::forward_kinematics(model_, q, Eigen::Isometry3d::Identity());
+  const int support = toward_plus_y ? left_foot_ : right_foot_;
+  const double sole_z = (in_root[support] * Eigen::Vector3d(0, 0, -ankle_height_)).z();
+  const Eigen::Isometry3d world_from_root = pose * Eigen::Translation3d(0, 0, -sole_z);
+  std::vector<Eigen::Isometry3d> links(in_root.size());
+  for (size_t i = 0; i < in_root.size(); ++i) links[i] = world_from_root * in_root[i];
+  const double lowest = robot::visual_bounds(model_, links).min().z();
+  if (lowest < 0)
+    for (Eigen::Isometry3d& link : links) link.translation().z() -= lowest;
+  return links;
+}
+
 void KeeperAgent::update_links() {
-  Eigen::Isometry3d world_from_root;
-  if (!dive_target_) {
-    pose_ = gait_->pose().to_isometry();
-    world_from_root = gait_->world_from_root();
-  } else {
-    pose_ = robot::Pose2{line_x_, dive_y_, M_PI}.to_isometry() *
-            Eigen::AngleAxisd(tilt_, Eigen::Vector3d::UnitX());
-    // The pelvis stands as high above the ground as the file's bent support leg (the one
-    // away from the dive) holds it; the body tips about the ground line under the feet, and
-    // where the outstretched leg and arm would go through the carpet it rests on its lowest
-    // point instead.
-    const robot::JointAngles& q = getting_up_ ? get_up_q_ : gait_->joint_angles();
-    const std::vector<Eigen::Isometry3d> in_root =
-        robot::forward_kinematics(model_, q, Eigen::Isometry3d::Identity());
-    const int support = dive_toward_plus_y_ ? left_foot_ : right_foot_;
-    const double sole_z = (in_root[support] * Eigen::Vector3d(0, 0, -ankle_height_)).z();
-    world_from_root = pose_ * Eigen::Translation3d(0, 0, -sole_z);
-    links_.resize(in_root.size());
-    for (size_t i = 0; i < in_root.size(); ++i) links_[i] = world_from_root * in_root[i];
-    const double lowest = robot::visual_bounds(model_, links_).min().z();
-    if (lowest < 0)
-      for (Eigen::Isometry3d& link : links_) link.translation().z() -= lowest;
+  if (dive_target_) {
+    links_ = down_links(getting_up_ ? get_up_q_ : gait_->joint_angles(), tilt_, dive_toward_plus_y_,
+                        dive_y_, pose_);
     return;
   }
-  links_ = robot::forward_kinematics(model_, gait_->joint_angles(), world_from_root);
+  pose_ = gait_->pose().to_isometry();
+  links_ = robot::forward_kinematics(model_, gait_->joint_angles(), gait_->world_from_root());
   last_head_ = head_;
 }
 

@@ -13,8 +13,9 @@
 //                episode with std-dev reaction_jitter_s) plays dive_left / dive_right toward
 //                the predicted crossing point; the body slides there at dive_speed_mps and
 //                tips over sideways about its feet (the base motion of a fall is not in the
-//                motion file, so this agent supplies it), then lies in the file's held pose
-//                (the file's last key, standing up again, is not played).
+//                motion file, so this agent supplies it) until it rests on the ground as a
+//                rigid body in the file's held pose would (robot/side_rest.hpp), then lies
+//                there (the file's last key, standing up again, is not played).
 //   agent        sees through its own head camera (sim/episode/keeper_agent_policy.hpp);
 //                after a dive it may ask to get up: the body plays get_up while it tips
 //                back upright, then stands on its line where it lay and walks again.
@@ -87,6 +88,11 @@ class KeeperAgent {
   void start_dive(double dt, double target_y);
   void advance_get_up(double dt);
   void update_links();
+  // The links tipped by TILT about the ground line under the feet at Y in joint angles Q,
+  // lifted where a limb would go through the ground; POSE gets the tipped ground pose.
+  std::vector<Eigen::Isometry3d> down_links(const robot::JointAngles& q, double tilt,
+                                            bool toward_plus_y, double y,
+                                            Eigen::Isometry3d& pose) const;
 
   KeeperDef def_;
   const robot::RobotModel& model_;
@@ -110,11 +116,13 @@ class KeeperAgent {
   std::shared_ptr<KeeperPolicy> policy_;
   std::optional<robot::GaitPlayer> gait_;
   double speed_limit_ = 0.0;           // the gait's lateral speed limit, m/s
+  double slide_mps_ = 0.0;             // how fast a dive carries the feet (0: not at all)
   std::optional<double> dive_target_;  // world y the dive aims at
   bool dive_toward_plus_y_ = false;
   double dive_hold_end_s_ = 0.0;  // the dive file's time when its held pose ends
   double dive_y_ = 0.0;           // the diving body's lateral position
   double tilt_ = 0.0;             // rad about the keeper's forward axis (dive)
+  double rest_tilt_[2] = {0, 0};  // where a dive toward -y [0] or +y [1] comes to rest
   bool was_still_ = false;        // standing still last step too: links_ is current
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Isometry3d> links_;

@@ -135,6 +135,11 @@ void read_keeper(YamlMap& m, const std::string& base_dir, KeeperDef& k) {
   k.reaction_delay_s = m.get_double("reaction_delay_s", k.reaction_delay_s, 0.0, 10.0);
   k.max_speed_mps = m.get_double("max_speed_mps", k.max_speed_mps, 0.0, 5.0);
   k.noise_m = m.get_double("noise_m", k.noise_m, 0.0, 5.0);
+  if (k.script == KeeperScript::agent)
+    if (std::optional<YamlValue> v = m.maybe("dive_speed_mps"))
+      v->fail(
+          "the agent keeper's body falls where it stands (the dive file's lunge is all "
+          "it moves); dive_speed_mps is the dive script's slide");
   k.dive_speed_mps = m.get_double("dive_speed_mps", k.dive_speed_mps, 0.0, 10.0);
   k.reaction_jitter_s = m.get_double("reaction_jitter_s", k.reaction_jitter_s, 0.0, 5.0);
   // The agent's own camera rate and files: refused for a scripted keeper (it has neither).

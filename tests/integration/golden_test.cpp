@@ -32,10 +32,10 @@ namespace {
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
 const char* kGolden =
-    "c9fe19e2137ce7407a645d996af26491a99d31f60c92917d19c45d5b6b8ab7fa";  // clang 14, asan preset
+    "0cc79a200e10a5f2896340a76918bedd250323a1a0413ff11c9e1c9bf332a97e";  // clang 14, asan preset
 #else
 const char* kGolden =
-    "2dcbdaab197e70dd4cccf40ee6875a2b39394f991a97307f3cfc978bf09b9c05";  // gcc 12, release
+    "79c68021ae550a0944ab25b64ad4f25e4512f0d34751a3a30d91a7933279b50c";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {

@@ -246,7 +246,9 @@ TEST(KeeperPolicy, ARegisteredPolicyDrivesTheKeeperAndSeesWhatItIsGiven) {
   EXPECT_THROW(with_keeper("{policy: juggle}"), InputError);
 }
 
-TEST(KeeperPolicy, ACustomDiveIsClampedToTheGoal) {
+// Only the dive script slides its feet (dive_speed_mps); any other policy's body falls where
+// it stands, toward the side it asked for, however far it asked.
+TEST(KeeperPolicy, ACustomPolicysDiveFallsWhereItStandsTowardTheSideAsked) {
   struct DiveFar : KeeperPolicy {
     double start_y_m() const override { return 0.0; }
     KeeperCommand decide(const KeeperObservation&) override {
@@ -260,9 +262,10 @@ TEST(KeeperPolicy, ACustomDiveIsClampedToTheGoal) {
   KeeperAgent k = make(with_keeper("{policy: test_dive_far}"));
   const Eigen::Vector3d ball(3.0, 0.0, 0.07);
   for (int i = 0; i < 1000; ++i) k.step(i * 0.002, 0.002, ball, Eigen::Vector3d::Zero());
-  EXPECT_TRUE(k.diving());
-  EXPECT_LE(k.pose().translation().y(), 1.3 + 1e-9);  // within the 2.6 m goal
-  EXPECT_GT(k.pose().translation().y(), 0.5);
+  EXPECT_TRUE(k.lying());
+  EXPECT_TRUE(k.dive_toward_plus_y());
+  EXPECT_EQ(k.pose().translation().y(), 0.0);                          // the feet stayed
+  EXPECT_GT((k.pose().linear() * Eigen::Vector3d::UnitZ()).y(), 0.9);  // over toward +y
 }
 
 }  // namespace
@@ -271,9 +274,49 @@ TEST(KeeperPolicy, ACustomDiveIsClampedToTheGoal) {
 namespace spotkick::sim {
 namespace {
 
+// Dives on the spot toward the side of SIDE at once (and remembers what it was told).
+struct DiveAtOnce : KeeperPolicy {
+  double start_y_m() const override { return 0.0; }
+  KeeperCommand decide(const KeeperObservation& o) override {
+    told = o;
+    KeeperCommand c;
+    c.dive_to_y_m = side * 1e-4;  // the feet stay: only the tip-over
+    return c;
+  }
+  static inline KeeperObservation told;
+  static inline double side = 1.0;
+};
+
+// What a policy is told of its dive is what its body does: a dive on the spot tips the body
+// over for dive_tip_s, and lying it reaches dive_cover_m beyond its feet (the narrower
+// side's figure; the body is symmetric, so either side within a millimetre).
+TEST(KeeperPolicy, TheDiveFiguresItIsToldAreWhatItsBodyDoes) {
+  register_keeper_policy("test_dive_at_once",
+                         [](const KeeperDef&, Rng) { return std::make_unique<DiveAtOnce>(); });
+  for (const double side : {-1.0, 1.0}) {
+    DiveAtOnce::side = side;
+    KeeperAgent k = make(with_keeper("{policy: test_dive_at_once}"));
+    const Eigen::Vector3d ball(3.0, 0.0, 0.07);
+    std::vector<Eigen::Vector3d> up;  // the body's up axis after each step
+    for (int i = 0; i < 600; ++i) {
+      k.step(i * 0.002, 0.002, ball, Eigen::Vector3d::Zero());
+      up.push_back(k.pose().linear().col(2));
+    }
+    ASSERT_TRUE(k.lying());
+    EXPECT_EQ(k.dive_toward_plus_y(), side > 0);
+    size_t still = up.size() - 1;  // the first step from which it no longer tips
+    while (still > 0 && up[still - 1] == up.back()) --still;
+    const KeeperObservation& o = DiveAtOnce::told;
+    EXPECT_NEAR((still + 1) * 0.002, o.dive_tip_s, 0.005) << side;
+    EXPECT_GT(o.dive_cover_m, 0.4);  // arms over the head: most of its standing height
+    const Eigen::AlignedBox3d box = robot::visual_bounds(model(), k.links());
+    EXPECT_NEAR(side > 0 ? box.max().y() : -box.min().y(), o.dive_cover_m, 1e-3) << side;
+  }
+}
+
 // A seeing policy that dives toward +y at once, asks to get up when it lies, then wants
-// y = 0.2: the body lies, plays get_up while tipping back upright with its joints eased
-// (no link jumps), stands on its line where it lay and side-steps again.
+// y = 0.2: the body falls where it stands, plays get_up while tipping back upright with its
+// joints eased (no link jumps), stands on its line where it lay and side-steps again.
 TEST(KeeperPolicy, AfterADiveASeeingKeeperGetsUpWhereItLayAndWalksAgain) {
   struct DiveThenUp : KeeperPolicy {
     double start_y_m() const override { return 0.0; }
@@ -308,7 +351,7 @@ TEST(KeeperPolicy, AfterADiveASeeingKeeperGetsUpWhereItLayAndWalksAgain) {
   EXPECT_FALSE(k.diving());  // standing again
   EXPECT_EQ(k.dives(), 1);
   const double lay_y = k.pose().translation().y();
-  EXPECT_NEAR(lay_y, 0.6, 0.01);       // where the dive took it, on its line
+  EXPECT_NEAR(lay_y, 0.0, 1e-9);       // where it stood and fell, on its line
   EXPECT_LT(largest_link_step, 0.01);  // under 5 m/s for every link: nothing jumps
   // Upright: its head above its feet again.
   const Eigen::Isometry3d standing = k.pose();

@@ -73,6 +73,38 @@ TEST(World, BallShotAtTheKeeperBouncesBackAndReportsTheTouch) {
   EXPECT_LT(w.ball().position.x(), 4.5);
 }
 
+// A keeper that has dived lies on the ground (robot/side_rest.hpp): a ball rolled along the
+// ground at any part of it from its feet to its hands stops there, none passes under it.
+// (The first version's dive pose, an arm held out sideways, propped the body 14 cm off the
+// ground on its hand, and balls rolled under the torso into the goal.)
+TEST(World, ABallRolledAtALyingKeeperDoesNotPassUnderIt) {
+  Fixture f("keeper: {script: dive, reaction_delay_s: 0.0, dive_speed_mps: 1.5}\n");
+  KeeperAgent k(f.scenario, f.kicker, f.motions, Rng(1));
+  Eigen::Vector3d p(3.0, 0.0, 0.07);
+  const Eigen::Vector3d v(3.0, -1.2, 0.0);  // crosses the line at y = -0.6
+  for (int i = 0; i < 1500; ++i) {
+    if (i >= 100) p += v * 0.002;
+    k.step(i * 0.002, 0.002, p, i >= 100 ? v : Eigen::Vector3d::Zero());
+  }
+  ASSERT_TRUE(k.lying());
+  const double feet_y = k.pose().translation().y();
+  const double goal_x = f.scenario.goal_line_x();
+  int stopped = 0;
+  for (double along = 0.05; along <= 0.45; along += 0.05) {
+    World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(), k.links());
+    w.set_ball({goal_x - 0.7, feet_y - along, f.scenario.ball.radius_m}, {2.5, 0.0, 0.0});
+    bool touched = false;
+    for (int i = 0; i < 500; ++i) {
+      w.step(0.002);
+      touched = touched || w.ball_touched_keeper();
+    }
+    EXPECT_TRUE(touched) << along;
+    EXPECT_LT(w.ball().position.x(), goal_x) << "under the lying keeper at " << along << " m";
+    stopped += w.ball().position.x() < goal_x;
+  }
+  EXPECT_EQ(stopped, 9);
+}
+
 TEST(World, MovingKinematicFootPushesTheBall) {
   Fixture f;
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
