@@ -139,7 +139,7 @@ scenarios:
   keeper_agent:
     # The agent keeper (its own camera, vision, filter and automaton): a contest like the
     # scripted dive, and it must save sometimes (our bar: saves >= 10 %). Since 2026-12-22
-    # its body falls where it stands and reaches about 0.45 m, short of the kicker's aim
+    # its body falls where it stands and reaches about 0.50 m, short of the kicker's aim
     # 0.8 m off centre: 7 % [2, 21] saves, inside the bands only because the whole interval
     # must lie outside to fail (docs/realism.md says why; the bands were not moved).
     goal_rate: {min: 0.15, max: 0.85}
