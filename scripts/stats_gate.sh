@@ -86,8 +86,8 @@ run_block ideal assets/gate_baseline_ideal.json "$((episodes * 5 / 6))" "$((base
 # (paper: the scripted dive, which slides its feet to the crossing at 1.2 m/s; agent: the
 # agent keeper, whose body falls where it stands; the same kicker), on the ideal camera
 # (cheap frames), EPISODES / 3 (20) matches. paper must be rated above agent with their
-# bootstrap 95% intervals apart. (ideal v paper, which differ in the kicker's body, cannot
-# be ranked: README, The statistics gate, says why.)
+# bootstrap 95% intervals apart. (ideal v paper, which differ in the kicker's body, do not
+# rank the way a better robot should: README, The statistics gate, says why.)
 if [ "$rebaseline" = 0 ]; then
   matches=$((episodes / 3))
   tdir="$out/tournament"
