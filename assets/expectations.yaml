@@ -95,6 +95,9 @@ scenarios:
     falls_per_episode: {max: 0.3}
   keeper_dive:
     # A two-sided band: the dive is meant to be a contest, neither hopeless nor harmless.
+    # Since 2026-12-22 its lying body stops what its slide reaches: 12 % [6, 22] goals,
+    # inside only because the whole interval must lie below to fail (docs/realism.md; the
+    # band was not moved).
     goal_rate: {min: 0.15, max: 0.85}
     save_rate: {min: 0.10}
     error_rate: {max: 0.0}

@@ -5,8 +5,8 @@
 //   k4 the predicted crossing is on target and within standing reach: the body's reach plus
 //      step_share of what side-stepping covers in the time left
 //   k5 on target, outside standing reach, and the ball arrives within the time a dive takes
-//      to get there (the feet sliding to put the falling body's middle on the crossing, or
-//      the tip-over, whichever is longer) plus one frame period (it decides once a frame)
+//      to get there (the tip-over; where the feet can slide, the slide that puts the falling
+//      body's middle on the crossing if longer) plus one frame period (it decides once a frame)
 //      plus dive_margin_s when the crossing's sd is at most dive_sd_max_m, else within the
 //      dive's time alone (the last moment): dive now
 //   k6 the dive is over (lying)      k7 standing again      k8 the referee decided the play

@@ -33,8 +33,8 @@ struct KeeperParams {
   double dive_speed_mps = 0.0;   ///< how fast a dive carries the feet sideways (0: not at all)
   /// How far beyond its feet the tipped-over body reaches sideways, and how long it takes
   /// to tip: a dive covers [feet, feet + cover] on its side.
-  double dive_cover_m = 0.47;
-  double dive_tip_s = 0.3;
+  double dive_cover_m = 0.50;
+  double dive_tip_s = 0.43;
   double frame_period_s = 1.0 / 30.0;  ///< its camera's (it decides once a frame)
   double reach_y_m = 1.15;             ///< it may stand within +- this of the goal's centre
   double camera_height_m = 0.465;

@@ -129,7 +129,7 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
     const KeeperCommand cmd = policy_->decide(obs);
     if (cmd.head) head_ = *cmd.head;
     if (cmd.dive_to_y_m) {
-      start_dive(dt, std::clamp(*cmd.dive_to_y_m, -half_goal_, half_goal_));
+      start_dive(dt, *cmd.dive_to_y_m);
     } else {
       const double error = cmd.target_y_m - gait_->pose().y;
       const double limit = std::min(speed_limit_, cmd.max_speed_mps);
@@ -205,11 +205,13 @@ robot::Pose2 KeeperAgent::odometry() const {
   return gait_->pose();
 }
 
-void KeeperAgent::start_dive(double dt, double target_y) {
-  dive_target_ = target_y;
+void KeeperAgent::start_dive(double dt, double requested_y) {
   ++dives_;
   dive_y_ = gait_->pose().y;
-  dive_toward_plus_y_ = *dive_target_ >= dive_y_;
+  // The side is the request's; only where the feet may slide to is kept inside the goal (a
+  // keeper at a post asked to dive out past it still dives that way).
+  dive_toward_plus_y_ = requested_y >= dive_y_;
+  dive_target_ = std::clamp(requested_y, -half_goal_, half_goal_);
   if (slide_mps_ <= 0.0) dive_target_ = dive_y_;  // it falls where it stands
   // Facing -x, the keeper's own right is the field's +y.
   robot::MotionRequest request;

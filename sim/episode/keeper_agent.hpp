@@ -85,7 +85,7 @@ class KeeperAgent {
   }
 
  private:
-  void start_dive(double dt, double target_y);
+  void start_dive(double dt, double requested_y);
   void advance_get_up(double dt);
   void update_links();
   // The links tipped by TILT about the ground line under the feet at Y in joint angles Q,

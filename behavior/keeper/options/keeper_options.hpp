@@ -29,8 +29,8 @@ class KeeperBlock : public KeeperTrack {
   KeeperBlock() : KeeperTrack("step") {}
 };
 
-/// s3: dive toward the predicted crossing (child `dive` the first tick, then `down`); the
-/// feet go where the falling body's middle lands on it.
+/// s3: dive toward the predicted crossing (child `dive` the first tick, then `down`); where
+/// the feet can slide they go where the falling body's middle lands on it.
 class KeeperDive : public KeeperOption {
  public:
   KeeperDive() : KeeperOption("dive") {}

@@ -274,6 +274,33 @@ TEST(KeeperPolicy, ACustomPolicysDiveFallsWhereItStandsTowardTheSideAsked) {
 namespace spotkick::sim {
 namespace {
 
+// Stands at START and asks to dive far toward -y.
+struct EdgeDive : KeeperPolicy {
+  double start_y_m() const override { return start; }
+  KeeperCommand decide(const KeeperObservation&) override {
+    KeeperCommand c;
+    c.target_y_m = start;
+    c.dive_to_y_m = -5.0;
+    return c;
+  }
+  static inline double start = 0.0;
+};
+
+// A keeper standing at the -y edge of where it may stand, asked to dive out toward -y:
+// it dives toward -y (the clamped target equals where it stands; the side is the request's).
+TEST(KeeperPolicy, AKeeperAtTheGoalsEdgeDivesOutwardWhenAsked) {
+  register_keeper_policy("test_edge_dive",
+                         [](const KeeperDef&, Rng) { return std::make_unique<EdgeDive>(); });
+  const Scenario s = with_keeper("{policy: test_edge_dive}");
+  EdgeDive::start = -(0.5 * s.goal.width_m - make(s).half_width_m());
+  KeeperAgent k = make(s);
+  const Eigen::Vector3d ball(3.0, 0.0, 0.07);
+  for (int i = 0; i < 600; ++i) k.step(i * 0.002, 0.002, ball, Eigen::Vector3d::Zero());
+  ASSERT_TRUE(k.diving());
+  EXPECT_FALSE(k.dive_toward_plus_y());
+  EXPECT_LT((k.pose().linear() * Eigen::Vector3d::UnitZ()).y(), -0.9);  // over toward -y
+}
+
 // Dives on the spot toward the side of SIDE at once (and remembers what it was told).
 struct DiveAtOnce : KeeperPolicy {
   double start_y_m() const override { return 0.0; }
