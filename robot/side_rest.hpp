@@ -4,9 +4,13 @@
 // their corners, cylinders and spheres by 32 points around each rim); pushed over its
 // outermost sole edge on one side, it rolls about that point until the next hull point
 // touches the ground, and rests there if its centre of mass lies between the two contacts,
-// else it rolls on about the new one. The keeper's dive ends in this pose
-// (sim/episode/keeper_agent.cpp), so a lying body rests on what it would rest on: a pose
-// propped on a hand leaves the gap under its torso that a real one would.
+// else it rolls on about the new one (the dive's push is assumed to carry it over its sole
+// edge to that first contact: a figure whose centre of mass is still inside the edge there
+// is reported resting, where a real one would rock back). The keeper's dive ends in this
+// pose (sim/episode/keeper_agent.cpp), so a lying body rests on what it would rest on: a
+// pose propped on a hand leaves the gap under its torso that a real one would. Only the
+// angle is used: the keeper turns about the line under its pelvis, not about each contact,
+// and lies about 0.19 m short of where a rolling body would (docs/realism.md).
 #pragma once
 
 #include <Eigen/Geometry>
