@@ -53,11 +53,13 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
   // The factory exists: the scenario loader checked the name.
   policy_ = policy ? std::move(policy) : find_keeper_policy(def_.policy)(def_, rng);
   const robot::GaitParams gait = gait_params_ = keeper_gait_params(s.kicker.gait);
+  robot::JointAngles standing_q;  // the standing pose's joint angles (the dives start there)
   {
     // The standing figure's size, in its own ground frame (x forward, y left).
     const robot::GaitPlayer standing(model, gait, {}, Rng(0), &motions);
+    standing_q = standing.joint_angles();
     const std::vector<Eigen::Isometry3d> links =
-        robot::forward_kinematics(model, standing.joint_angles(), standing.world_from_root());
+        robot::forward_kinematics(model, standing_q, standing.world_from_root());
     const Eigen::AlignedBox3d box = robot::visual_bounds(model, links);
     if (camera_link_ >= 0) camera_height_ = links[camera_link_].translation().z();
     if (box.isEmpty()) throw InputError(model.name() + ": the keeper model has no visual shapes");
@@ -88,15 +90,16 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
   obs_.dive_cover_m = 1e9;
   for (const bool plus_y : {false, true}) {
     const robot::Motion& dive = motions.get(plus_y ? "dive_right" : "dive_left");
-    robot::JointAngles q = robot::GaitPlayer(model, gait, {}, Rng(0), &motions).joint_angles();
+    robot::JointAngles q = standing_q;
     dive.sample(dive.duration_s() - dive.keys.back().duration_s, 1.0, q);
     // Facing -x, the keeper's own right is the field's +y.
     const double tilt = robot::side_rest_tilt(
         model, robot::forward_kinematics(model, q, Eigen::Isometry3d::Identity()), !plus_y);
     rest_tilt_[plus_y] = tilt;
     Eigen::Isometry3d lying_pose;
-    const Eigen::AlignedBox3d box =
-        robot::visual_bounds(model, down_links(q, plus_y ? tilt : -tilt, plus_y, 0.0, lying_pose));
+    std::vector<Eigen::Isometry3d> lying;
+    down_links(q, plus_y ? tilt : -tilt, plus_y, 0.0, lying_pose, lying);
+    const Eigen::AlignedBox3d box = robot::visual_bounds(model, lying);
     obs_.dive_cover_m = std::min(obs_.dive_cover_m, plus_y ? box.max().y() : -box.min().y());
     obs_.dive_tip_s = std::max(obs_.dive_tip_s, tilt / kDiveTiltRateRadps);
   }
@@ -223,9 +226,8 @@ void KeeperAgent::start_dive(double dt, double requested_y) {
   dive_hold_end_s_ = dive.duration_s() - dive.keys.back().duration_s;
 }
 
-std::vector<Eigen::Isometry3d> KeeperAgent::down_links(const robot::JointAngles& q, double tilt,
-                                                       bool toward_plus_y, double y,
-                                                       Eigen::Isometry3d& pose) const {
+void KeeperAgent::down_links(const robot::JointAngles& q, double tilt, bool toward_plus_y, double y,
+                             Eigen::Isometry3d& pose, std::vector<Eigen::Isometry3d>& links) const {
   pose = robot::Pose2{line_x_, y, M_PI}.to_isometry() *
          Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX());
   // The pelvis stands as high above the ground as the file's bent support leg (the one away
@@ -236,18 +238,17 @@ std::vector<Eigen::Isometry3d> KeeperAgent::down_links(const robot::JointAngles&
   const int support = toward_plus_y ? left_foot_ : right_foot_;
   const double sole_z = (in_root[support] * Eigen::Vector3d(0, 0, -ankle_height_)).z();
   const Eigen::Isometry3d world_from_root = pose * Eigen::Translation3d(0, 0, -sole_z);
-  std::vector<Eigen::Isometry3d> links(in_root.size());
+  links.resize(in_root.size());  // reused: this runs every physics step of a dive
   for (size_t i = 0; i < in_root.size(); ++i) links[i] = world_from_root * in_root[i];
   const double lowest = robot::visual_bounds(model_, links).min().z();
   if (lowest < 0)
     for (Eigen::Isometry3d& link : links) link.translation().z() -= lowest;
-  return links;
 }
 
 void KeeperAgent::update_links() {
   if (dive_target_) {
-    links_ = down_links(getting_up_ ? get_up_q_ : gait_->joint_angles(), tilt_, dive_toward_plus_y_,
-                        dive_y_, pose_);
+    down_links(getting_up_ ? get_up_q_ : gait_->joint_angles(), tilt_, dive_toward_plus_y_, dive_y_,
+               pose_, links_);
     return;
   }
   pose_ = gait_->pose().to_isometry();

@@ -88,11 +88,10 @@ class KeeperAgent {
   void start_dive(double dt, double requested_y);
   void advance_get_up(double dt);
   void update_links();
-  // The links tipped by TILT about the ground line under the feet at Y in joint angles Q,
+  // LINKS tipped by TILT about the ground line under the feet at Y in joint angles Q,
   // lifted where a limb would go through the ground; POSE gets the tipped ground pose.
-  std::vector<Eigen::Isometry3d> down_links(const robot::JointAngles& q, double tilt,
-                                            bool toward_plus_y, double y,
-                                            Eigen::Isometry3d& pose) const;
+  void down_links(const robot::JointAngles& q, double tilt, bool toward_plus_y, double y,
+                  Eigen::Isometry3d& pose, std::vector<Eigen::Isometry3d>& links) const;
 
   KeeperDef def_;
   const robot::RobotModel& model_;

@@ -121,7 +121,7 @@ TEST(SideRest, TheKeepersDivePosesRestWhereABruteForceRollSaysForBothSides) {
       1e-6);
 }
 
-TEST(SideRest, AFigureWithoutMassOrShapesIsAnInputError) {
+TEST(SideRest, AFigureWithoutMassIsAnInputError) {
   const RobotModel m =
       figure("<collision><geometry><box size='0.1 0.1 0.1'/></geometry></collision>");
   EXPECT_THROW(side_rest_tilt(m, at_rest(m), true), InputError);
