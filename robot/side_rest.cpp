@@ -67,8 +67,26 @@ Eigen::Vector3d centre_of_mass(const RobotModel& model,
   return sum / mass;
 }
 
+Eigen::Vector2d tilted(const Eigen::Vector2d& p, double theta) {
+  return Eigen::Vector2d(p.x() * std::cos(theta) + p.y() * std::sin(theta),
+                         -p.x() * std::sin(theta) + p.y() * std::cos(theta));
+}
+
+Eigen::Vector2d SideRoll::root_at(double tilt) const {
+  // The contact in force at TILT stays where it touched down: the root is that far from it.
+  const Contact* c = &contacts.front();
+  for (const Contact& k : contacts)
+    if (k.from_tilt <= tilt) c = &k;
+  return Eigen::Vector2d(c->ground_u, 0.0) - tilted(c->point, tilt);
+}
+
 double side_rest_tilt(const RobotModel& model, const std::vector<Eigen::Isometry3d>& root_from_link,
                       bool toward_left) {
+  return side_roll(model, root_from_link, toward_left).rest_tilt;
+}
+
+SideRoll side_roll(const RobotModel& model, const std::vector<Eigen::Isometry3d>& root_from_link,
+                   bool toward_left) {
   // The front view: u across toward the side it tips to, w up.
   const double sign = toward_left ? 1.0 : -1.0;
   std::vector<Eigen::Vector2d> points;
@@ -77,11 +95,6 @@ double side_rest_tilt(const RobotModel& model, const std::vector<Eigen::Isometry
   if (points.empty()) throw InputError(model.name() + ": the figure has no collision shapes");
   const Eigen::Vector3d c3 = centre_of_mass(model, root_from_link);
   const Eigen::Vector2d com(sign * c3.y(), c3.z());
-  // Tilted by THETA toward +u: u' = u cos + w sin, w' = -u sin + w cos.
-  const auto tilted = [](const Eigen::Vector2d& p, double theta) {
-    return Eigen::Vector2d(p.x() * std::cos(theta) + p.y() * std::sin(theta),
-                           -p.x() * std::sin(theta) + p.y() * std::cos(theta));
-  };
   // Standing, it is pushed over the outermost point of its soles (all points within a
   // millimetre of the lowest: two feet a rounding apart both stand).
   constexpr double kEps = 1e-9, kSoleM = 1e-3;
@@ -94,13 +107,14 @@ double side_rest_tilt(const RobotModel& model, const std::vector<Eigen::Isometry
       outer = points[i].x();
       pivot = i;
     }
+  SideRoll roll{{{0.0, points[pivot], points[pivot].x()}}, 0.0};
   double theta = 0.0;
-  for (size_t roll = 0; roll <= points.size(); ++roll) {
+  for (size_t turns = 0; turns <= points.size(); ++turns) {
     // The next point to touch the ground while rolling about the pivot: the smallest turn
     // atan2(height, distance ahead) (the farthest on a tie; points on the pivot's own
     // vertical line touch after a quarter turn).
     const Eigen::Vector2d p = tilted(points[pivot], theta);
-    double turn = 2 * M_PI, ahead = -1e300;
+    double turn = 2 * M_PI, ahead = -1e300, reach = 0.0;
     size_t next = pivot;
     for (size_t i = 0; i < points.size(); ++i) {
       const Eigen::Vector2d d = tilted(points[i], theta) - p;
@@ -110,14 +124,20 @@ double side_rest_tilt(const RobotModel& model, const std::vector<Eigen::Isometry
       if (a < turn - kEps || (a <= turn + kEps && d.x() > ahead)) {
         turn = a;
         ahead = d.x();
+        reach = d.norm();  // where it lands, turned down onto the ground
         next = i;
       }
     }
     if (next == pivot) break;
     theta += turn;
     if (theta > M_PI) break;
+    // The next contact touches down beyond the pivot by their distance apart.
+    roll.contacts.push_back({theta, points[next], roll.contacts.back().ground_u + reach});
     // At rest when the centre of mass is over the segment between the two contacts.
-    if (tilted(com, theta).x() <= tilted(points[next], theta).x() + kEps) return theta;
+    if (tilted(com, theta).x() <= tilted(points[next], theta).x() + kEps) {
+      roll.rest_tilt = theta;
+      return roll;
+    }
     pivot = next;
   }
   throw InputError(model.name() + ": the figure rolls on past half a turn; it has no side rest");

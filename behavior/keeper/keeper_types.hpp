@@ -31,9 +31,9 @@ struct KeeperParams {
   double body_reach_m = 0.15;    ///< half the standing figure's width + the ball's radius
   double side_speed_mps = 0.30;  ///< the gait's side-step limit
   double dive_speed_mps = 0.0;   ///< how fast a dive carries the feet sideways (0: not at all)
-  /// How far beyond its feet the tipped-over body reaches sideways, and how long it takes
-  /// to tip: a dive covers [feet, feet + cover] on its side.
-  double dive_cover_m = 0.50;
+  /// How far beyond its feet the body, rolled over, reaches sideways, and how long it takes
+  /// to roll over: a dive covers [feet, feet + cover] on its side.
+  double dive_cover_m = 0.69;
   double dive_tip_s = 0.43;
   double frame_period_s = 1.0 / 30.0;  ///< its camera's (it decides once a frame)
   double reach_y_m = 1.15;             ///< it may stand within +- this of the goal's centre

@@ -85,17 +85,17 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
   obs_.half_width_m = half_width_;
   obs_.side_speed_mps = speed_limit_;
   obs_.camera_height_m = camera_height_;
-  // A dive ends where the body, tipped over in the file's held pose, rests on the ground
-  // (robot/side_rest.hpp); it covers from its feet to the farthest point of that pose.
+  // A dive ends where the body, rolled over in the file's held pose, rests on the ground
+  // (robot/side_rest.hpp); it covers from its feet's middle to the farthest point it lies on.
   obs_.dive_cover_m = 1e9;
   for (const bool plus_y : {false, true}) {
     const robot::Motion& dive = motions.get(plus_y ? "dive_right" : "dive_left");
     robot::JointAngles q = standing_q;
     dive.sample(dive.duration_s() - dive.keys.back().duration_s, 1.0, q);
     // Facing -x, the keeper's own right is the field's +y.
-    const double tilt = robot::side_rest_tilt(
+    roll_[plus_y] = robot::side_roll(
         model, robot::forward_kinematics(model, q, Eigen::Isometry3d::Identity()), !plus_y);
-    rest_tilt_[plus_y] = tilt;
+    const double tilt = roll_[plus_y].rest_tilt;
     Eigen::Isometry3d lying_pose;
     std::vector<Eigen::Isometry3d> lying;
     down_links(q, plus_y ? tilt : -tilt, plus_y, 0.0, lying_pose, lying);
@@ -152,7 +152,8 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
     if (getting_up_) return advance_get_up(dt);
     if (gait_->motion_time() + dt <= dive_hold_end_s_) {
       gait_->step(dt, request, head_);
-    } else if (dive_y_ == *dive_target_ && std::abs(tilt_) == rest_tilt_[dive_toward_plus_y_]) {
+    } else if (dive_y_ == *dive_target_ &&
+               std::abs(tilt_) == roll_[dive_toward_plus_y_].rest_tilt) {
       lying_ = true;
       return;  // at rest on the ground: nothing moves any more
     }
@@ -161,7 +162,7 @@ void KeeperAgent::step(double t, double dt, const Eigen::Vector3d& ball_p,
     dive_y_ = approach(dive_y_, *dive_target_, slide_mps_ * dt);
     const double side = dive_toward_plus_y_ ? 1.0 : -1.0;
     // A positive roll about the keeper's own x axis (facing -x) tips it toward field +y.
-    tilt_ = approach(tilt_, side * rest_tilt_[dive_toward_plus_y_], kDiveTiltRateRadps * dt);
+    tilt_ = approach(tilt_, side * roll_[dive_toward_plus_y_].rest_tilt, kDiveTiltRateRadps * dt);
   } else {
     // Standing still (no step, no speed, the same head) the joint angles and pose repeat:
     // skip the FK.
@@ -228,21 +229,23 @@ void KeeperAgent::start_dive(double dt, double requested_y) {
 
 void KeeperAgent::down_links(const robot::JointAngles& q, double tilt, bool toward_plus_y, double y,
                              Eigen::Isometry3d& pose, std::vector<Eigen::Isometry3d>& links) const {
-  pose = robot::Pose2{line_x_, y, M_PI}.to_isometry() *
-         Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX());
-  // The pelvis stands as high above the ground as the file's bent support leg (the one away
-  // from the dive) holds it; the body tips about the ground line under the feet, and where
-  // a limb would go through the carpet it rests on its lowest point instead.
+  // The body rolls over its contacts as the held pose would (roll_): its root is where that
+  // roll puts it at this tilt. Facing -x, the roll toward field +y is toward its own -y.
+  const Eigen::Vector2d root = roll_[toward_plus_y].root_at(std::abs(tilt));
+  const double own_y = toward_plus_y ? -root.x() : root.x();
+  const Eigen::Isometry3d stood = robot::Pose2{line_x_, y, M_PI}.to_isometry();
+  const Eigen::AngleAxisd roll(tilt, Eigen::Vector3d::UnitX());
+  pose = stood * roll;
   const std::vector<Eigen::Isometry3d> in_root =
       robot::forward_kinematics(model_, q, Eigen::Isometry3d::Identity());
-  const int support = toward_plus_y ? left_foot_ : right_foot_;
-  const double sole_z = (in_root[support] * Eigen::Vector3d(0, 0, -ankle_height_)).z();
-  const Eigen::Isometry3d world_from_root = pose * Eigen::Translation3d(0, 0, -sole_z);
+  const Eigen::Isometry3d world_from_root = stood * Eigen::Translation3d(0, own_y, root.y()) * roll;
   links.resize(in_root.size());  // reused: this runs every physics step of a dive
   for (size_t i = 0; i < in_root.size(); ++i) links[i] = world_from_root * in_root[i];
+  // A rolling body always touches the ground. While the limbs still move into the held pose
+  // (or out of it, getting up) the roll's height is the held pose's: set it on its lowest
+  // point instead, neither through the carpet nor above it.
   const double lowest = robot::visual_bounds(model_, links).min().z();
-  if (lowest < 0)
-    for (Eigen::Isometry3d& link : links) link.translation().z() -= lowest;
+  for (Eigen::Isometry3d& link : links) link.translation().z() -= lowest;
 }
 
 void KeeperAgent::update_links() {

@@ -12,13 +12,15 @@
 //   dive         at y_m until the ball is in play, then after reaction_delay_s (drawn per
 //                episode with std-dev reaction_jitter_s) plays dive_left / dive_right toward
 //                the predicted crossing point; the body slides there at dive_speed_mps and
-//                tips over sideways about its feet (the base motion of a fall is not in the
-//                motion file, so this agent supplies it) until it rests on the ground as a
-//                rigid body in the file's held pose would (robot/side_rest.hpp), then lies
-//                there (the file's last key, standing up again, is not played).
+//                rolls over sideways, from its outer sole edge over each contact in turn
+//                (the base motion of a fall is not in the motion file, so this agent
+//                supplies it), until it rests on the ground as a rigid body in the file's
+//                held pose would (robot/side_rest.hpp), then lies there (the file's last
+//                key, standing up again, is not played).
 //   agent        sees through its own head camera (sim/episode/keeper_agent_policy.hpp);
-//                after a dive it may ask to get up: the body plays get_up while it tips
-//                back upright, then stands on its line where it lay and walks again.
+//                after a dive it may ask to get up: the body plays get_up while it rolls
+//                back upright over the same contacts, then stands on its line where its
+//                feet were and walks again.
 // The figure's width, height and depth come from the model's visuals (figure_bounds.hpp);
 // it stands with its heels on the goal line.
 #pragma once
@@ -32,6 +34,7 @@
 #include "robot/gait_player.hpp"
 #include "robot/motion_library.hpp"
 #include "robot/robot_model.hpp"
+#include "robot/side_rest.hpp"
 #include "sim/episode/keeper_policy.hpp"
 #include "sim/episode/scenario.hpp"
 
@@ -61,7 +64,8 @@ class KeeperAgent {
   bool present() const { return def_.script != KeeperScript::none; }
   const KeeperPolicy* policy() const { return policy_.get(); }
   const KeeperDef& def() const { return def_; }
-  /// Ground pose of the figure: between its feet, facing the field (-x), tipped during a dive.
+  /// Ground pose of the figure: between its feet, facing the field (-x); during a dive, where
+  /// its feet stood, tipped as the body is (the body itself rolls away from there: links()).
   const Eigen::Isometry3d& pose() const { return pose_; }
   /// World pose of every link (indexed like the model's links); empty without a keeper.
   const std::vector<Eigen::Isometry3d>& links() const { return links_; }
@@ -88,8 +92,8 @@ class KeeperAgent {
   void start_dive(double dt, double requested_y);
   void advance_get_up(double dt);
   void update_links();
-  // LINKS tipped by TILT about the ground line under the feet at Y in joint angles Q,
-  // lifted where a limb would go through the ground; POSE gets the tipped ground pose.
+  // LINKS in joint angles Q, rolled over by TILT from standing at Y as the dive's held pose
+  // rolls (roll_), on the ground; POSE gets the ground pose where its feet stood, tipped.
   void down_links(const robot::JointAngles& q, double tilt, bool toward_plus_y, double y,
                   Eigen::Isometry3d& pose, std::vector<Eigen::Isometry3d>& links) const;
 
@@ -121,7 +125,7 @@ class KeeperAgent {
   double dive_hold_end_s_ = 0.0;  // the dive file's time when its held pose ends
   double dive_y_ = 0.0;           // the diving body's lateral position
   double tilt_ = 0.0;             // rad about the keeper's forward axis (dive)
-  double rest_tilt_[2] = {0, 0};  // where a dive toward -y [0] or +y [1] comes to rest
+  robot::SideRoll roll_[2];       // how a dive toward -y [0] or +y [1] rolls to rest
   bool was_still_ = false;        // standing still last step too: links_ is current
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Isometry3d> links_;

@@ -35,7 +35,7 @@ const char* kGolden =
     "0cc79a200e10a5f2896340a76918bedd250323a1a0413ff11c9e1c9bf332a97e";  // clang 14, asan preset
 #else
 const char* kGolden =
-    "79c68021ae550a0944ab25b64ad4f25e4512f0d34751a3a30d91a7933279b50c";  // gcc 12, release
+    "ebcd34fc802421d64cba04261307b73b0faf19dcb06848017c24e80c3d0250d1";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {

@@ -121,6 +121,66 @@ TEST(SideRest, TheKeepersDivePosesRestWhereABruteForceRollSaysForBothSides) {
       1e-6);
 }
 
+// Rolled over its outer sole edge (0.05, 0) onto its side, the box's top outer corner
+// touches down 0.4 m beyond that edge, and its root (the sole's middle) ends 0.05 m beyond
+// the edge, 0.05 m up: the box lies from u = 0.05 to 0.45.
+TEST(SideRoll, ATallBoxRollsOverItsSoleEdgeAndLiesBeyondIt) {
+  const RobotModel m = figure(box(0, 0.2, 0.1, 0.4, 1.0));
+  const SideRoll roll = side_roll(m, at_rest(m), true);
+  ASSERT_EQ(roll.contacts.size(), 2u);
+  EXPECT_NEAR(roll.contacts[0].ground_u, 0.05, 1e-9);
+  EXPECT_NEAR(roll.contacts[1].ground_u, 0.45, 1e-9);
+  EXPECT_NEAR(roll.contacts[1].from_tilt, M_PI / 2, 1e-9);
+  EXPECT_TRUE(roll.root_at(0.0).isApprox(Eigen::Vector2d(0, 0), 1e-9));
+  EXPECT_NEAR((roll.root_at(M_PI / 2) - Eigen::Vector2d(0.05, 0.05)).norm(), 0, 1e-9);
+  // Half-way it turns about the edge: the root is still 0.05 m from it.
+  EXPECT_NEAR((roll.root_at(M_PI / 4) - Eigen::Vector2d(0.05, 0)).norm(), 0.05, 1e-9);
+}
+
+// The keeper's dive poses roll as a rigid body on the ground: at every tilt on the way the
+// figure touches the ground and nothing goes below it, the contact in force stays where it
+// touched down (no slip), and the root moves without a jump where one contact hands over
+// to the next. At rest the centre of mass lies over the last two contacts.
+TEST(SideRoll, TheKeepersDivePosesRollWithoutSlippingOrLeavingTheGround) {
+  const RobotModel m = RobotModel::load(kKicker);
+  const MotionLibrary lib = MotionLibrary::generated(m);
+  for (const auto& [name, left] : {std::pair{"dive_left", true}, std::pair{"dive_right", false}}) {
+    const auto links =
+        forward_kinematics(m, dive_pose(m, lib, name), Eigen::Isometry3d::Identity());
+    const double sign = left ? 1.0 : -1.0;
+    std::vector<Eigen::Vector2d> points;
+    for (const Eigen::Vector3d& p : collision_points(m, links))
+      points.emplace_back(sign * p.y(), p.z());
+    const SideRoll roll = side_roll(m, links, left);
+    ASSERT_GE(roll.contacts.size(), 2u) << name;
+    const auto placed = [&](const Eigen::Vector2d& p, double t) {
+      return Eigen::Vector2d(roll.root_at(t) + tilted(p, t));
+    };
+    for (double t = 0.0; t <= roll.rest_tilt; t += 1e-3) {
+      double lowest = 1e9;
+      for (const Eigen::Vector2d& p : points) lowest = std::min(lowest, placed(p, t).y());
+      // (Standing, the pose's two soles are level within a micrometre: the roll starts on
+      // the outer one.)
+      ASSERT_NEAR(lowest, 0.0, 1e-6) << name << " at " << t;
+      const SideRoll::Contact* in_force = &roll.contacts.front();
+      for (const SideRoll::Contact& c : roll.contacts)
+        if (c.from_tilt <= t) in_force = &c;
+      ASSERT_NEAR((placed(in_force->point, t) - Eigen::Vector2d(in_force->ground_u, 0)).norm(), 0,
+                  1e-9)
+          << name << " at " << t;
+    }
+    for (size_t k = 1; k < roll.contacts.size(); ++k) {
+      const double at = roll.contacts[k].from_tilt;
+      EXPECT_NEAR((roll.root_at(at - 1e-9) - roll.root_at(at)).norm(), 0, 1e-7) << name << k;
+      EXPECT_GT(roll.contacts[k].ground_u, roll.contacts[k - 1].ground_u) << name << k;
+    }
+    const Eigen::Vector3d c3 = centre_of_mass(m, links);
+    const double com_u = placed(Eigen::Vector2d(sign * c3.y(), c3.z()), roll.rest_tilt).x();
+    EXPECT_GE(com_u, roll.contacts[roll.contacts.size() - 2].ground_u) << name;
+    EXPECT_LE(com_u, roll.contacts.back().ground_u) << name;
+  }
+}
+
 TEST(SideRest, AFigureWithoutMassIsAnInputError) {
   const RobotModel m =
       figure("<collision><geometry><box size='0.1 0.1 0.1'/></geometry></collision>");

@@ -328,6 +328,8 @@ TEST(KeeperPolicy, TheDiveFiguresItIsToldAreWhatItsBodyDoes) {
     for (int i = 0; i < 600; ++i) {
       k.step(i * 0.002, 0.002, ball, Eigen::Vector3d::Zero());
       up.push_back(k.pose().linear().col(2));
+      // Rolling over, it stays on the ground: neither through the carpet nor above it.
+      ASSERT_NEAR(robot::visual_bounds(model(), k.links()).min().z(), 0.0, 1e-9) << i;
     }
     ASSERT_TRUE(k.lying());
     EXPECT_EQ(k.dive_toward_plus_y(), side > 0);
@@ -335,7 +337,9 @@ TEST(KeeperPolicy, TheDiveFiguresItIsToldAreWhatItsBodyDoes) {
     while (still > 0 && up[still - 1] == up.back()) --still;
     const KeeperObservation& o = DiveAtOnce::told;
     EXPECT_NEAR((still + 1) * 0.002, o.dive_tip_s, 0.005) << side;
-    EXPECT_GT(o.dive_cover_m, 0.4);  // arms over the head: most of its standing height
+    // Rolled over its sole edge with its arms over its head, it lies beyond its standing
+    // height (0.50 m) from where its feet stood.
+    EXPECT_GT(o.dive_cover_m, 0.6);
     const Eigen::AlignedBox3d box = robot::visual_bounds(model(), k.links());
     EXPECT_NEAR(side > 0 ? box.max().y() : -box.min().y(), o.dive_cover_m, 1e-3) << side;
   }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "robot/figure_bounds.hpp"
 #include "robot/kinematics.hpp"
 #include "sim/episode/keeper_agent.hpp"
 #include "tests/support/source_paths.hpp"
@@ -74,7 +75,7 @@ TEST(World, BallShotAtTheKeeperBouncesBackAndReportsTheTouch) {
 }
 
 // A keeper that has dived lies on the ground (robot/side_rest.hpp): a ball rolled along the
-// ground at any part of it from its feet to its hands stops there, none passes under it.
+// ground at any of 9 points of it from its feet to its hands stops there, none passes under it.
 // (The first version's dive pose, an arm held out sideways, propped the body 14 cm off the
 // ground on its hand, and balls rolled under the torso into the goal.)
 TEST(World, ABallRolledAtALyingKeeperDoesNotPassUnderIt) {
@@ -87,19 +88,23 @@ TEST(World, ABallRolledAtALyingKeeperDoesNotPassUnderIt) {
     k.step(i * 0.002, 0.002, p, i >= 100 ? v : Eigen::Vector3d::Zero());
   }
   ASSERT_TRUE(k.lying());
-  const double feet_y = k.pose().translation().y();
+  // It rolled over toward -y: from its feet (now the inner end) to its hands (the outer).
+  const Eigen::AlignedBox3d body = robot::visual_bounds(f.kicker, k.links());
+  const double inner = body.max().y() - 0.05, outer = body.min().y() + 0.05;
+  ASSERT_GT(inner - outer, 0.4);
   const double goal_x = f.scenario.goal_line_x();
   int stopped = 0;
-  for (double along = 0.05; along <= 0.45; along += 0.05) {
+  for (int n = 0; n < 9; ++n) {
+    const double ball_y = inner + (outer - inner) * n / 8.0;
     World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(), k.links());
-    w.set_ball({goal_x - 0.7, feet_y - along, f.scenario.ball.radius_m}, {2.5, 0.0, 0.0});
+    w.set_ball({goal_x - 0.7, ball_y, f.scenario.ball.radius_m}, {2.5, 0.0, 0.0});
     bool touched = false;
     for (int i = 0; i < 500; ++i) {
       w.step(0.002);
       touched = touched || w.ball_touched_keeper();
     }
-    EXPECT_TRUE(touched) << along;
-    EXPECT_LT(w.ball().position.x(), goal_x) << "under the lying keeper at " << along << " m";
+    EXPECT_TRUE(touched) << ball_y;
+    EXPECT_LT(w.ball().position.x(), goal_x) << "under the lying keeper at " << ball_y << " m";
     stopped += w.ball().position.x() < goal_x;
   }
   EXPECT_EQ(stopped, 9);
