@@ -141,10 +141,10 @@ scenarios:
     falls_per_episode: {max: 0.3}
   keeper_agent:
     # The agent keeper (its own camera, vision, filter and automaton): a contest like the
-    # scripted dive, and it must save sometimes (our bar: saves >= 10 %). Since 2026-12-22
-    # its body falls where it stands and reaches about 0.50 m, short of the kicker's aim
-    # 0.8 m off centre: 7 % [2, 21] saves, inside the bands only because the whole interval
-    # must lie outside to fail (docs/realism.md says why; the bands were not moved).
+    # scripted dive, and it must save sometimes (our bar: saves >= 10 %). Its body falls
+    # where it stands and rolls over its contacts, reaching 0.69 m beyond its feet (the
+    # kicker aims 0.8 m off centre): 33 % [19, 51] saves in the gate (2026-12-23; 7 % while
+    # its body turned in place and reached 0.50 m). The bands were not moved.
     goal_rate: {min: 0.15, max: 0.85}
     save_rate: {min: 0.10}
     error_rate: {max: 0.0}

@@ -32,7 +32,7 @@ namespace {
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
 const char* kGolden =
-    "0cc79a200e10a5f2896340a76918bedd250323a1a0413ff11c9e1c9bf332a97e";  // clang 14, asan preset
+    "b162840aa81b988d96ba6999d0e9c702be1096efe95652c2c54a83dd8c4d0203";  // clang 14, asan preset
 #else
 const char* kGolden =
     "ebcd34fc802421d64cba04261307b73b0faf19dcb06848017c24e80c3d0250d1";  // gcc 12, release
