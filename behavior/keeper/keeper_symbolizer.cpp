@@ -26,9 +26,9 @@ std::vector<bool> KeeperSymbolizer::conditions(const KeeperBelief& b, const Keep
           params_.body_reach_m + params_.step_share * params_.side_speed_mps * left_s;
       holds[4] = dy <= standing;
       // Where the feet can slide (dive_speed_mps > 0) they go to put the middle of the
-      // falling body on the crossing while it tips; a body that falls where it stands takes
-      // the tip-over, and reaches what it reaches.
-      const double slide = std::max(0.0, dy - 0.5 * params_.dive_cover_m);
+      // lying body on the crossing while it rolls; a body that falls where it stands takes
+      // the roll, and reaches what it reaches.
+      const double slide = std::abs(dy - 0.5 * (params_.dive_inner_m + params_.dive_cover_m));
       const double dive_s = params_.dive_speed_mps > 0.0
                                 ? std::max(slide / params_.dive_speed_mps, params_.dive_tip_s)
                                 : params_.dive_tip_s;

@@ -31,8 +31,10 @@ struct KeeperParams {
   double body_reach_m = 0.15;    ///< half the standing figure's width + the ball's radius
   double side_speed_mps = 0.30;  ///< the gait's side-step limit
   double dive_speed_mps = 0.0;   ///< how fast a dive carries the feet sideways (0: not at all)
-  /// How far beyond its feet the body, rolled over, reaches sideways, and how long it takes
-  /// to roll over: a dive covers [feet, feet + cover] on its side.
+  /// Where the body, rolled over, lies beyond where its feet stood (from inner to cover),
+  /// and how long it takes to roll over: a dive covers [feet + inner, feet + cover] on its
+  /// side.
+  double dive_inner_m = 0.17;
   double dive_cover_m = 0.69;
   double dive_tip_s = 0.43;
   double frame_period_s = 1.0 / 30.0;  ///< its camera's (it decides once a frame)

@@ -86,7 +86,8 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
   obs_.side_speed_mps = speed_limit_;
   obs_.camera_height_m = camera_height_;
   // A dive ends where the body, rolled over in the file's held pose, rests on the ground
-  // (robot/side_rest.hpp); it covers from its feet's middle to the farthest point it lies on.
+  // (robot/side_rest.hpp); it lies from its nearest to its farthest point beyond where its
+  // feet stood (the narrower span of the two sides; the body is symmetric).
   obs_.dive_cover_m = 1e9;
   for (const bool plus_y : {false, true}) {
     const robot::Motion& dive = motions.get(plus_y ? "dive_right" : "dive_left");
@@ -101,6 +102,7 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
     down_links(q, plus_y ? tilt : -tilt, plus_y, 0.0, lying_pose, lying);
     const Eigen::AlignedBox3d box = robot::visual_bounds(model, lying);
     obs_.dive_cover_m = std::min(obs_.dive_cover_m, plus_y ? box.max().y() : -box.min().y());
+    obs_.dive_inner_m = std::max(obs_.dive_inner_m, plus_y ? box.min().y() : -box.max().y());
     obs_.dive_tip_s = std::max(obs_.dive_tip_s, tilt / kDiveTiltRateRadps);
   }
   obs_.dive_slide_mps = slide_mps_ = def_.script == KeeperScript::dive ? def_.dive_speed_mps : 0.0;
@@ -215,7 +217,11 @@ void KeeperAgent::start_dive(double dt, double requested_y) {
   // The side is the request's; only where the feet may slide to is kept inside the goal (a
   // keeper at a post asked to dive out past it still dives that way).
   dive_toward_plus_y_ = requested_y >= dive_y_;
-  dive_target_ = std::clamp(requested_y, -half_goal_, half_goal_);
+  // Sliding, the feet go where the lying body's middle lands on the requested y (back
+  // across where they stand if need be: the script's liberty).
+  const double middle = 0.5 * (obs_.dive_inner_m + obs_.dive_cover_m);
+  dive_target_ =
+      std::clamp(requested_y - (dive_toward_plus_y_ ? middle : -middle), -half_goal_, half_goal_);
   if (slide_mps_ <= 0.0) dive_target_ = dive_y_;  // it falls where it stands
   // Facing -x, the keeper's own right is the field's +y.
   robot::MotionRequest request;

@@ -11,7 +11,8 @@
 //                at most max_speed_mps
 //   dive         at y_m until the ball is in play, then after reaction_delay_s (drawn per
 //                episode with std-dev reaction_jitter_s) plays dive_left / dive_right toward
-//                the predicted crossing point; the body slides there at dive_speed_mps and
+//                the predicted crossing point; its feet slide at dive_speed_mps to where the
+//                middle of its lying body lands on that point, while it
 //                rolls over sideways, from its outer sole edge over each contact in turn
 //                (the base motion of a fall is not in the motion file, so this agent
 //                supplies it), until it rests on the ground as a rigid body in the file's

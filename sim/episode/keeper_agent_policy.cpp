@@ -58,6 +58,7 @@ class AgentKeeper : public KeeperPolicy {
     params_.body_reach_m = o.half_width_m + o.ball_radius_m;
     params_.side_speed_mps = o.side_speed_mps;
     params_.dive_speed_mps = o.dive_slide_mps;
+    params_.dive_inner_m = o.dive_inner_m;
     params_.dive_cover_m = o.dive_cover_m;
     params_.dive_tip_s = o.dive_tip_s;
     params_.frame_period_s = 1.0 / def_.camera_rate_hz;

@@ -35,7 +35,7 @@ const char* kGolden =
     "b162840aa81b988d96ba6999d0e9c702be1096efe95652c2c54a83dd8c4d0203";  // clang 14, asan preset
 #else
 const char* kGolden =
-    "ebcd34fc802421d64cba04261307b73b0faf19dcb06848017c24e80c3d0250d1";  // gcc 12, release
+    "8fdf3b436295106f62f9f6e1c2544c5e72c8fc2f04ef1c27a60134dde682206e";  // gcc 12, release
 #endif
 
 std::string dir_for(const std::string& name) {

@@ -137,7 +137,8 @@ TEST(KeeperAgent, TrackBallFollowsTheBallLateAndSpeedLimited) {
 
 // Kicks at t = 0.4 s so the ball crosses x = 4.5 at CROSS_Y, runs the dive keeper until
 // END_S, and checks what every dive must show: it waits for the kick, then plays DIVE_FILE
-// toward the crossing point, tips toward it and lies in the file's held pose.
+// toward the crossing point, rolls toward it and lies in the file's held pose, the middle
+// of its lying body on the crossing (the script slides its feet there).
 void expect_dive(double cross_y, const char* dive_file, double end_s) {
   const Scenario s = with_keeper("{script: dive, reaction_delay_s: 0.2, dive_speed_mps: 1.5}");
   KeeperAgent k = make(s);
@@ -155,8 +156,7 @@ void expect_dive(double cross_y, const char* dive_file, double end_s) {
     dive_steps += k.diving();
   }
   EXPECT_TRUE(k.diving());
-  const double reach = 0.5 * s.goal.width_m - k.half_width_m();
-  EXPECT_NEAR(k.pose().translation().y(), std::clamp(cross_y, -reach, reach), 1e-9);
+  ASSERT_TRUE(k.lying());
   // Tipped toward the ball: its up axis leans to the crossing side.
   EXPECT_GT((k.pose().linear() * Eigen::Vector3d::UnitZ()).y() * (cross_y > 0 ? 1 : -1), 0.5);
   // The legs and arms are the dive file's at this time into it, held after the hold key.
@@ -165,13 +165,11 @@ void expect_dive(double cross_y, const char* dive_file, double end_s) {
   robot::JointAngles want = standing;
   dive.sample(std::min(dive_steps * 0.002 - 0.002, hold_end), 1.0, want);
   for (size_t j = 0; j < want.size(); ++j) EXPECT_NEAR(k.joint_angles()[j], want[j], 1e-9) << j;
-  // The raised arm reaches past the target: the body covers the ball's path.
+  // It lies across the ball's path, centred on it, on the ground and not through it.
   const Eigen::AlignedBox3d box = robot::visual_bounds(model(), k.links());
-  if (cross_y > 0)
-    EXPECT_GT(box.max().y(), cross_y + 0.2);
-  else
-    EXPECT_LT(box.min().y(), cross_y - 0.2);
-  EXPECT_NEAR(box.min().z(), 0.0, 1e-6);  // lying on the ground, not through it
+  EXPECT_NEAR(0.5 * (box.min().y() + box.max().y()), cross_y, 1e-3);
+  EXPECT_GT(box.max().y() - box.min().y(), 0.45);
+  EXPECT_NEAR(box.min().z(), 0.0, 1e-6);
 }
 
 TEST(KeeperAgent, DiveTowardPlusYPlaysDiveRightItsOwnRight) {
@@ -179,7 +177,14 @@ TEST(KeeperAgent, DiveTowardPlusYPlaysDiveRightItsOwnRight) {
 }
 
 TEST(KeeperAgent, DiveTowardMinusYPlaysDiveLeftAndLiesInTheHeldPose) {
-  expect_dive(-0.6, "dive_left", 3.0);  // long after the file's end: still lying, arm out
+  expect_dive(-0.6, "dive_left", 3.0);  // long after the file's end: still lying
+}
+
+// A shot just beside where it stands: the script slides its feet back the other way so
+// that the body it rolls over covers the ball (rolled where it stood, it would leave the
+// place of its feet open).
+TEST(KeeperAgent, TheDiveScriptSlidesBackAtACentralShotSoItsBodyCoversIt) {
+  expect_dive(0.05, "dive_right", 1.4);
 }
 
 // Time at which the dive keeper first moves after a kick at t = 0.4 s, for SEED.
@@ -314,9 +319,10 @@ struct DiveAtOnce : KeeperPolicy {
   static inline double side = 1.0;
 };
 
-// What a policy is told of its dive is what its body does: a dive on the spot tips the body
-// over for dive_tip_s, and lying it reaches dive_cover_m beyond its feet (the narrower
-// side's figure; the body is symmetric, so either side within a millimetre).
+// What a policy is told of its dive is what its body does: a dive on the spot rolls the body
+// over for dive_tip_s, and lying it spans dive_inner_m to dive_cover_m beyond where its feet
+// stood (the narrower side's figures; the body is symmetric, so either side within a
+// millimetre).
 TEST(KeeperPolicy, TheDiveFiguresItIsToldAreWhatItsBodyDoes) {
   register_keeper_policy("test_dive_at_once",
                          [](const KeeperDef&, Rng) { return std::make_unique<DiveAtOnce>(); });
@@ -342,6 +348,9 @@ TEST(KeeperPolicy, TheDiveFiguresItIsToldAreWhatItsBodyDoes) {
     EXPECT_GT(o.dive_cover_m, 0.6);
     const Eigen::AlignedBox3d box = robot::visual_bounds(model(), k.links());
     EXPECT_NEAR(side > 0 ? box.max().y() : -box.min().y(), o.dive_cover_m, 1e-3) << side;
+    // ... and from dive_inner_m: where its feet stood is left open.
+    EXPECT_NEAR(side > 0 ? box.min().y() : -box.max().y(), o.dive_inner_m, 1e-3) << side;
+    EXPECT_GT(o.dive_inner_m, 0.1);
   }
 }
 

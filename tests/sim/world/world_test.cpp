@@ -88,16 +88,18 @@ TEST(World, ABallRolledAtALyingKeeperDoesNotPassUnderIt) {
     k.step(i * 0.002, 0.002, p, i >= 100 ? v : Eigen::Vector3d::Zero());
   }
   ASSERT_TRUE(k.lying());
-  // It rolled over toward -y: from its feet (now the inner end) to its hands (the outer).
+  // It rolled over toward -y: from its feet (now the inner end) to its hands (the outer);
+  // balls whose whole width meets the body (a ball off an end glances past it).
   const Eigen::AlignedBox3d body = robot::visual_bounds(f.kicker, k.links());
-  const double inner = body.max().y() - 0.05, outer = body.min().y() + 0.05;
-  ASSERT_GT(inner - outer, 0.4);
+  const double r = f.scenario.ball.radius_m;
+  const double inner = body.max().y() - r, outer = body.min().y() + r;
+  ASSERT_GT(inner - outer, 0.35);
   const double goal_x = f.scenario.goal_line_x();
   int stopped = 0;
   for (int n = 0; n < 9; ++n) {
     const double ball_y = inner + (outer - inner) * n / 8.0;
     World w(f.scenario.field, f.scenario.goal, f.scenario.ball, f.kicker, f.far_away(), k.links());
-    w.set_ball({goal_x - 0.7, ball_y, f.scenario.ball.radius_m}, {2.5, 0.0, 0.0});
+    w.set_ball({goal_x - 0.7, ball_y, r}, {2.5, 0.0, 0.0});
     bool touched = false;
     for (int i = 0; i < 500; ++i) {
       w.step(0.002);
