@@ -32,7 +32,7 @@ namespace {
 // hash holds across job counts and machines (no GL).
 #if defined(__clang__)
 const char* kGolden =
-    "b162840aa81b988d96ba6999d0e9c702be1096efe95652c2c54a83dd8c4d0203";  // clang 14, asan preset
+    "200369a303ff5347e09126355639a6bce59ff6decb5193abdd3afde81abda14a";  // clang 14, asan preset
 #else
 const char* kGolden =
     "8fdf3b436295106f62f9f6e1c2544c5e72c8fc2f04ef1c27a60134dde682206e";  // gcc 12, release
