@@ -12,7 +12,7 @@
 #     per scenario, baseline assets/gate_baseline_ideal.json;
 #   - the sanity bands of assets/expectations.yaml (wide, physical: fail only when the whole
 #     Wilson interval is on the wrong side; the ideal block has its own bands there);
-#   - tournament: ideal v agent (README, The statistics gate): ranked in the expected order
+#   - tournament: paper v agent (README, The statistics gate): ranked in the expected order
 #     with intervals apart;
 #   - the regression baseline: each scenario's goal rate (Fisher's exact test), mean shot
 #     speed and mean time to shot (Welch) against the same episodes of the baseline run; it
@@ -82,15 +82,14 @@ run_block agent assets/gate_baseline_agent.json "$((episodes / 2))" "$((baseline
   "${agent_scenarios[@]}" --
 run_block ideal assets/gate_baseline_ideal.json "$((episodes * 5 / 6))" "$((baseline_episodes * 5 / 6))" \
   "${scenarios[@]}" -- --robot-profile ideal --camera ideal
-# The ranking check: a tournament of two shipped teams, on the ideal camera (cheap frames),
-# EPISODES / 3 (20) matches: ideal (the ideal robot kicking; the scripted dive, which
-# slides its feet to the crossing at 1.2 m/s, keeping) must be rated above agent (the
-# kidsize robot kicking; the agent keeper, whose body falls where it stands) with their
-# bootstrap 95% intervals apart. No pair of teams that differ in one thing ranks apart in
-# 20 matches (README, The statistics gate, says why): paper v agent (the keeper alone) went
-# 12-8 once the agent's dive rolled over its contacts (2026-12-23); ideal v paper (the
-# kicker's body alone) does not rank the way a better robot should.
-better=ideal
+# The ranking check: a tournament of two shipped teams that differ in one thing, the keeper
+# (paper: the scripted dive, which slides its feet at 1.2 m/s so that its lying body
+# centres on the crossing; agent: the agent keeper, whose body falls where it stands; the
+# same kicker), on the ideal camera (cheap frames), EPISODES / 3 (20) matches: paper must
+# be rated above agent with their bootstrap 95% intervals apart. (ideal v paper, which
+# differ in the kicker's body, do not rank the way a better robot should: README, The
+# statistics gate, says why.)
+better=paper
 worse=agent
 if [ "$rebaseline" = 0 ]; then
   matches=$((episodes / 3))
