@@ -17,8 +17,9 @@
 # - goal_rate: a kicker that, from 1.5 m, misses an empty goal (2.6 m wide, the kick's
 #   5 degree sd is 0.13 m there) more than 1 in 5 is broken, not imperfect: min 0.80 without
 #   a keeper or with one that only stands (static, track_ball at 0.3 m/s); a swaying keeper
-#   covers a third of the goal at any time: min 0.60; the diving keeper is a contest both
-#   ways: 0.15 .. 0.85, and it must save sometimes (save_rate min 0.10).
+#   covers a third of the goal at any time: min 0.60; the scripted diving keeper must not
+#   be harmless (max 0.85) and must save sometimes (save_rate min 0.10); it reads the true
+#   ball and slides, so it may be a wall (no floor since 2026-12-23).
 # - kick_direction_sd_deg: the realised direction error (heading over the ball's first
 #   0.5 m against the aim) is the profile's 5 degrees plus lining up inside the +-5 degree
 #   kick zone and the contact: at least 3.5 (the profile's less 30 %: an sd measured on 60
@@ -94,11 +95,12 @@ scenarios:
     shot_speed_rel_sd: {min: 0.035, max: 0.3}
     falls_per_episode: {max: 0.3}
   keeper_dive:
-    # A two-sided band: the dive is meant to be a contest, neither hopeless nor harmless.
-    # Since 2026-12-22 its lying body stops what its slide reaches: 12 % [6, 22] goals,
-    # inside only because the whole interval must lie below to fail (docs/realism.md; the
-    # band was not moved).
-    goal_rate: {min: 0.15, max: 0.85}
+    # The controlled reference reads the true ball and slides its feet so that its rolled
+    # body centres on the crossing (a script's liberty): since 2026-12-23 it stops 93 %
+    # [84, 97] of the kidsize kicks, 5 % goals. The floor it had (0.15: "a contest") no
+    # longer describes it and was dropped, as the ideal block's was on 2026-12-22; it must
+    # still not be harmless.
+    goal_rate: {max: 0.85}
     save_rate: {min: 0.10}
     error_rate: {max: 0.0}
     median_time_to_shot_s: {max: 25}
