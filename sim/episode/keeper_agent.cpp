@@ -68,12 +68,9 @@ KeeperAgent::KeeperAgent(const Scenario& s, const robot::RobotModel& model,
     // Facing -x, its back (own -x) is toward the goal: heels on the goal line.
     line_x_ = goal_x_ + box.min().x();
   }
-  ankle_height_ = robot::LegGeometry::from_model(model, 'l').ankle_height_m;
   for (const char* foot : {"l_foot", "r_foot"})
     if (model.link_index(foot) < 0)
       throw InputError(model.name() + ": the keeper needs a link named '" + foot + "'");
-  left_foot_ = model.link_index("l_foot");
-  right_foot_ = model.link_index("r_foot");
   half_goal_ = std::max(0.0, 0.5 * s.goal.width_m - half_width_);
   const double y = policy_->start_y_m();
   speed_limit_ = gait.max_vy_mps;

@@ -110,9 +110,7 @@ class KeeperAgent {
   double get_up_time_ = 0.0, get_up_tilt_ = 0.0;
   robot::JointAngles get_up_q_, get_up_from_q_;
   int dives_ = 0;
-  int left_foot_ = -1, right_foot_ = -1;  // link indices
   double line_x_ = 0, goal_x_ = 0, half_goal_ = 0, half_width_ = 0, height_ = 0;
-  double ankle_height_ = 0;                // ankle axis above the sole
   double camera_height_ = 0;               // the camera link above the ground, standing
   KeeperObservation obs_;                  // the constant part filled in once; step() sets the rest
   const robot::Motion* get_up_ = nullptr;  // the motion library's get_up
